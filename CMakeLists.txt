@@ -1,0 +1,68 @@
+cmake_minimum_required(VERSION 3.20)
+project(hvsa VERSION 0.1.0 LANGUAGES CXX)
+
+# Options default ON only when hvsa is the top-level project.
+set(HVSA_TOP_LEVEL OFF)
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(HVSA_TOP_LEVEL ON)
+endif()
+option(HVSA_BUILD_CLI "Build the hvsa command line" ${HVSA_TOP_LEVEL})
+option(HVSA_BUILD_TESTS "Build the GoogleTest suite" ${HVSA_TOP_LEVEL})
+option(HVSA_BUILD_BENCH "Build the benchmarks against CGAL's VSA (slow to compile)" OFF)
+option(HVSA_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(CGAL REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+set(HVSA_WARNINGS -Wall -Wextra -Wshadow -pedantic)
+if(HVSA_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# CGAL is confined to the translation units that need it (I/O, distances,
+# simplification); the engine itself sees only Eigen.
+add_library(hvsa
+  src/mesh.cpp
+  src/face_data.cpp
+  src/proxy.cpp
+  src/metric.cpp
+  src/fit.cpp
+  src/adjacency.cpp
+  src/partition.cpp
+  src/seeding.cpp
+  src/hybrid_vsa.cpp
+  src/approximate.cpp
+  src/io_read.cpp
+  src/io_write.cpp
+)
+target_include_directories(hvsa PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(hvsa PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL)
+target_compile_options(hvsa PRIVATE ${HVSA_WARNINGS})
+
+if(HVSA_BUILD_CLI)
+  find_package(CLI11 REQUIRED)
+  add_executable(hvsa_cli apps/hvsa/main.cpp apps/hvsa/outputs.cpp)
+  set_target_properties(hvsa_cli PROPERTIES OUTPUT_NAME hvsa)
+  target_link_libraries(hvsa_cli PRIVATE hvsa CLI11::CLI11 nlohmann_json::nlohmann_json)
+  target_compile_options(hvsa_cli PRIVATE ${HVSA_WARNINGS})
+endif()
+
+if(HVSA_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(HVSA_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,192 @@
+// hvsa: the command line. Parse, call the library, write files, map errors
+// to exit codes (0 ok, 1 bad data, 2 bad usage).
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <map>
+
+#include "hvsa/approximate.h"
+#include "hvsa/errors.h"
+#include "hvsa/io.h"
+#include "outputs.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+struct ApproximateArgs {
+  std::string mesh, outdir;
+  int k = 0;
+  std::string metric = "l21", seeding = "hierarchical";
+  std::uint64_t seed = 0;
+  int max_iters = 200;
+  double tol = 1e-4;
+  int teleports = -1;
+  bool quiet = false;
+};
+
+double since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+int run_approximate(const ApproximateArgs& a) {
+  const auto start = Clock::now();
+  hvsa::Options opt;
+  opt.proxies = a.k;
+  opt.metric = a.metric == "l2" ? hvsa::Metric::L2 : hvsa::Metric::L21;
+  opt.seeding = a.seeding == "farthest" ? hvsa::Seeding::Farthest
+                : a.seeding == "random" ? hvsa::Seeding::Random
+                                        : hvsa::Seeding::Hierarchical;
+  opt.seed = a.seed;
+  opt.max_iterations = a.max_iters;
+  opt.tolerance = a.tol;
+  opt.max_teleports = a.teleports;
+  if (opt.proxies < 1) throw hvsa::UsageError("-k must be at least 1 (got " + std::to_string(a.k) + ")");
+  if (opt.max_iterations < 1) throw hvsa::UsageError("--max-iters must be at least 1");
+  if (fs::exists(a.outdir) && !fs::is_directory(a.outdir))
+    throw hvsa::InputError(a.outdir + ": output path exists and is not a directory");
+
+  auto last = Clock::now();
+  if (!a.quiet) {
+    opt.progress = [&](const hvsa::Progress& p) {
+      if (since(last) < 0.5) return;  // long runs only, twice a second at most
+      last = Clock::now();
+      std::fprintf(stderr, "\r[%s] proxies %d  iteration %d  energy %.6g   ", p.phase.c_str(),
+                   p.proxies, p.iteration, p.energy);
+    };
+  }
+
+  const hvsa::Mesh mesh = hvsa::read_mesh(a.mesh);
+  const double read_seconds = since(start);
+  hvsa::Result result;
+  try {
+    result = hvsa::approximate(mesh, opt);
+  } catch (const hvsa::InputError& e) {
+    throw hvsa::InputError(a.mesh + ": " + e.what());
+  }
+  if (!a.quiet) std::fprintf(stderr, "\r%79s\r", "");
+
+  const auto write_start = Clock::now();
+  std::error_code ec;
+  fs::create_directories(a.outdir, ec);
+  if (ec) throw hvsa::InputError(a.outdir + ": cannot create directory (" + ec.message() + ")");
+  const std::vector<int> labels = hvsa::cli::input_face_labels(mesh, result);
+  hvsa::cli::write_labels((fs::path(a.outdir) / "labels.txt").string(), labels);
+  hvsa::cli::write_json((fs::path(a.outdir) / "proxies.json").string(),
+                        hvsa::cli::proxies_json(result, labels, opt));
+  hvsa::cli::write_segmentation((fs::path(a.outdir) / "segmentation.ply").string(), mesh, result);
+
+  std::map<std::string, int> types;
+  for (const auto& r : result.regions) ++types[std::string(hvsa::type_name(r.proxy))];
+  nlohmann::json report = {
+      {"command", "approximate"},
+      {"mesh", {{"path", a.mesh},
+                {"vertices", mesh.num_vertices()},
+                {"triangles", mesh.num_faces()},
+                {"input_faces", mesh.num_input_faces()},
+                {"components", result.components}}},
+      {"options", {{"k", opt.proxies},
+                   {"metric", hvsa::cli::metric_name(opt.metric)},
+                   {"seeding", hvsa::cli::seeding_name(opt.seeding)},
+                   {"seed", opt.seed},
+                   {"max_iters", opt.max_iterations},
+                   {"tol", opt.tolerance},
+                   {"relaxations", opt.relaxations},
+                   {"max_teleports", opt.max_teleports}}},
+      {"regions", result.regions.size()},
+      {"regions_by_type", types},
+      {"energy", result.energy},
+      {"energy_per_iteration", result.energy_history},
+      {"iterations", result.iterations},
+      {"converged", result.converged},
+      {"teleports", {{"kept", result.teleports}, {"tried", result.teleports_tried}}},
+      {"seconds", {{"read", read_seconds},
+                   {"setup", result.seconds_setup},
+                   {"seeding", result.seconds_seeding},
+                   {"lloyd", result.seconds_lloyd},
+                   {"teleport", result.seconds_teleport}}}};
+  report["seconds"]["write"] = since(write_start);
+  report["seconds"]["total"] = since(start);
+  hvsa::cli::write_json((fs::path(a.outdir) / "report.json").string(), report);
+  if (!a.quiet)
+    std::fprintf(stderr, "hvsa: %zu regions, energy %.6g, %d iterations, %.3f s -> %s\n",
+                 result.regions.size(), result.energy, result.iterations, since(start),
+                 a.outdir.c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"hvsa: structure recovery by hybrid variational surface approximation "
+               "(Wu & Kobbelt 2005)"};
+  app.require_subcommand(1);
+  ApproximateArgs a;
+  auto* approx = app.add_subcommand(
+      "approximate", "Partition MESH into k regions, each fitted by a proxy, and write "
+                     "labels.txt, proxies.json, segmentation.ply and report.json to OUTDIR");
+  approx->add_option("MESH", a.mesh, "Input mesh: .off, .obj, .ply or .stl (ASCII or binary)")
+      ->required();
+  approx->add_option("-k,--proxies", a.k, "Number of regions (proxies), 1 <= k <= #faces and "
+                                          "at least the number of connected components")
+      ->required();
+  approx->add_option("-o,--output", a.outdir, "Output directory (created if needed)")->required();
+  approx->add_option("--metric", a.metric,
+                     "Error metric: l21 (normal deviation, CSAD04 L2,1; default) or l2 "
+                     "(squared distance)")
+      ->check(CLI::IsMember({"l21", "l2"}))
+      ->capture_default_str();
+  approx->add_option("--seeding", a.seeding,
+                     "Initial seeds: hierarchical (proxies doubled each round where the error "
+                     "is; default, fast), farthest (one at a time at the worst face; slower) "
+                     "or random")
+      ->check(CLI::IsMember({"hierarchical", "farthest", "random"}))
+      ->capture_default_str();
+  approx->add_option("--seed", a.seed, "Seed of every random choice (same seed, same output)")
+      ->capture_default_str();
+  approx->add_option("--max-iters", a.max_iters, "Maximum Lloyd iterations after seeding")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  approx->add_option("--tol", a.tol,
+                     "Stop when the relative energy change between two iterations is at most "
+                     "this")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  approx->add_option("--teleports", a.teleports,
+                     "Teleport attempts after convergence (-1: up to k; 0: none)")
+      ->check(CLI::Range(-1, 1 << 30))
+      ->capture_default_str();
+  approx->add_flag("-q,--quiet", a.quiet, "No progress or summary on stderr");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::string msg = e.what();
+    if (msg.empty()) msg = "invalid command line";
+    std::cerr << "hvsa: error: " << msg << " (see hvsa --help)\n";
+    return 2;
+  }
+  try {
+    if (*approx) return run_approximate(a);
+  } catch (const hvsa::UsageError& e) {
+    std::cerr << "hvsa: error: " << e.what() << "\n";
+    return 2;
+  } catch (const hvsa::InputError& e) {
+    std::cerr << "hvsa: error: " << e.what() << "\n";
+    return 1;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "hvsa: error: out of memory\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "hvsa: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

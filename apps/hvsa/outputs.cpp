@@ -1,0 +1,105 @@
+#include "outputs.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "hvsa/face_data.h"
+#include "hvsa/io.h"
+
+namespace hvsa::cli {
+
+std::vector<int> input_face_labels(const Mesh& mesh, const Result& result) {
+  if (mesh.source_face.empty()) return result.labels;
+  const FaceData faces = compute_face_data(mesh);
+  std::vector<int> labels(mesh.num_input_faces(), -1);
+  std::vector<double> best(mesh.num_input_faces(), -1.0);
+  for (std::size_t t = 0; t < mesh.num_faces(); ++t) {
+    const int s = mesh.source_face[t];
+    if (faces.area[t] > best[s]) best[s] = faces.area[t], labels[s] = result.labels[t];
+  }
+  return labels;
+}
+
+std::array<std::uint8_t, 3> region_color(int id) {
+  // Hues spaced by the golden angle, saturation and value cycling a little so
+  // that neighbouring ids stay apart.
+  const double h = std::fmod(id * 0.618033988749895, 1.0) * 6.0;
+  const double s = 0.55 + 0.35 * ((id * 7) % 3) / 2.0, v = 0.95 - 0.2 * ((id * 5) % 2);
+  const int i = static_cast<int>(h);
+  const double f = h - i, p = v * (1 - s), q = v * (1 - s * f), t = v * (1 - s * (1 - f));
+  double r, g, b;
+  switch (i % 6) {
+    case 0: r = v, g = t, b = p; break;
+    case 1: r = q, g = v, b = p; break;
+    case 2: r = p, g = v, b = t; break;
+    case 3: r = p, g = q, b = v; break;
+    case 4: r = t, g = p, b = v; break;
+    default: r = v, g = p, b = q; break;
+  }
+  auto byte = [](double x) { return static_cast<std::uint8_t>(std::lround(255.0 * x)); };
+  return {byte(r), byte(g), byte(b)};
+}
+
+void write_labels(const std::string& path, const std::vector<int>& labels) {
+  std::string out;
+  out.reserve(labels.size() * 4);
+  for (int l : labels) out += std::to_string(l) + '\n';
+  write_file_atomically(path, out);
+}
+
+namespace {
+nlohmann::json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+nlohmann::json proxy_parameters(const Proxy& proxy) {
+  return std::visit(
+      [](const auto& p) -> nlohmann::json {
+        using T = std::decay_t<decltype(p)>;
+        if constexpr (std::is_same_v<T, Plane>) return {{"point", vec(p.point)}, {"normal", vec(p.normal)}};
+      },
+      proxy);
+}
+}  // namespace
+
+std::string metric_name(Metric m) { return m == Metric::L21 ? "l21" : "l2"; }
+std::string seeding_name(Seeding s) {
+  switch (s) {
+    case Seeding::Hierarchical: return "hierarchical";
+    case Seeding::Farthest: return "farthest";
+    case Seeding::Random: return "random";
+  }
+  return "?";
+}
+
+nlohmann::json proxies_json(const Result& result, const std::vector<int>& input_labels,
+                            const Options& options) {
+  std::vector<std::vector<int>> faces(result.regions.size());
+  for (std::size_t f = 0; f < input_labels.size(); ++f) faces[input_labels[f]].push_back(static_cast<int>(f));
+  nlohmann::json list = nlohmann::json::array();
+  for (const Region& r : result.regions) {
+    list.push_back({{"id", r.id},
+                    {"type", std::string(type_name(r.proxy))},
+                    {"parameters", proxy_parameters(r.proxy)},
+                    {"face_count", faces[r.id].size()},
+                    {"area", r.area},
+                    {"energy", r.energy},
+                    {"faces", faces[r.id]}});
+  }
+  return {{"format", "hvsa-proxies"},
+          {"version", 1},
+          {"coordinates", "input"},
+          {"metric", metric_name(options.metric)},
+          {"energy", result.energy},
+          {"proxies", list}};
+}
+
+void write_json(const std::string& path, const nlohmann::json& j) {
+  write_file_atomically(path, j.dump(1) + "\n");
+}
+
+void write_segmentation(const std::string& path, const Mesh& mesh, const Result& result) {
+  std::vector<std::array<std::uint8_t, 3>> colors(mesh.num_faces());
+  for (std::size_t f = 0; f < mesh.num_faces(); ++f) colors[f] = region_color(result.labels[f]);
+  write_colored_ply(path, mesh, colors);
+}
+
+}  // namespace hvsa::cli

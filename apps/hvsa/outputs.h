@@ -1,0 +1,28 @@
+// The files `hvsa approximate` writes, each written atomically.
+#pragma once
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "hvsa/approximate.h"
+#include "hvsa/mesh.h"
+
+namespace hvsa::cli {
+
+/// Region id per input face (a polygon cut into several triangles takes the
+/// region of its largest triangle).
+std::vector<int> input_face_labels(const Mesh& mesh, const Result& result);
+
+/// A distinct, deterministic colour per region id.
+std::array<std::uint8_t, 3> region_color(int id);
+
+void write_labels(const std::string& path, const std::vector<int>& labels);
+nlohmann::json proxies_json(const Result& result, const std::vector<int>& input_labels,
+                            const Options& options);
+void write_json(const std::string& path, const nlohmann::json& j);
+void write_segmentation(const std::string& path, const Mesh& mesh, const Result& result);
+
+std::string metric_name(Metric m);
+std::string seeding_name(Seeding s);
+
+}  // namespace hvsa::cli

@@ -1,0 +1,108 @@
+// Variational shape approximation: partition a mesh into k regions, each with
+// a proxy, by Lloyd iteration (Cohen-Steiner, Alliez & Desbrun 2004; Wu &
+// Kobbelt 2005 §2). `approximate()` runs it all; `HybridVsa` exposes the steps.
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hvsa/mesh.h"
+#include "hvsa/metric.h"
+#include "hvsa/proxy.h"
+
+namespace hvsa {
+
+enum class Seeding {
+  Hierarchical,  ///< proxies doubled each round, handed out in proportion to region error (default)
+  Farthest,      ///< incremental: one new seed at the worst face of the worst region at a time
+  Random,        ///< k random faces (every connected component gets at least one)
+};
+
+/// What a progress callback is told after each step.
+struct Progress {
+  std::string phase;  ///< "seeding", "lloyd", "teleport"
+  int iteration = 0;  ///< Lloyd iterations done so far
+  int proxies = 0;    ///< current number of proxies
+  double energy = 0;  ///< current total energy
+};
+
+struct Options {
+  int proxies = 20;                        ///< k, the number of regions; 1 <= k <= #faces
+  Metric metric = Metric::L21;             ///< error metric for partitioning and energy
+  Seeding seeding = Seeding::Hierarchical;  ///< how the initial seeds are placed
+  std::uint64_t seed = 0;                  ///< seed of every random choice
+  int max_iterations = 200;                ///< cap on Lloyd iterations after seeding (>= 1)
+  double tolerance = 1e-4;                 ///< stop when |E_{t-1} - E_t| <= tolerance * E_{t-1}
+  int relaxations = 3;                     ///< Lloyd iterations after each seeding round
+  int max_teleports = -1;                  ///< teleport attempts; -1 = up to k, 0 = none
+  std::function<void(const Progress&)> progress;  ///< called after each step; may be empty
+};
+
+/// Per region of the result.
+struct Region {
+  int id = 0;
+  Proxy proxy;             ///< in input coordinates
+  std::vector<int> faces;  ///< mesh triangle indices, ascending
+  double area = 0;
+  double energy = 0;       ///< under Options::metric
+};
+
+struct Result {
+  std::vector<int> labels;          ///< #F region id per mesh triangle, ids 0..k-1
+  std::vector<Region> regions;      ///< k regions, regions[i].id == i
+  double energy = 0;                ///< total energy under Options::metric
+  std::vector<double> energy_history;  ///< energy after each Lloyd iteration after seeding
+  int iterations = 0;               ///< Lloyd iterations after seeding (including teleport runs)
+  bool converged = false;           ///< stopped by the tolerance rather than max_iterations
+  int teleports = 0;                ///< teleports kept
+  int teleports_tried = 0;
+  int components = 0;               ///< connected components of positive area
+  double seconds_setup = 0, seconds_seeding = 0, seconds_lloyd = 0, seconds_teleport = 0;
+};
+
+/// Number of connected components (through shared edges) that have positive
+/// area: the smallest k `approximate` accepts.
+int count_components(const Mesh& mesh);
+
+/// Runs seeding, Lloyd iteration to convergence and teleportation.
+/// \throw UsageError when options are out of range (k < 1, max_iterations < 1, tolerance < 0)
+/// \throw InputError when the mesh has no faces, k > #faces or k < count_components()
+/// Same mesh + same options = same result.
+Result approximate(const Mesh& mesh, const Options& options);
+
+/// The stepwise engine behind approximate(), for tests and interactive use.
+class HybridVsa {
+ public:
+  HybridVsa(const Mesh& mesh, const Options& options);
+  ~HybridVsa();
+  HybridVsa(HybridVsa&&) noexcept;
+  HybridVsa& operator=(HybridVsa&&) noexcept;
+
+  /// Places options.proxies seeds by options.seeding (with relaxations).
+  void initialize_seeds();
+  /// One Lloyd iteration: flood from the current proxies, refit; returns the energy.
+  double step();
+  /// Steps until the relative energy change is <= tolerance or `max_iterations`;
+  /// a step that raises the energy is undone. Returns whether it converged.
+  bool run_to_convergence(int max_iterations);
+  /// Merges the adjacent pair with the smallest merge cost and re-seeds the
+  /// freed proxy at the worst face of the worst region, then converges; kept
+  /// only when the energy falls. Returns whether it was kept.
+  bool teleport();
+
+  int num_proxies() const;
+  double energy() const;
+  const std::vector<int>& labels() const;
+  std::vector<double> energy_history() const;
+  int iterations() const;
+  /// Everything, in input coordinates, with ids renumbered 0..k-1.
+  Result result() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace hvsa

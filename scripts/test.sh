@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# Installs, builds and runs the whole test suite twice: Release, then Debug
+# under AddressSanitizer + UBSan.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+jobs=$(nproc 2>/dev/null || echo 2)
+echo "== Release tests" >&2
+ctest --test-dir build/release --output-on-failure -j "$jobs"
+echo "== Debug tests under AddressSanitizer + UBSan" >&2
+cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=Debug -DHVSA_SANITIZE=ON >/dev/null
+cmake --build build/asan -j "$jobs"
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  ctest --test-dir build/asan --output-on-failure -j "$jobs"

@@ -1,0 +1,76 @@
+// The state of a variational partition, shared by the flooding, the seeding
+// and the stepwise engine. All per-face data are flat arrays indexed by face.
+#pragma once
+#include <span>
+#include <vector>
+
+#include "detail/adjacency.h"
+#include "detail/random.h"
+#include "hvsa/approximate.h"
+#include "hvsa/face_data.h"
+#include "hvsa/fit.h"
+
+namespace hvsa::detail {
+
+struct FloodEntry {
+  double error;
+  int face;
+  int proxy;
+};
+
+struct VsaState {
+  Options options;
+  FaceData faces;
+  FaceAdjacency adjacency;
+  std::vector<int> component;  ///< per face
+  std::vector<char> component_has_area;
+  int num_components = 0;        ///< all, including zero-area ones
+  int num_area_components = 0;   ///< those with positive area
+  Random random{0};
+
+  std::vector<int> label;        ///< per face: region id
+  std::vector<Proxy> proxies;    ///< per region, local frame
+  std::vector<double> face_error;    ///< per face: error against its own proxy
+  std::vector<double> region_energy; ///< per region
+  double energy = 0;
+
+  std::vector<double> history;
+  int iterations = 0;
+
+  // Reused work space: no allocation per face in the hot loops.
+  std::vector<FloodEntry> heap;
+  std::vector<PlaneMoments> moments;
+  std::vector<int> seeds;
+
+  int num_faces() const { return static_cast<int>(faces.size()); }
+  int num_proxies() const { return static_cast<int>(proxies.size()); }
+
+  double error(int f, const Proxy& proxy) const;
+};
+
+// partition.cpp
+/// Seed face of each region: its face of smallest error density against its
+/// proxy; `forced` entries >= 0 fix the seed of a proxy (new proxies).
+void choose_seeds(VsaState& s, const std::vector<int>& forced);
+/// CSAD04 flooding from s.seeds with a single priority queue; fills s.label.
+void flood(VsaState& s);
+/// Refits every proxy to its region (plane under the chosen metric).
+void fit_proxies(VsaState& s);
+/// Per-face errors, region energies and the total energy.
+void evaluate_energy(VsaState& s);
+/// Closed-form energy of a region's faces against the best plane.
+double fitted_energy(const VsaState& s, const PlaneMoments& m);
+/// Accumulates s.moments per region.
+void accumulate_moments(VsaState& s);
+/// The face of largest error in `region` (where a new proxy goes). Near-ties,
+/// common on exact CAD faces, go to the face farthest from the region's best
+/// face, so that the new seed does not start next to the old one.
+int worst_face(const VsaState& s, std::span<const int> region_faces);
+int worst_face(const VsaState& s, int region);
+
+// seeding.cpp
+void seed_hierarchical(VsaState& s);
+void seed_farthest(VsaState& s);
+void seed_random(VsaState& s);
+
+}  // namespace hvsa::detail

@@ -1,0 +1,52 @@
+#include "hvsa/face_data.h"
+
+#include <Eigen/Geometry>
+
+namespace hvsa {
+
+std::array<double, 6> triangle_second_moment(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                             const Eigen::Vector3d& c) {
+  // ∫_T x_i x_j dA = |T|/12 (Σ_k v_k,i v_k,j + s_i s_j), s = a + b + c.
+  const double area = 0.5 * (b - a).cross(c - a).norm();
+  const Eigen::Vector3d s = a + b + c;
+  const Eigen::Matrix3d m =
+      (a * a.transpose() + b * b.transpose() + c * c.transpose() + s * s.transpose()) *
+      (area / 12.0);
+  return {m(0, 0), m(0, 1), m(0, 2), m(1, 1), m(1, 2), m(2, 2)};
+}
+
+FaceData compute_face_data(const Mesh& mesh) {
+  FaceData d;
+  if (!mesh.positions.empty()) {
+    Eigen::Vector3d lo = mesh.positions[0], hi = mesh.positions[0];
+    for (const auto& p : mesh.positions) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+    d.origin = 0.5 * (lo + hi);
+  }
+  d.positions.reserve(mesh.positions.size());
+  for (const auto& p : mesh.positions) d.positions.push_back(p - d.origin);
+  d.triangles = mesh.triangles;
+  const std::size_t nf = mesh.triangles.size();
+  d.area.resize(nf);
+  d.normal.resize(nf);
+  d.barycenter.resize(nf);
+  d.second_moment.resize(nf);
+  for (std::size_t f = 0; f < nf; ++f) {
+    const auto& t = mesh.triangles[f];
+    const Eigen::Vector3d& a = d.positions[t[0]];
+    const Eigen::Vector3d& b = d.positions[t[1]];
+    const Eigen::Vector3d& c = d.positions[t[2]];
+    const Eigen::Vector3d n = (b - a).cross(c - a);
+    const double len = n.norm();
+    d.area[f] = 0.5 * len;
+    // A zero-area face has no normal; it also has no weight anywhere.
+    d.normal[f] = len > 0.0 ? Eigen::Vector3d(n / len) : Eigen::Vector3d::Zero();
+    d.barycenter[f] = (a + b + c) / 3.0;
+    d.second_moment[f] = triangle_second_moment(a, b, c);
+  }
+  return d;
+}
+
+}  // namespace hvsa

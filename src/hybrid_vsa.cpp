@@ -1,0 +1,231 @@
+// The stepwise engine: Lloyd iteration with undo, and teleportation.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "detail/vsa_state.h"
+#include "hvsa/approximate.h"
+#include "hvsa/errors.h"
+
+namespace hvsa {
+
+using detail::VsaState;
+
+struct HybridVsa::Impl {
+  VsaState s;
+  int teleports = 0, teleports_tried = 0;
+  std::vector<std::pair<int, int>> rejected;  // merge pairs whose teleport failed
+
+  // What a step or a teleport may have to undo.
+  struct Snapshot {
+    std::vector<int> label;
+    std::vector<Proxy> proxies;
+    std::vector<double> face_error, region_energy;
+    double energy;
+  };
+  Snapshot snapshot() const { return {s.label, s.proxies, s.face_error, s.region_energy, s.energy}; }
+  void restore(Snapshot&& snap) {
+    s.label = std::move(snap.label);
+    s.proxies = std::move(snap.proxies);
+    s.face_error = std::move(snap.face_error);
+    s.region_energy = std::move(snap.region_energy);
+    s.energy = snap.energy;
+  }
+  void report(const char* phase) const {
+    if (s.options.progress) s.options.progress({phase, s.iterations, s.num_proxies(), s.energy});
+  }
+  double step() {
+    detail::choose_seeds(s, {});
+    detail::flood(s);
+    detail::fit_proxies(s);
+    detail::evaluate_energy(s);
+    ++s.iterations;
+    return s.energy;
+  }
+  // Returns whether it converged; records accepted energies when `record`.
+  bool converge(int max_iterations, bool record) {
+    for (int it = 0; it < max_iterations; ++it) {
+      const double before = s.energy;
+      Snapshot snap = snapshot();
+      step();
+      if (s.energy > before) {  // flooding is greedy: keep the better partition
+        restore(std::move(snap));
+        return true;
+      }
+      if (record) s.history.push_back(s.energy);
+      if (before - s.energy <= s.options.tolerance * before) return true;
+      report("lloyd");
+    }
+    return false;
+  }
+};
+
+namespace {
+void check_options(const Options& o) {
+  if (o.proxies < 1) throw UsageError("k must be at least 1 (got " + std::to_string(o.proxies) + ")");
+  if (o.max_iterations < 1)
+    throw UsageError("max-iters must be at least 1 (got " + std::to_string(o.max_iterations) + ")");
+  if (!(o.tolerance >= 0.0) || !std::isfinite(o.tolerance))
+    throw UsageError("tol must be a finite number >= 0");
+  if (o.relaxations < 0) throw UsageError("relaxations must be >= 0");
+}
+}  // namespace
+
+HybridVsa::HybridVsa(const Mesh& mesh, const Options& options) : impl_(std::make_unique<Impl>()) {
+  check_options(options);
+  validate(mesh);
+  VsaState& s = impl_->s;
+  s.options = options;
+  s.random = detail::Random(options.seed);
+  s.faces = compute_face_data(mesh);
+  s.adjacency = detail::build_face_adjacency(mesh.triangles);
+  s.num_components = detail::label_components(s.adjacency, s.component);
+  s.component_has_area.assign(s.num_components, 0);
+  for (int f = 0; f < s.num_faces(); ++f)
+    if (s.faces.area[f] > 0) s.component_has_area[s.component[f]] = 1;
+  s.num_area_components =
+      static_cast<int>(std::count(s.component_has_area.begin(), s.component_has_area.end(), 1));
+  if (s.num_area_components == 0) throw InputError("mesh has zero total area");
+  if (options.proxies > s.num_faces())
+    throw InputError("k = " + std::to_string(options.proxies) + " exceeds the number of faces (" +
+                     std::to_string(s.num_faces()) + ")");
+  if (options.proxies < s.num_area_components)
+    throw InputError("k = " + std::to_string(options.proxies) + " is less than the number of " +
+                     "connected components (" + std::to_string(s.num_area_components) +
+                     "): use -k " + std::to_string(s.num_area_components) + " or more");
+}
+
+HybridVsa::~HybridVsa() = default;
+HybridVsa::HybridVsa(HybridVsa&&) noexcept = default;
+HybridVsa& HybridVsa::operator=(HybridVsa&&) noexcept = default;
+
+void HybridVsa::initialize_seeds() {
+  VsaState& s = impl_->s;
+  switch (s.options.seeding) {
+    case Seeding::Hierarchical: detail::seed_hierarchical(s); break;
+    case Seeding::Farthest: detail::seed_farthest(s); break;
+    case Seeding::Random: detail::seed_random(s); break;
+  }
+}
+
+double HybridVsa::step() {
+  const double e = impl_->step();
+  impl_->s.history.push_back(e);
+  return e;
+}
+
+bool HybridVsa::run_to_convergence(int max_iterations) {
+  return impl_->converge(max_iterations, true);
+}
+
+bool HybridVsa::teleport() {
+  Impl& im = *impl_;
+  VsaState& s = im.s;
+  const int k = s.num_proxies();
+  if (k < 2) return false;
+  detail::accumulate_moments(s);
+  std::vector<int> count(k, 0);
+  for (int l : s.label) ++count[l];
+
+  // Worst region (with at least two faces) and its worst face.
+  int worst = -1;
+  for (int i = 0; i < k; ++i)
+    if (count[i] >= 2 && (worst < 0 || s.region_energy[i] > s.region_energy[worst])) worst = i;
+  if (worst < 0 || !(s.region_energy[worst] > 0)) return false;
+  const int worst_face = detail::worst_face(s, worst);
+
+  // Adjacent pair of smallest merge cost, the worst region excluded.
+  std::vector<std::pair<int, int>> pairs;
+  for (int f = 0; f < s.num_faces(); ++f)
+    for (int g : s.adjacency.of(f)) {
+      const int a = s.label[f], b = s.label[g];
+      if (a < b) pairs.emplace_back(a, b);
+    }
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  int bi = -1, bj = -1;
+  double best_cost = std::numeric_limits<double>::infinity();
+  for (auto [a, b] : pairs) {
+    if (a == worst || b == worst) continue;
+    if (std::find(im.rejected.begin(), im.rejected.end(), std::make_pair(a, b)) != im.rejected.end())
+      continue;
+    PlaneMoments m = s.moments[a];
+    m += s.moments[b];
+    const double cost = detail::fitted_energy(s, m) - s.region_energy[a] - s.region_energy[b];
+    if (cost < best_cost) best_cost = cost, bi = a, bj = b;
+  }
+  if (bi < 0) return false;
+  // Merging costs more than the worst region holds: nothing to win.
+  if (best_cost >= s.region_energy[worst]) return false;
+
+  ++im.teleports_tried;
+  Impl::Snapshot before = im.snapshot();
+  for (int& l : s.label)
+    if (l == bj) l = bi;
+  detail::fit_proxies(s);
+  std::vector<int> forced(k, -1);
+  forced[bj] = worst_face;
+  Plane p;
+  p.point = s.faces.barycenter[worst_face];
+  p.normal = s.faces.normal[worst_face].squaredNorm() > 0 ? s.faces.normal[worst_face]
+                                                           : Eigen::Vector3d::UnitZ();
+  s.proxies[bj] = p;
+  detail::choose_seeds(s, forced);
+  detail::flood(s);
+  detail::fit_proxies(s);
+  detail::evaluate_energy(s);
+  ++s.iterations;
+  im.converge(s.options.max_iterations, false);
+  if (s.energy < before.energy * (1.0 - 1e-12)) {
+    ++im.teleports;
+    s.history.push_back(s.energy);
+    im.rejected.clear();
+    im.report("teleport");
+    return true;
+  }
+  im.restore(std::move(before));
+  im.rejected.emplace_back(bi, bj);
+  return false;
+}
+
+int HybridVsa::num_proxies() const { return impl_->s.num_proxies(); }
+double HybridVsa::energy() const { return impl_->s.energy; }
+const std::vector<int>& HybridVsa::labels() const { return impl_->s.label; }
+std::vector<double> HybridVsa::energy_history() const { return impl_->s.history; }
+int HybridVsa::iterations() const { return impl_->s.iterations; }
+
+Result HybridVsa::result() const {
+  const VsaState& s = impl_->s;
+  const int k = s.num_proxies(), nf = s.num_faces();
+  // Ids renumbered in order of each region's smallest face: stable, readable.
+  std::vector<int> new_id(k, -1);
+  int next = 0;
+  for (int f = 0; f < nf; ++f)
+    if (new_id[s.label[f]] < 0) new_id[s.label[f]] = next++;
+  Result r;
+  r.labels.resize(nf);
+  r.regions.resize(next);
+  for (int i = 0; i < k; ++i) {
+    if (new_id[i] < 0) continue;
+    Region& g = r.regions[new_id[i]];
+    g.id = new_id[i];
+    g.proxy = translated(s.proxies[i], s.faces.origin);
+    g.energy = s.region_energy[i];
+  }
+  for (int f = 0; f < nf; ++f) {
+    Region& g = r.regions[new_id[s.label[f]]];
+    r.labels[f] = g.id;
+    g.faces.push_back(f);
+    g.area += s.faces.area[f];
+  }
+  r.energy = s.energy;
+  r.energy_history = s.history;
+  r.iterations = s.iterations;
+  r.teleports = impl_->teleports;
+  r.teleports_tried = impl_->teleports_tried;
+  r.components = s.num_area_components;
+  return r;
+}
+
+}  // namespace hvsa

@@ -1,0 +1,59 @@
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+#include "hvsa/errors.h"
+#include "hvsa/io.h"
+
+namespace hvsa {
+
+void write_file_atomically(const std::string& path, const std::string& content) {
+  // Same directory as the target, so that the rename is atomic.
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw InputError(path + ": cannot write file (" + std::strerror(errno) + ")");
+    out.write(content.data(), static_cast<std::streamsize>(content.size()));
+    out.flush();
+    if (!out) {
+      std::remove(tmp.c_str());
+      throw InputError(path + ": write failed (disk full?)");
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::remove(tmp.c_str());
+    throw InputError(path + ": cannot rename temporary file (" + ec.message() + ")");
+  }
+}
+
+void write_colored_ply(const std::string& path, const Mesh& mesh,
+                       const std::vector<std::array<std::uint8_t, 3>>& face_colors) {
+  // A plain PLY writer: CGAL's writers need a manifold Surface_mesh, and a
+  // segmentation must show non-manifold input as it is.
+  std::ostringstream out(std::ios::binary);
+  out << "ply\nformat binary_little_endian 1.0\ncomment written by hvsa\n"
+      << "element vertex " << mesh.positions.size() << "\n"
+      << "property double x\nproperty double y\nproperty double z\n"
+      << "element face " << mesh.triangles.size() << "\n"
+      << "property list uchar int vertex_indices\n"
+      << "property uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n";
+  static_assert(sizeof(double) == 8 && sizeof(int) == 4);
+  auto put = [&](const void* p, std::size_t n) { out.write(static_cast<const char*>(p), n); };
+  for (const auto& p : mesh.positions) put(p.data(), 3 * sizeof(double));
+  for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
+    const std::uint8_t three = 3;
+    put(&three, 1);
+    put(mesh.triangles[f].data(), 3 * sizeof(int));
+    const auto c = f < face_colors.size() ? face_colors[f] : std::array<std::uint8_t, 3>{200, 200, 200};
+    put(c.data(), 3);
+  }
+  write_file_atomically(path, out.str());
+}
+
+}  // namespace hvsa

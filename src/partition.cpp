@@ -1,0 +1,154 @@
+// Partitioning: seeds, priority-queue flooding (CSAD04 §3.3), proxy fitting
+// and energy evaluation.
+#include <algorithm>
+#include <limits>
+
+#include "detail/vsa_state.h"
+#include "hvsa/metric.h"
+
+namespace hvsa::detail {
+
+double VsaState::error(int f, const Proxy& proxy) const {
+  if (options.metric == Metric::L21)
+    return l21_error(proxy, faces.normal[f], faces.barycenter[f], faces.area[f]);
+  const auto& t = faces.triangles[f];
+  return l2_error(proxy, faces.positions[t[0]], faces.positions[t[1]], faces.positions[t[2]],
+                  faces.area[f]);
+}
+
+void choose_seeds(VsaState& s, const std::vector<int>& forced) {
+  const int k = s.num_proxies(), nf = s.num_faces();
+  s.seeds.assign(k, -1);
+  std::vector<char> claimed(nf, 0);
+  for (int i = 0; i < k && i < static_cast<int>(forced.size()); ++i)
+    if (forced[i] >= 0) {
+      s.seeds[i] = forced[i];
+      claimed[forced[i]] = 1;
+    }
+  // Best face by error density, preferring faces with area (a zero-area face
+  // has zero error against anything and says nothing about the fit).
+  std::vector<double> best(k, std::numeric_limits<double>::infinity());
+  std::vector<char> best_has_area(k, 0);
+  for (int f = 0; f < nf; ++f) {
+    const int i = s.label[f];
+    if (i < 0 || i >= k || claimed[f] || (i < static_cast<int>(forced.size()) && forced[i] >= 0))
+      continue;
+    const double a = s.faces.area[f];
+    const bool has_area = a > 0.0;
+    if (best_has_area[i] && !has_area) continue;
+    const double density = has_area ? s.error(f, s.proxies[i]) / a : 0.0;
+    if ((has_area && !best_has_area[i]) || density < best[i]) {
+      best[i] = density;
+      best_has_area[i] = has_area;
+      s.seeds[i] = f;
+    }
+  }
+}
+
+namespace {
+// Min-heap order with ties broken by face then proxy, so the flooding does not
+// depend on the heap's internal layout.
+struct Later {
+  bool operator()(const FloodEntry& a, const FloodEntry& b) const {
+    if (a.error != b.error) return a.error > b.error;
+    if (a.face != b.face) return a.face > b.face;
+    return a.proxy > b.proxy;
+  }
+};
+}  // namespace
+
+void flood(VsaState& s) {
+  const int nf = s.num_faces(), k = s.num_proxies();
+  s.label.assign(nf, -1);
+  auto& heap = s.heap;
+  heap.clear();
+  const Later later;
+  auto push_neighbours = [&](int f, int i) {
+    for (int g : s.adjacency.of(f))
+      if (s.label[g] < 0) {
+        heap.push_back({s.error(g, s.proxies[i]), g, i});
+        std::push_heap(heap.begin(), heap.end(), later);
+      }
+  };
+  for (int i = 0; i < k; ++i)
+    if (s.seeds[i] >= 0) s.label[s.seeds[i]] = i;
+  for (int i = 0; i < k; ++i)
+    if (s.seeds[i] >= 0) push_neighbours(s.seeds[i], i);
+  while (!heap.empty()) {
+    std::pop_heap(heap.begin(), heap.end(), later);
+    const FloodEntry e = heap.back();
+    heap.pop_back();
+    if (s.label[e.face] >= 0) continue;
+    s.label[e.face] = e.proxy;
+    push_neighbours(e.face, e.proxy);
+  }
+  // Faces no seed reached: only components of zero area are never seeded.
+  // They take the proxy of least error; having no area they weigh nothing.
+  for (int f = 0; f < nf; ++f) {
+    if (s.label[f] >= 0) continue;
+    int best = 0;
+    double best_error = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < k; ++i) {
+      const double err = s.error(f, s.proxies[i]);
+      if (err < best_error) best_error = err, best = i;
+    }
+    s.label[f] = best;
+  }
+}
+
+void accumulate_moments(VsaState& s) {
+  s.moments.assign(s.num_proxies(), PlaneMoments{});
+  for (int f = 0; f < s.num_faces(); ++f) s.moments[s.label[f]].add_face(s.faces, f);
+}
+
+void fit_proxies(VsaState& s) {
+  accumulate_moments(s);
+  for (int i = 0; i < s.num_proxies(); ++i)
+    s.proxies[i] = s.options.metric == Metric::L21 ? fit_plane_l21(s.moments[i])
+                                                   : fit_plane_l2(s.moments[i]);
+}
+
+void evaluate_energy(VsaState& s) {
+  const int nf = s.num_faces();
+  s.face_error.resize(nf);
+  s.region_energy.assign(s.num_proxies(), 0.0);
+  for (int f = 0; f < nf; ++f) {
+    const double e = s.error(f, s.proxies[s.label[f]]);
+    s.face_error[f] = e;
+    s.region_energy[s.label[f]] += e;
+  }
+  double total = 0;
+  for (double e : s.region_energy) total += e;
+  s.energy = total;
+}
+
+int worst_face(const VsaState& s, std::span<const int> region_faces) {
+  int best = -1, worst = -1;
+  double best_density = std::numeric_limits<double>::infinity(), max_error = -1;
+  for (int f : region_faces) {
+    const double a = s.faces.area[f];
+    if (a > 0 && s.face_error[f] / a < best_density) best_density = s.face_error[f] / a, best = f;
+    max_error = std::max(max_error, s.face_error[f]);
+  }
+  if (best < 0) best = region_faces.empty() ? -1 : region_faces[0];
+  double far = -1;
+  for (int f : region_faces) {
+    if (s.face_error[f] < max_error * (1 - 1e-9)) continue;
+    const double d = (s.faces.barycenter[f] - s.faces.barycenter[best]).squaredNorm();
+    if (d > far) far = d, worst = f;
+  }
+  return worst;
+}
+
+int worst_face(const VsaState& s, int region) {
+  std::vector<int> faces;
+  for (int f = 0; f < s.num_faces(); ++f)
+    if (s.label[f] == region) faces.push_back(f);
+  return worst_face(s, faces);
+}
+
+double fitted_energy(const VsaState& s, const PlaneMoments& m) {
+  return s.options.metric == Metric::L21 ? plane_fit_energy_l21(m) : plane_fit_energy_l2(m);
+}
+
+}  // namespace hvsa::detail

@@ -1,0 +1,25 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Real meshes: CGAL's data set unpacked by scripts/setup.sh into data/cgal,
+# and the developer set in ../shared when it is there.
+set(HVSA_CGAL_MESHES "${PROJECT_SOURCE_DIR}/data/cgal/data/meshes" CACHE PATH "CGAL's meshes")
+set(HVSA_SHARED_MESHES "${PROJECT_SOURCE_DIR}/../shared/data/meshes" CACHE PATH "Developer meshes")
+
+function(hvsa_test name)
+  add_executable(${name} ${name}.cpp ${ARGN})
+  target_link_libraries(${name} PRIVATE hvsa GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
+  target_compile_options(${name} PRIVATE ${HVSA_WARNINGS})
+  target_compile_definitions(${name} PRIVATE
+    HVSA_CGAL_MESHES="${HVSA_CGAL_MESHES}" HVSA_SHARED_MESHES="${HVSA_SHARED_MESHES}"
+    HVSA_CLI="$<TARGET_FILE:hvsa_cli>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+hvsa_test(fit_test support/shapes.cpp)
+hvsa_test(metric_test support/shapes.cpp)
+hvsa_test(partition_test support/shapes.cpp support/meshes.cpp)
+hvsa_test(io_test)
+hvsa_test(cli_test support/shapes.cpp)
+add_dependencies(cli_test hvsa_cli)

@@ -1,0 +1,85 @@
+#include "support/shapes.h"
+
+#include <fstream>
+#include <iomanip>
+
+namespace hvsa::test {
+
+Mesh plane_grid(int n, const Eigen::Vector3d& origin, const Eigen::Vector3d& u,
+                const Eigen::Vector3d& v) {
+  Mesh m;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i)
+      m.positions.push_back(origin + u * (double(i) / n) + v * (double(j) / n));
+  auto id = [n](int i, int j) { return j * (n + 1) + i; };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  return m;
+}
+
+Mesh concatenate(const Mesh& a, const Mesh& b) {
+  Mesh m = a;
+  const int off = static_cast<int>(a.positions.size());
+  m.positions.insert(m.positions.end(), b.positions.begin(), b.positions.end());
+  for (auto t : b.triangles) m.triangles.push_back({t[0] + off, t[1] + off, t[2] + off});
+  return m;
+}
+
+Mesh translated(Mesh m, const Eigen::Vector3d& offset) {
+  for (auto& p : m.positions) p += offset;
+  return m;
+}
+
+Mesh cube(int n, bool open_top) {
+  using V = Eigen::Vector3d;
+  // Each side as a grid whose u × v points outwards.
+  struct Side {
+    V origin, u, v;
+  };
+  const Side sides[6] = {
+      {V(0, 0, 0), V(0, 1, 0), V(1, 0, 0)},  // z = 0, normal -z
+      {V(0, 0, 1), V(1, 0, 0), V(0, 1, 0)},  // z = 1, normal +z
+      {V(0, 0, 0), V(1, 0, 0), V(0, 0, 1)},  // y = 0, normal -y
+      {V(0, 1, 0), V(0, 0, 1), V(1, 0, 0)},  // y = 1, normal +y
+      {V(0, 0, 0), V(0, 0, 1), V(0, 1, 0)},  // x = 0, normal -x
+      {V(1, 0, 0), V(0, 1, 0), V(0, 0, 1)},  // x = 1, normal +x
+  };
+  Mesh m;
+  for (int s = 0; s < 6; ++s) {
+    if (open_top && s == 1) continue;
+    m = concatenate(m, plane_grid(n, sides[s].origin, sides[s].u, sides[s].v));
+  }
+  // Weld the duplicated edge vertices (exact coordinates on the grid).
+  std::vector<int> remap(m.positions.size());
+  std::vector<Eigen::Vector3d> unique;
+  for (std::size_t i = 0; i < m.positions.size(); ++i) {
+    int found = -1;
+    for (std::size_t j = 0; j < unique.size(); ++j)
+      if ((unique[j] - m.positions[i]).squaredNorm() < 1e-24) {
+        found = static_cast<int>(j);
+        break;
+      }
+    if (found < 0) {
+      found = static_cast<int>(unique.size());
+      unique.push_back(m.positions[i]);
+    }
+    remap[i] = found;
+  }
+  for (auto& t : m.triangles)
+    for (int& v : t) v = remap[v];
+  m.positions = unique;
+  return m;
+}
+
+void write_off(const std::string& path, const Mesh& m) {
+  std::ofstream out(path);
+  out << "OFF\n" << m.positions.size() << ' ' << m.triangles.size() << " 0\n";
+  out << std::setprecision(17);
+  for (const auto& p : m.positions) out << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
+  for (const auto& t : m.triangles) out << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
+}
+
+}  // namespace hvsa::test
