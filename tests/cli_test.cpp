@@ -1,0 +1,196 @@
+// The command line end to end: exit codes, one-line errors, no output on
+// failure, and the four files on success.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "support/bad_inputs.h"
+#include "support/shapes.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Run {
+  int code;
+  std::string out, err;
+};
+
+std::string read_all(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("hvsa_cli_test_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  Run run(const std::string& args) {
+    const std::string cmd = std::string(HVSA_CLI) + " " + args + " > " + (dir_ / "stdout").string() +
+                            " 2> " + (dir_ / "stderr").string() + " < /dev/null";
+    const int status = std::system(cmd.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status),
+            read_all(dir_ / "stdout"), read_all(dir_ / "stderr")};
+  }
+  std::string cube_off() {
+    const std::string p = (dir_ / "cube.off").string();
+    hvsa::test::write_off(p, hvsa::test::cube(2));
+    return p;
+  }
+  static int lines(const std::string& s) { return int(std::count(s.begin(), s.end(), '\n')); }
+
+  fs::path dir_;
+};
+
+TEST_F(Cli, WritesTheFourOutputs) {
+  const std::string mesh = cube_off(), out = (dir_ / "out").string();
+  const Run r = run("approximate " + mesh + " -k 6 -o " + out + " --quiet");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err, "") << "--quiet";
+  // labels.txt: one id per input face.
+  std::istringstream labels(read_all(fs::path(out) / "labels.txt"));
+  std::vector<int> ids;
+  for (int id; labels >> id;) ids.push_back(id);
+  ASSERT_EQ(ids.size(), 24u);
+  EXPECT_EQ(*std::max_element(ids.begin(), ids.end()), 5);
+  const auto proxies = nlohmann::json::parse(read_all(fs::path(out) / "proxies.json"));
+  ASSERT_EQ(proxies["proxies"].size(), 6u);
+  std::size_t faces = 0;
+  for (const auto& p : proxies["proxies"]) {
+    EXPECT_EQ(p["type"], "plane");
+    const auto n = p["parameters"]["normal"];
+    EXPECT_NEAR(std::abs(n[0].get<double>()) + std::abs(n[1].get<double>()) +
+                    std::abs(n[2].get<double>()), 1.0, 1e-9) << "axis-aligned unit normal";
+    EXPECT_NEAR(p["area"].get<double>(), 1.0, 1e-9);
+    EXPECT_NEAR(p["energy"].get<double>(), 0.0, 1e-9);
+    for (int f : p["faces"]) EXPECT_EQ(ids[f], p["id"].get<int>());
+    faces += p["faces"].size();
+  }
+  EXPECT_EQ(faces, 24u);
+  const auto report = nlohmann::json::parse(read_all(fs::path(out) / "report.json"));
+  EXPECT_EQ(report["options"]["k"], 6);
+  EXPECT_TRUE(report["energy_per_iteration"].is_array());
+  for (const char* phase : {"read", "seeding", "lloyd", "teleport", "write", "total"})
+    EXPECT_TRUE(report["seconds"][phase].is_number()) << phase;
+  const std::string ply = read_all(fs::path(out) / "segmentation.ply");
+  EXPECT_EQ(ply.rfind("ply\nformat binary_little_endian 1.0\n", 0), 0u);
+  EXPECT_NE(ply.find("element face 24\n"), std::string::npos);
+  EXPECT_NE(ply.find("property uchar red\n"), std::string::npos);
+  for (const auto& e : fs::directory_iterator(out))
+    EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << "no temporary file left";
+}
+
+TEST_F(Cli, SameSeedSameOutput) {
+  const std::string mesh = cube_off();
+  ASSERT_EQ(run("approximate " + mesh + " -k 9 --seeding random --seed 5 -q -o " + (dir_ / "a").string()).code, 0);
+  ASSERT_EQ(run("approximate " + mesh + " -k 9 --seeding random --seed 5 -q -o " + (dir_ / "b").string()).code, 0);
+  EXPECT_EQ(read_all(dir_ / "a" / "labels.txt"), read_all(dir_ / "b" / "labels.txt"));
+  EXPECT_EQ(read_all(dir_ / "a" / "proxies.json"), read_all(dir_ / "b" / "proxies.json"));
+}
+
+TEST_F(Cli, HelpExplainsEveryOption) {
+  const Run r = run("approximate --help");
+  EXPECT_EQ(r.code, 0);
+  for (const char* opt : {"-k", "--metric", "--seeding", "--seed", "--max-iters", "--tol", "-o",
+                          "--quiet", "--teleports", "l21", "hierarchical"})
+    EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
+}
+
+struct UsageCase {
+  const char* args;
+  const char* phrase;
+};
+
+TEST_F(Cli, UsageErrorsExitTwoWithOneLine) {
+  const std::string mesh = cube_off(), out = (dir_ / "out").string();
+  const UsageCase cases[] = {
+      {"", "subcommand"},
+      {"approximate MESH -k 0 -o OUT", "at least 1"},
+      {"approximate MESH -k -3 -o OUT", "at least 1"},
+      {"approximate MESH -k abc -o OUT", "abc"},
+      {"approximate MESH -o OUT", "-k"},
+      {"approximate MESH -k 6", "-o"},
+      {"approximate MESH -k 6 -o OUT --metric l3", "l3"},
+      {"approximate MESH -k 6 -o OUT --seeding best", "best"},
+      {"approximate MESH -k 6 -o OUT --max-iters 0", "max-iters"},
+      {"approximate MESH -k 6 -o OUT --tol -1", "tol"},
+      {"approximate MESH -k 6 -o OUT --frobnicate", "frobnicate"},
+      {"transmogrify", "transmogrify"},
+  };
+  for (const auto& c : cases) {
+    std::string args = c.args;
+    if (auto p = args.find("MESH"); p != std::string::npos) args.replace(p, 4, mesh);
+    if (auto p = args.find("OUT"); p != std::string::npos) args.replace(p, 3, out);
+    const Run r = run(args);
+    EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
+    EXPECT_EQ(lines(r.err), 1) << args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.phrase), std::string::npos) << args << "\n" << r.err;
+    EXPECT_FALSE(fs::exists(out)) << args;
+  }
+}
+
+TEST_F(Cli, DataErrorsExitOneWithOneLineNamingTheFile) {
+  const std::string mesh = cube_off(), out = (dir_ / "out").string();
+  // Two cubes apart: two components.
+  const std::string two = (dir_ / "two.off").string();
+  hvsa::test::write_off(two, hvsa::test::concatenate(
+                                 hvsa::test::cube(1),
+                                 hvsa::test::translated(hvsa::test::cube(1), Eigen::Vector3d(3, 0, 0))));
+  const UsageCase cases[] = {
+      {"approximate MESH -k 25 -o OUT", "exceeds the number of faces (24)"},
+      {"approximate TWO -k 1 -o OUT", "connected components (2): use -k 2 or more"},
+      {"approximate DIR/none.off -k 3 -o OUT", "none.off"},
+  };
+  for (const auto& c : cases) {
+    std::string args = c.args;
+    if (auto p = args.find("MESH"); p != std::string::npos) args.replace(p, 4, mesh);
+    if (auto p = args.find("TWO"); p != std::string::npos) args.replace(p, 3, two);
+    if (auto p = args.find("DIR"); p != std::string::npos) args.replace(p, 3, dir_.string());
+    if (auto p = args.find("OUT"); p != std::string::npos) args.replace(p, 3, out);
+    const Run r = run(args);
+    EXPECT_EQ(r.code, 1) << args << "\n" << r.err;
+    EXPECT_EQ(lines(r.err), 1) << args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.phrase), std::string::npos) << args << "\n" << r.err;
+    EXPECT_FALSE(fs::exists(out)) << args;
+  }
+  // An output path that is a file.
+  std::ofstream(dir_ / "file").put('x');
+  const Run r = run("approximate " + mesh + " -k 6 -o " + (dir_ / "file").string());
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("not a directory"), std::string::npos) << r.err;
+}
+
+TEST_F(Cli, EveryBadInputFileGivesItsError) {
+  const auto catalogue = hvsa::test::bad_inputs();
+  ASSERT_GE(catalogue.size(), 10u);
+  for (const auto& bad : catalogue) {
+    const fs::path file = dir_ / bad.file_name;
+    {
+      std::ofstream f(file, std::ios::binary);
+      f.write(bad.content.data(), std::streamsize(bad.content.size()));
+    }
+    const std::string out = (dir_ / "out").string();
+    const Run r = run("approximate " + file.string() + " -k 1 -o " + out);
+    EXPECT_EQ(r.code, 1) << bad.name << "\n" << r.err;
+    EXPECT_EQ(lines(r.err), 1) << bad.name << "\n" << r.err;
+    EXPECT_NE(r.err.find(file.string()), std::string::npos) << bad.name << ": names the file\n" << r.err;
+    EXPECT_NE(r.err.find(bad.expected_phrase), std::string::npos) << bad.name << "\n" << r.err;
+    EXPECT_FALSE(fs::exists(out)) << bad.name;
+    fs::remove(file);
+  }
+}
+
+}  // namespace
