@@ -33,6 +33,7 @@
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 
 #include <algorithm>
+#include <bit>
 #include <cctype>
 #include <cerrno>
 #include <charconv>
@@ -61,7 +62,29 @@ namespace {
 
 namespace PMP = CGAL::Polygon_mesh_processing;
 using Point = CGAL::Exact_predicates_inexact_constructions_kernel::Point_3;
-using Polygon = std::vector<std::size_t>;
+
+/// The longest polygon the file being read can hold (a polygon of n vertices
+/// takes at least 2n bytes). CGAL's OFF reader resizes a polygon to the vertex
+/// count written in the file before it reads the indices: capping the
+/// allocation turns a face line "99999999999 0 1 2" into a parse error instead
+/// of a huge allocation.
+thread_local std::size_t polygon_size_limit = std::numeric_limits<std::size_t>::max();
+
+template <class T>
+struct PolygonAllocator {
+  using value_type = T;
+  PolygonAllocator() = default;
+  template <class U>
+  PolygonAllocator(const PolygonAllocator<U>&) noexcept {}
+  T* allocate(std::size_t n) {
+    if (n > polygon_size_limit) throw std::length_error("polygon longer than the file");
+    return std::allocator<T>().allocate(n);
+  }
+  void deallocate(T* p, std::size_t n) noexcept { std::allocator<T>().deallocate(p, n); }
+  friend bool operator==(const PolygonAllocator&, const PolygonAllocator&) { return true; }
+};
+
+using Polygon = std::vector<std::size_t, PolygonAllocator<std::size_t>>;
 
 struct Soup {
   std::vector<Point> points;
@@ -357,6 +380,27 @@ std::optional<Problem> diagnose_stl(std::string_view bytes) {
   return std::nullopt;
 }
 
+/// CGAL's STL reader welds points through a std::map, where a NaN compares
+/// equal to anything and may silently vanish into another point: the vertex
+/// floats of a binary STL are checked before CGAL sees them.
+std::optional<Problem> check_binary_stl_coordinates(std::string_view bytes) {
+  if (bytes.size() < 84) return std::nullopt;
+  const std::uint64_t count = read_le32(bytes, 80);
+  if (bytes.size() < 84 + 50 * count) return std::nullopt;  // not binary, or truncated
+  for (std::uint64_t t = 0; t < count; ++t) {
+    for (std::size_t k = 3; k < 12; ++k) {  // the 3 normal floats come first
+      const float value = std::bit_cast<float>(read_le32(bytes, 84 + 50 * t + 4 * k));
+      if (!std::isfinite(value)) {
+        std::ostringstream shown;
+        shown << value;
+        return Problem{0, "non-finite coordinate " + shown.str() + " in triangle " +
+                              std::to_string(t)};
+      }
+    }
+  }
+  return std::nullopt;
+}
+
 std::optional<Problem> diagnose(Format format, std::string_view content) {
   switch (format) {
     case Format::off: return scan_off(content);
@@ -373,6 +417,7 @@ std::optional<Problem> diagnose(Format format, std::string_view content) {
 struct PlyProperty {
   std::string name, type;  // type of a scalar, or index type of a list
   bool list = false;
+  std::string size_type;  // of a list
   std::size_t line = 0;
 };
 
@@ -400,16 +445,86 @@ bool is_ply_float_type(std::string_view t) {
   return t == "float" || t == "float32" || t == "double" || t == "float64";
 }
 
+std::size_t ply_type_size(std::string_view t) {
+  if (t == "char" || t == "int8" || t == "uchar" || t == "uint8") return 1;
+  if (t == "short" || t == "int16" || t == "ushort" || t == "uint16") return 2;
+  if (t == "double" || t == "float64") return 8;
+  return 4;
+}
+
+/// Walks the data of a PLY file through its lists, without storing anything,
+/// and reports a list longer than what follows it in the file.
+std::optional<Problem> check_ply_list_lengths(std::string_view bytes, std::size_t pos,
+                                              const std::vector<PlyElement>& elements,
+                                              bool ascii) {
+  const bool big_endian = !ascii && bytes.find("binary_big_endian") < pos;
+  std::size_t line = 1 + static_cast<std::size_t>(
+                             std::count(bytes.begin(), bytes.begin() + static_cast<long>(pos), '\n'));
+  const auto truncated = [&](const PlyElement& e, std::size_t item) {
+    return Problem{0, "PLY data ends inside " + e.name + " " + std::to_string(item) + " (truncated)"};
+  };
+  // ASCII: the next whitespace-separated token, counting lines.
+  const auto next_token = [&](std::string_view& token) {
+    while (pos < bytes.size() && is_blank(bytes[pos])) line += bytes[pos++] == '\n';
+    const std::size_t start = pos;
+    while (pos < bytes.size() && !is_blank(bytes[pos])) ++pos;
+    token = bytes.substr(start, pos - start);
+    return !token.empty();
+  };
+  for (const PlyElement& e : elements) {
+    for (std::size_t item = 0; item < e.count; ++item) {
+      for (const PlyProperty& p : e.properties) {
+        std::string_view token;
+        if (ascii) {
+          if (!next_token(token)) return truncated(e, item);
+          if (!p.list) continue;
+          long long length = 0;
+          if (!parse_integer(token, length) || length < 0 ||
+              static_cast<unsigned long long>(length) > (bytes.size() - pos) / 2)
+            return Problem{line, "PLY list length " + quote(token) + " in " + e.name + " " +
+                                     std::to_string(item) + " exceeds the file (garbled file)"};
+          for (long long k = 0; k < length; ++k)
+            if (!next_token(token)) return truncated(e, item);
+          continue;
+        }
+        if (!p.list) {
+          pos += ply_type_size(p.type);
+          if (pos > bytes.size()) return truncated(e, item);
+          continue;
+        }
+        const std::size_t width = ply_type_size(p.size_type);
+        if (pos + width > bytes.size()) return truncated(e, item);
+        std::uint64_t length = 0;
+        for (std::size_t k = 0; k < width; ++k) {
+          const auto byte = static_cast<unsigned char>(bytes[pos + (big_endian ? k : width - 1 - k)]);
+          length = (length << 8) | byte;
+        }
+        const bool negative = p.size_type[0] != 'u' && (length >> (8 * width - 1)) != 0;
+        pos += width;
+        if (negative || length > (bytes.size() - pos) / ply_type_size(p.type))
+          return Problem{0, "PLY list length " +
+                                (negative ? std::string("< 0") : std::to_string(length)) + " in " +
+                                e.name + " " + std::to_string(item) +
+                                " exceeds the file (garbled file)"};
+        pos += length * ply_type_size(p.type);
+      }
+    }
+  }
+  return std::nullopt;
+}
+
 std::optional<Problem> check_ply_header(std::string_view bytes) {
   Lines lines(bytes);
   std::string_view line;
   if (!lines.next(line) || split(line).size() != 1 || split(line)[0] != "ply")
     return Problem{1, "not a PLY file (the first line is not 'ply')"};
   if (!lines.next(line)) return Problem{0, "PLY header has no format line (truncated)"};
+  bool ascii = false;
   {
     const auto tokens = split(line);
     if (tokens.size() != 3 || tokens[0] != "format")
       return Problem{2, "garbled PLY header line " + quote(line) + " (expected the format)"};
+    ascii = tokens[1] == "ascii";
     if (tokens[1] != "ascii" && tokens[1] != "binary_little_endian" &&
         tokens[1] != "binary_big_endian")
       return Problem{2, "unknown PLY format " + quote(tokens[1]) +
@@ -446,6 +561,7 @@ std::optional<Problem> check_ply_header(std::string_view bytes) {
         if (!is_ply_integer_type(tokens[3]) && !is_ply_float_type(tokens[3]))
           return Problem{at, "unknown PLY property type " + quote(tokens[3])};
         property.list = true;
+        property.size_type = tokens[2];
         property.type = tokens[3];
         property.name = tokens[4];
       } else {
@@ -502,6 +618,13 @@ std::optional<Problem> check_ply_header(std::string_view bytes) {
     }
   }
   if (!has_vertices) return Problem{0, "PLY file has no vertex element"};
+
+  // CGAL resizes a list to the length written in the file before reading it:
+  // with 32-bit lengths, walk the data first (lengths of 8 or 16 bits are harmless).
+  for (const PlyElement& e : elements)
+    for (const PlyProperty& p : e.properties)
+      if (p.list && ply_type_size(p.size_type) == 4)
+        return check_ply_list_lengths(bytes, data_start, elements, ascii);
   return std::nullopt;
 }
 
@@ -539,6 +662,10 @@ bool off_header_is_plausible(std::istream& in, std::size_t size) {
 /// and back, so it is never copied).
 bool read_soup(Format format, std::string& content, Soup& soup) {
   const std::size_t size = content.size();
+  struct LimitPolygons {
+    explicit LimitPolygons(std::size_t limit) { polygon_size_limit = limit; }
+    ~LimitPolygons() { polygon_size_limit = std::numeric_limits<std::size_t>::max(); }
+  } limit(size / 2 + 3);
   std::istringstream in(std::move(content), std::ios::in | std::ios::binary);
   bool ok = false;
   try {
@@ -797,6 +924,8 @@ Mesh read_mesh(const std::string& path) {
   if (content.empty()) fail(path, "file is empty");
   if (format == Format::ply)
     if (auto problem = check_ply_header(content)) fail(path, *problem);
+  if (format == Format::stl)
+    if (auto problem = check_binary_stl_coordinates(content)) fail(path, *problem);
   if (format == Format::obj) prepare_obj(content);
 
   const std::string cannot_parse =
@@ -827,7 +956,9 @@ Mesh read_mesh(const std::string& path) {
   } catch (const std::bad_alloc&) {
     fail(path, "not enough memory to read the file");
   } catch (const std::exception& e) {  // a CGAL assertion in the clean-up steps
-    fail(path, std::string("cannot process the mesh (") + e.what() + ")");
+    std::string what = e.what();
+    std::replace(what.begin(), what.end(), '\n', ' ');
+    fail(path, "cannot process the mesh (" + what + ")");
   }
 }
 

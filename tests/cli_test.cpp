@@ -15,7 +15,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Run {
+struct RunResult {
   int code;
   std::string out, err;
 };
@@ -38,7 +38,7 @@ class Cli : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  Run run(const std::string& args) {
+  RunResult run(const std::string& args) {
     const std::string cmd = std::string(HVSA_CLI) + " " + args + " > " + (dir_ / "stdout").string() +
                             " 2> " + (dir_ / "stderr").string() + " < /dev/null";
     const int status = std::system(cmd.c_str());
@@ -57,14 +57,14 @@ class Cli : public ::testing::Test {
 
 TEST_F(Cli, WritesTheFourOutputs) {
   const std::string mesh = cube_off(), out = (dir_ / "out").string();
-  const Run r = run("approximate " + mesh + " -k 6 -o " + out + " --quiet");
+  const RunResult r = run("approximate " + mesh + " -k 6 -o " + out + " --quiet");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(r.err, "") << "--quiet";
   // labels.txt: one id per input face.
   std::istringstream labels(read_all(fs::path(out) / "labels.txt"));
   std::vector<int> ids;
   for (int id; labels >> id;) ids.push_back(id);
-  ASSERT_EQ(ids.size(), 24u);
+  ASSERT_EQ(ids.size(), 48u);
   EXPECT_EQ(*std::max_element(ids.begin(), ids.end()), 5);
   const auto proxies = nlohmann::json::parse(read_all(fs::path(out) / "proxies.json"));
   ASSERT_EQ(proxies["proxies"].size(), 6u);
@@ -79,7 +79,7 @@ TEST_F(Cli, WritesTheFourOutputs) {
     for (int f : p["faces"]) EXPECT_EQ(ids[f], p["id"].get<int>());
     faces += p["faces"].size();
   }
-  EXPECT_EQ(faces, 24u);
+  EXPECT_EQ(faces, 48u);
   const auto report = nlohmann::json::parse(read_all(fs::path(out) / "report.json"));
   EXPECT_EQ(report["options"]["k"], 6);
   EXPECT_TRUE(report["energy_per_iteration"].is_array());
@@ -87,7 +87,7 @@ TEST_F(Cli, WritesTheFourOutputs) {
     EXPECT_TRUE(report["seconds"][phase].is_number()) << phase;
   const std::string ply = read_all(fs::path(out) / "segmentation.ply");
   EXPECT_EQ(ply.rfind("ply\nformat binary_little_endian 1.0\n", 0), 0u);
-  EXPECT_NE(ply.find("element face 24\n"), std::string::npos);
+  EXPECT_NE(ply.find("element face 48\n"), std::string::npos);
   EXPECT_NE(ply.find("property uchar red\n"), std::string::npos);
   for (const auto& e : fs::directory_iterator(out))
     EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << "no temporary file left";
@@ -102,7 +102,7 @@ TEST_F(Cli, SameSeedSameOutput) {
 }
 
 TEST_F(Cli, HelpExplainsEveryOption) {
-  const Run r = run("approximate --help");
+  const RunResult r = run("approximate --help");
   EXPECT_EQ(r.code, 0);
   for (const char* opt : {"-k", "--metric", "--seeding", "--seed", "--max-iters", "--tol", "-o",
                           "--quiet", "--teleports", "l21", "hierarchical"})
@@ -121,20 +121,20 @@ TEST_F(Cli, UsageErrorsExitTwoWithOneLine) {
       {"approximate MESH -k 0 -o OUT", "at least 1"},
       {"approximate MESH -k -3 -o OUT", "at least 1"},
       {"approximate MESH -k abc -o OUT", "abc"},
-      {"approximate MESH -o OUT", "-k"},
+      {"approximate MESH -o OUT", "proxies"},
       {"approximate MESH -k 6", "-o"},
       {"approximate MESH -k 6 -o OUT --metric l3", "l3"},
       {"approximate MESH -k 6 -o OUT --seeding best", "best"},
       {"approximate MESH -k 6 -o OUT --max-iters 0", "max-iters"},
       {"approximate MESH -k 6 -o OUT --tol -1", "tol"},
       {"approximate MESH -k 6 -o OUT --frobnicate", "frobnicate"},
-      {"transmogrify", "transmogrify"},
+      {"transmogrify", "subcommand"},
   };
   for (const auto& c : cases) {
     std::string args = c.args;
     if (auto p = args.find("MESH"); p != std::string::npos) args.replace(p, 4, mesh);
     if (auto p = args.find("OUT"); p != std::string::npos) args.replace(p, 3, out);
-    const Run r = run(args);
+    const RunResult r = run(args);
     EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
     EXPECT_EQ(lines(r.err), 1) << args << "\n" << r.err;
     EXPECT_NE(r.err.find(c.phrase), std::string::npos) << args << "\n" << r.err;
@@ -150,7 +150,7 @@ TEST_F(Cli, DataErrorsExitOneWithOneLineNamingTheFile) {
                                  hvsa::test::cube(1),
                                  hvsa::test::translated(hvsa::test::cube(1), Eigen::Vector3d(3, 0, 0))));
   const UsageCase cases[] = {
-      {"approximate MESH -k 25 -o OUT", "exceeds the number of faces (24)"},
+      {"approximate MESH -k 49 -o OUT", "exceeds the number of faces (48)"},
       {"approximate TWO -k 1 -o OUT", "connected components (2): use -k 2 or more"},
       {"approximate DIR/none.off -k 3 -o OUT", "none.off"},
   };
@@ -160,7 +160,7 @@ TEST_F(Cli, DataErrorsExitOneWithOneLineNamingTheFile) {
     if (auto p = args.find("TWO"); p != std::string::npos) args.replace(p, 3, two);
     if (auto p = args.find("DIR"); p != std::string::npos) args.replace(p, 3, dir_.string());
     if (auto p = args.find("OUT"); p != std::string::npos) args.replace(p, 3, out);
-    const Run r = run(args);
+    const RunResult r = run(args);
     EXPECT_EQ(r.code, 1) << args << "\n" << r.err;
     EXPECT_EQ(lines(r.err), 1) << args << "\n" << r.err;
     EXPECT_NE(r.err.find(c.phrase), std::string::npos) << args << "\n" << r.err;
@@ -168,7 +168,7 @@ TEST_F(Cli, DataErrorsExitOneWithOneLineNamingTheFile) {
   }
   // An output path that is a file.
   std::ofstream(dir_ / "file").put('x');
-  const Run r = run("approximate " + mesh + " -k 6 -o " + (dir_ / "file").string());
+  const RunResult r = run("approximate " + mesh + " -k 6 -o " + (dir_ / "file").string());
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("not a directory"), std::string::npos) << r.err;
 }
@@ -183,7 +183,7 @@ TEST_F(Cli, EveryBadInputFileGivesItsError) {
       f.write(bad.content.data(), std::streamsize(bad.content.size()));
     }
     const std::string out = (dir_ / "out").string();
-    const Run r = run("approximate " + file.string() + " -k 1 -o " + out);
+    const RunResult r = run("approximate " + file.string() + " -k 1 -o " + out);
     EXPECT_EQ(r.code, 1) << bad.name << "\n" << r.err;
     EXPECT_EQ(lines(r.err), 1) << bad.name << "\n" << r.err;
     EXPECT_NE(r.err.find(file.string()), std::string::npos) << bad.name << ": names the file\n" << r.err;

@@ -50,10 +50,12 @@ int run_approximate(const ApproximateArgs& a) {
     throw hvsa::InputError(a.outdir + ": output path exists and is not a directory");
 
   auto last = Clock::now();
+  bool progress_shown = false;
   if (!a.quiet) {
     opt.progress = [&](const hvsa::Progress& p) {
       if (since(last) < 0.5) return;  // long runs only, twice a second at most
       last = Clock::now();
+      progress_shown = true;
       std::fprintf(stderr, "\r[%s] proxies %d  iteration %d  energy %.6g   ", p.phase.c_str(),
                    p.proxies, p.iteration, p.energy);
     };
@@ -67,7 +69,7 @@ int run_approximate(const ApproximateArgs& a) {
   } catch (const hvsa::InputError& e) {
     throw hvsa::InputError(a.mesh + ": " + e.what());
   }
-  if (!a.quiet) std::fprintf(stderr, "\r%79s\r", "");
+  if (progress_shown) std::fprintf(stderr, "\r%79s\r", "");
 
   const auto write_start = Clock::now();
   std::error_code ec;
