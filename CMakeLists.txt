@@ -34,6 +34,7 @@ add_library(hvsa
   src/mesh.cpp
   src/face_data.cpp
   src/proxy.cpp
+  src/bspline.cpp
   src/metric.cpp
   src/fit.cpp
   src/adjacency.cpp

@@ -95,10 +95,14 @@ enum class Format { off, obj, ply, stl };
 
 const char* format_name(Format format) {
   switch (format) {
-    case Format::off: return "OFF";
-    case Format::obj: return "OBJ";
-    case Format::ply: return "PLY";
-    case Format::stl: return "STL";
+    case Format::off:
+      return "OFF";
+    case Format::obj:
+      return "OBJ";
+    case Format::ply:
+      return "PLY";
+    case Format::stl:
+      return "STL";
   }
   return "?";
 }
@@ -206,11 +210,13 @@ std::optional<Problem> check_coordinates(const std::vector<std::string_view>& to
       return Problem{line, "expected " + std::to_string(count) + " coordinates, got " +
                                quote(join(tokens, first))};
     switch (parse_coordinate(tokens[k])) {
-      case Number::ok: break;
+      case Number::ok:
+        break;
       case Number::garbled:
-        return Problem{line, "expected " + std::to_string(count) + " coordinates, got " +
-                                 quote(tokens[k])};
-      case Number::non_finite: return Problem{line, "non-finite coordinate " + quote(tokens[k])};
+        return Problem{
+            line, "expected " + std::to_string(count) + " coordinates, got " + quote(tokens[k])};
+      case Number::non_finite:
+        return Problem{line, "non-finite coordinate " + quote(tokens[k])};
     }
   }
   return std::nullopt;
@@ -220,6 +226,38 @@ std::optional<Problem> check_coordinates(const std::vector<std::string_view>& to
 // Diagnostic scanners, run only after CGAL or our checks failed. They follow
 // CGAL's reading closely enough to point at the offending line; when they find
 // nothing, the caller falls back to a generic message.
+
+/// CGAL doubles the edge count of an OFF header in an int: larger counts overflow.
+constexpr long long max_off_edges = 1LL << 29;
+
+/// Whether the edge count of an OFF header (ASCII or binary) is one CGAL can
+/// take without a signed overflow. True when there is no count to read: then
+/// CGAL fails by itself.
+bool off_edge_count_is_sane(std::string_view text) {
+  Lines lines(text);
+  std::string_view line;
+  std::vector<std::string_view> tokens;
+  while (tokens.empty() && lines.next(line)) tokens = split(strip_comment(line));
+  if (tokens.empty()) return true;
+  const std::size_t before_edges = tokens[0].find('n') != std::string_view::npos ? 3 : 2;
+  if (tokens.size() > 1 && tokens[1] == "BINARY") {  // big-endian int32 counts on the next line
+    const std::size_t at = lines.offset() + 4 * before_edges;
+    if (at + 4 > text.size()) return true;
+    std::uint32_t word = 0;
+    for (std::size_t k = 0; k < 4; ++k)
+      word = (word << 8) | static_cast<unsigned char>(text[at + k]);
+    const long long edges = static_cast<std::int32_t>(word);
+    return edges >= -max_off_edges && edges <= max_off_edges;
+  }
+  tokens.erase(tokens.begin());  // the keyword; the counts may span lines
+  while (tokens.size() <= before_edges && lines.next(line)) {
+    const auto more = split(strip_comment(line));
+    tokens.insert(tokens.end(), more.begin(), more.end());
+  }
+  long long edges = 0;
+  if (tokens.size() <= before_edges || !parse_integer(tokens[before_edges], edges)) return true;
+  return edges >= -max_off_edges && edges <= max_off_edges;
+}
 
 std::optional<Problem> scan_off(std::string_view text) {
   Lines lines(text);
@@ -249,14 +287,14 @@ std::optional<Problem> scan_off(std::string_view text) {
   }
   const std::size_t counts_line = lines.number();
   if (tokens.size() - first < 3)
-    return Problem{counts_line, "expected 3 counts (vertices faces edges), got " +
-                                    quote(join(tokens, first))};
+    return Problem{counts_line,
+                   "expected 3 counts (vertices faces edges), got " + quote(join(tokens, first))};
   long long nv = 0, nf = 0, ne = 0;
   if (!parse_integer(tokens[first], nv) || nv < 0)
     return Problem{counts_line, "bad vertex count " + quote(tokens[first])};
   if (!parse_integer(tokens[first + 1], nf) || nf < 0)
     return Problem{counts_line, "bad face count " + quote(tokens[first + 1])};
-  if (!parse_integer(tokens[first + 2], ne))
+  if (!parse_integer(tokens[first + 2], ne) || ne < -max_off_edges || ne > max_off_edges)
     return Problem{counts_line, "bad edge count " + quote(tokens[first + 2])};
   if (tokens.size() - first > 3)  // CGAL starts the first vertex right after the counts
     return Problem{counts_line, "unexpected " + quote(tokens[first + 3]) + " after the counts"};
@@ -279,8 +317,8 @@ std::optional<Problem> scan_off(std::string_view text) {
     if (!parse_integer(tokens[0], n) || n < 0)
       return Problem{at, "expected a vertex count, got " + quote(tokens[0])};
     if (n < 3)
-      return Problem{at, "face " + std::to_string(f) + " has only " + std::to_string(n) +
-                             " vertices"};
+      return Problem{at,
+                     "face " + std::to_string(f) + " has only " + std::to_string(n) + " vertices"};
     if (static_cast<long long>(tokens.size()) - 1 < n)
       return Problem{at, "face " + std::to_string(f) + " lists " +
                              std::to_string(tokens.size() - 1) + " of " + std::to_string(n) +
@@ -300,12 +338,12 @@ std::optional<Problem> scan_off(std::string_view text) {
 /// The statements CGAL's OBJ reader accepts (and ignores, except v and f).
 bool is_known_obj_statement(std::string_view s) {
   static const char* const known[] = {
-      "v",     "vt",       "vn",         "f",     "vp",        "bevel",     "lod",    "ctech",
-      "c_interp", "usemap", "usemtl",    "stech", "d_interp",  "mtllib",    "shadow_obj",
-      "trace_obj", "o",     "g",          "s",     "p",         "cstype",    "deg",    "step",
-      "bmat",  "con",       "curv",       "curv2", "surf",      "parm",      "trim",   "hole",
-      "scrv",  "sp",        "end",        "surf_1", "q0_1",     "q1_1",      "curv2d_1", "surf_2",
-      "q0_2",  "q1_2",      "curv2d_2",   "bsp",   "bzp",       "cdc",       "cdp",    "res"};
+      "v",        "vt",       "vn",     "f",     "vp",       "bevel",    "lod",        "ctech",
+      "c_interp", "usemap",   "usemtl", "stech", "d_interp", "mtllib",   "shadow_obj", "trace_obj",
+      "o",        "g",        "s",      "p",     "cstype",   "deg",      "step",       "bmat",
+      "con",      "curv",     "curv2",  "surf",  "parm",     "trim",     "hole",       "scrv",
+      "sp",       "end",      "surf_1", "q0_1",  "q1_1",     "curv2d_1", "surf_2",     "q0_2",
+      "q1_2",     "curv2d_2", "bsp",    "bzp",   "cdc",      "cdp",      "res"};
   return std::find(std::begin(known), std::end(known), s) != std::end(known);
 }
 
@@ -393,8 +431,8 @@ std::optional<Problem> check_binary_stl_coordinates(std::string_view bytes) {
       if (!std::isfinite(value)) {
         std::ostringstream shown;
         shown << value;
-        return Problem{0, "non-finite coordinate " + shown.str() + " in triangle " +
-                              std::to_string(t)};
+        return Problem{
+            0, "non-finite coordinate " + shown.str() + " in triangle " + std::to_string(t)};
       }
     }
   }
@@ -403,10 +441,14 @@ std::optional<Problem> check_binary_stl_coordinates(std::string_view bytes) {
 
 std::optional<Problem> diagnose(Format format, std::string_view content) {
   switch (format) {
-    case Format::off: return scan_off(content);
-    case Format::obj: return scan_obj(content);
-    case Format::stl: return diagnose_stl(content);
-    case Format::ply: return std::nullopt;  // the header was checked up front
+    case Format::off:
+      return scan_off(content);
+    case Format::obj:
+      return scan_obj(content);
+    case Format::stl:
+      return diagnose_stl(content);
+    case Format::ply:
+      return std::nullopt;  // the header was checked up front
   }
   return std::nullopt;
 }
@@ -434,9 +476,8 @@ struct PlyElement {
 };
 
 bool is_ply_integer_type(std::string_view t) {
-  for (const char* name :
-       {"char", "int8", "uchar", "uint8", "short", "int16", "ushort", "uint16", "int", "int32",
-        "uint", "uint32"})
+  for (const char* name : {"char", "int8", "uchar", "uint8", "short", "int16", "ushort", "uint16",
+                           "int", "int32", "uint", "uint32"})
     if (t == name) return true;
   return false;
 }
@@ -455,13 +496,14 @@ std::size_t ply_type_size(std::string_view t) {
 /// Walks the data of a PLY file through its lists, without storing anything,
 /// and reports a list longer than what follows it in the file.
 std::optional<Problem> check_ply_list_lengths(std::string_view bytes, std::size_t pos,
-                                              const std::vector<PlyElement>& elements,
-                                              bool ascii) {
+                                              const std::vector<PlyElement>& elements, bool ascii) {
   const bool big_endian = !ascii && bytes.find("binary_big_endian") < pos;
-  std::size_t line = 1 + static_cast<std::size_t>(
-                             std::count(bytes.begin(), bytes.begin() + static_cast<long>(pos), '\n'));
+  std::size_t line = 1 + static_cast<std::size_t>(std::count(
+                             bytes.begin(), bytes.begin() + static_cast<long>(pos), '\n'));
+  const std::string past_the_end = "runs past the end of the file (truncated or garbled file)";
   const auto truncated = [&](const PlyElement& e, std::size_t item) {
-    return Problem{0, "PLY data ends inside " + e.name + " " + std::to_string(item) + " (truncated)"};
+    return Problem{0,
+                   "PLY data ends inside " + e.name + " " + std::to_string(item) + " (truncated)"};
   };
   // ASCII: the next whitespace-separated token, counting lines.
   const auto next_token = [&](std::string_view& token) {
@@ -482,7 +524,7 @@ std::optional<Problem> check_ply_list_lengths(std::string_view bytes, std::size_
           if (!parse_integer(token, length) || length < 0 ||
               static_cast<unsigned long long>(length) > (bytes.size() - pos) / 2)
             return Problem{line, "PLY list length " + quote(token) + " in " + e.name + " " +
-                                     std::to_string(item) + " exceeds the file (garbled file)"};
+                                     std::to_string(item) + " " + past_the_end};
           for (long long k = 0; k < length; ++k)
             if (!next_token(token)) return truncated(e, item);
           continue;
@@ -496,7 +538,8 @@ std::optional<Problem> check_ply_list_lengths(std::string_view bytes, std::size_
         if (pos + width > bytes.size()) return truncated(e, item);
         std::uint64_t length = 0;
         for (std::size_t k = 0; k < width; ++k) {
-          const auto byte = static_cast<unsigned char>(bytes[pos + (big_endian ? k : width - 1 - k)]);
+          const auto byte =
+              static_cast<unsigned char>(bytes[pos + (big_endian ? k : width - 1 - k)]);
           length = (length << 8) | byte;
         }
         const bool negative = p.size_type[0] != 'u' && (length >> (8 * width - 1)) != 0;
@@ -504,8 +547,7 @@ std::optional<Problem> check_ply_list_lengths(std::string_view bytes, std::size_
         if (negative || length > (bytes.size() - pos) / ply_type_size(p.type))
           return Problem{0, "PLY list length " +
                                 (negative ? std::string("< 0") : std::to_string(length)) + " in " +
-                                e.name + " " + std::to_string(item) +
-                                " exceeds the file (garbled file)"};
+                                e.name + " " + std::to_string(item) + " " + past_the_end};
         pos += length * ply_type_size(p.type);
       }
     }
@@ -592,22 +634,21 @@ std::optional<Problem> check_ply_header(std::string_view bytes) {
       has_vertices = true;
       for (const char* axis : {"x", "y", "z"}) {
         const PlyProperty* p = e.find(axis);
-        if (!p)
-          return Problem{e.line, "PLY " + e.name + " element has no property '" + axis + "'"};
+        if (!p) return Problem{e.line, "PLY " + e.name + " element has no property '" + axis + "'"};
         if (p->list || !is_ply_float_type(p->type))
           return Problem{p->line, "PLY vertex property '" + p->name + "' has type " +
-                                      (p->list ? "list" : p->type) +
-                                      " (expected float or double)"};
+                                      (p->list ? "list" : p->type) + " (expected float or double)"};
       }
     } else if (e.name == "face" || e.name == "faces") {
       const PlyProperty* p = e.find("vertex_indices");
       if (!p) p = e.find("vertex_index");
-      if (!p)
-        return Problem{e.line, "PLY " + e.name + " element has no vertex_indices property"};
-      if (!p->list || (p->type != "int" && p->type != "int32" && p->type != "uint" &&
-                       p->type != "uint32"))
-        return Problem{p->line, "PLY face property '" + p->name + "' must be a list of int or "
-                                "uint (got " + (p->list ? "list of " + p->type : p->type) + ")"};
+      if (!p) return Problem{e.line, "PLY " + e.name + " element has no vertex_indices property"};
+      if (!p->list ||
+          (p->type != "int" && p->type != "int32" && p->type != "uint" && p->type != "uint32"))
+        return Problem{p->line, "PLY face property '" + p->name +
+                                    "' must be a list of int or "
+                                    "uint (got " +
+                                    (p->list ? "list of " + p->type : p->type) + ")"};
     } else if (e.name == "halfedge") {
       for (const char* end : {"source", "target"}) {
         const PlyProperty* p = e.find(end);
@@ -662,6 +703,7 @@ bool off_header_is_plausible(std::istream& in, std::size_t size) {
 /// and back, so it is never copied).
 bool read_soup(Format format, std::string& content, Soup& soup) {
   const std::size_t size = content.size();
+  if (format == Format::off && !off_edge_count_is_sane(content)) return false;
   struct LimitPolygons {
     explicit LimitPolygons(std::size_t limit) { polygon_size_limit = limit; }
     ~LimitPolygons() { polygon_size_limit = std::numeric_limits<std::size_t>::max(); }
@@ -679,9 +721,15 @@ bool read_soup(Format format, std::string& content, Soup& soup) {
           ok = CGAL::IO::read_OFF(in, soup.points, soup.polygons, np);
         }
         break;
-      case Format::obj: ok = CGAL::IO::read_OBJ(in, soup.points, soup.polygons, np); break;
-      case Format::ply: ok = CGAL::IO::read_PLY(in, soup.points, soup.polygons, np); break;
-      case Format::stl: ok = CGAL::IO::read_STL(in, soup.points, soup.polygons, np); break;
+      case Format::obj:
+        ok = CGAL::IO::read_OBJ(in, soup.points, soup.polygons, np);
+        break;
+      case Format::ply:
+        ok = CGAL::IO::read_PLY(in, soup.points, soup.polygons, np);
+        break;
+      case Format::stl:
+        ok = CGAL::IO::read_STL(in, soup.points, soup.polygons, np);
+        break;
     }
   } catch (const std::bad_alloc&) {
     content = std::move(in).str();
@@ -738,7 +786,7 @@ std::optional<Problem> check_soup(const Soup& soup, Format format) {
 // Orientation.
 
 struct OrientationLog {
-  std::vector<char> reversed;                              // per polygon of the oriented soup
+  std::vector<char> reversed;                               // per polygon of the oriented soup
   std::vector<std::pair<std::size_t, std::size_t>> copies;  // (vertex, its copy)
 };
 
@@ -795,7 +843,8 @@ void orient(Soup& soup) {
   soup.points.resize(vertex_count);
 
   // Components of polygons glued along edges used exactly twice, in opposite directions.
-  std::vector<std::tuple<std::size_t, std::size_t, std::size_t, bool>> edges;  // (a, b, polygon, a->b)
+  std::vector<std::tuple<std::size_t, std::size_t, std::size_t, bool>>
+      edges;  // (a, b, polygon, a->b)
   for (std::size_t p = 0; p < polygons.size(); ++p) {
     const Polygon& polygon = polygons[p];
     for (std::size_t k = 0; k < polygon.size(); ++k) {
@@ -812,7 +861,8 @@ void orient(Soup& soup) {
            std::get<1>(edges[j]) == std::get<1>(edges[i]))
       ++j;
     if (j - i == 2 && std::get<3>(edges[i]) != std::get<3>(edges[i + 1]))
-      parent[find_root(parent, std::get<2>(edges[i]))] = find_root(parent, std::get<2>(edges[i + 1]));
+      parent[find_root(parent, std::get<2>(edges[i]))] =
+          find_root(parent, std::get<2>(edges[i + 1]));
     i = j;
   }
   std::vector<std::size_t> total(polygons.size(), 0), reversed(polygons.size(), 0);
@@ -823,8 +873,7 @@ void orient(Soup& soup) {
   }
   for (std::size_t p = 0; p < polygons.size(); ++p) {
     const std::size_t root = find_root(parent, p);
-    if (2 * reversed[root] > total[root])
-      std::reverse(polygons[p].begin(), polygons[p].end());
+    if (2 * reversed[root] > total[root]) std::reverse(polygons[p].begin(), polygons[p].end());
     soup.polygons[original[p]] = std::move(polygons[p]);
   }
 }

@@ -1,5 +1,9 @@
 #include "hvsa/proxy.h"
 
+#include <cmath>
+
+#include "detail/bspline.h"
+
 namespace hvsa {
 namespace {
 template <class... Ts>
@@ -8,34 +12,92 @@ struct overloaded : Ts... {
 };
 template <class... Ts>
 overloaded(Ts...) -> overloaded<Ts...>;
+
+// p − c with the component along the unit axis removed.
+Eigen::Vector3d radial(const Cylinder& c, const Eigen::Vector3d& p) {
+  const Eigen::Vector3d v = p - c.point;
+  return v - c.axis * c.axis.dot(v);
+}
+
+Eigen::Vector3d unit_or_any(const Eigen::Vector3d& v, const Eigen::Vector3d& fallback_axis) {
+  const double n = v.norm();
+  if (n > 0) return v / n;
+  return fallback_axis.unitOrthogonal();
+}
 }  // namespace
 
 double signed_distance(const Proxy& proxy, const Eigen::Vector3d& p) {
-  return std::visit(overloaded{[&](const Plane& pl) { return pl.normal.dot(p - pl.point); }},
-                    proxy);
+  return std::visit(
+      overloaded{[&](const Plane& s) { return s.normal.dot(p - s.point); },
+                 [&](const Sphere& s) { return (p - s.center).norm() - s.radius; },
+                 [&](const Cylinder& s) { return radial(s, p).norm() - s.radius; },
+                 [&](const Blend& s) {
+                   return detail::closest_on_extended_curve(s.control, p).distance - s.radius;
+                 }},
+      proxy);
 }
 
-Eigen::Vector3d normal_at(const Proxy& proxy, const Eigen::Vector3d&) {
-  return std::visit(overloaded{[&](const Plane& pl) -> Eigen::Vector3d { return pl.normal; }},
-                    proxy);
+Eigen::Vector3d normal_at(const Proxy& proxy, const Eigen::Vector3d& p) {
+  return std::visit(
+      overloaded{[&](const Plane& s) -> Eigen::Vector3d { return s.normal; },
+                 [&](const Sphere& s) -> Eigen::Vector3d {
+                   return unit_or_any(p - s.center, Eigen::Vector3d::UnitZ());
+                 },
+                 [&](const Cylinder& s) -> Eigen::Vector3d { return unit_or_any(radial(s, p), s.axis); },
+                 [&](const Blend& s) -> Eigen::Vector3d {
+                   const auto c = detail::closest_on_extended_curve(s.control, p);
+                   return unit_or_any(p - c.point, Eigen::Vector3d::UnitZ());
+                 }},
+      proxy);
 }
 
 Eigen::Vector3d project(const Proxy& proxy, const Eigen::Vector3d& p) {
-  return std::visit(overloaded{[&](const Plane& pl) -> Eigen::Vector3d {
-                      return p - pl.normal * pl.normal.dot(p - pl.point);
-                    }},
-                    proxy);
+  return p - signed_distance(proxy, p) * normal_at(proxy, p);
 }
 
 Proxy translated(const Proxy& proxy, const Eigen::Vector3d& offset) {
-  return std::visit(overloaded{[&](const Plane& pl) -> Proxy {
-                      return Plane{pl.point + offset, pl.normal};
-                    }},
+  return std::visit(overloaded{[&](const Plane& s) -> Proxy { return Plane{s.point + offset, s.normal}; },
+                               [&](const Sphere& s) -> Proxy { return Sphere{s.center + offset, s.radius}; },
+                               [&](const Cylinder& s) -> Proxy {
+                                 return Cylinder{s.point + offset, s.axis, s.radius};
+                               },
+                               [&](const Blend& s) -> Proxy {
+                                 Blend b = s;
+                                 for (auto& c : b.control) c += offset;
+                                 return b;
+                               }},
                     proxy);
 }
 
-std::string_view type_name(const Proxy& proxy) {
-  return std::visit(overloaded{[](const Plane&) { return std::string_view("plane"); }}, proxy);
+std::string_view type_name(ProxyType type) {
+  switch (type) {
+    case ProxyType::Plane: return "plane";
+    case ProxyType::Sphere: return "sphere";
+    case ProxyType::Cylinder: return "cylinder";
+    case ProxyType::Blend: return "blend";
+  }
+  return "?";
+}
+
+std::string_view type_name(const Proxy& proxy) { return type_name(type_of(proxy)); }
+
+bool is_valid(const Proxy& proxy) {
+  return std::visit(
+      overloaded{[](const Plane& s) { return s.point.allFinite() && s.normal.allFinite(); },
+                 [](const Sphere& s) {
+                   return s.center.allFinite() && std::isfinite(s.radius) && s.radius > 0;
+                 },
+                 [](const Cylinder& s) {
+                   return s.point.allFinite() && s.axis.allFinite() && std::isfinite(s.radius) &&
+                          s.radius > 0;
+                 },
+                 [](const Blend& s) {
+                   if (s.control.size() < 3 || !std::isfinite(s.radius) || !(s.radius > 0)) return false;
+                   for (const auto& c : s.control)
+                     if (!c.allFinite()) return false;
+                   return true;
+                 }},
+      proxy);
 }
 
 }  // namespace hvsa

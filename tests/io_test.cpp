@@ -1,6 +1,8 @@
 // read_mesh: every format on a cube, triangulation and source faces, welding
 // and orientation, the catalogue of bad inputs, awkward but valid meshes, and
 // mutated files that must give either a sane mesh or an InputError.
+#include "hvsa/io.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,9 +15,13 @@
 #include <vector>
 
 #include "hvsa/errors.h"
-#include "hvsa/io.h"
 #include "hvsa/mesh.h"
 #include "support/bad_inputs.h"
+
+namespace hvsa::test {
+// Lets GoogleTest name a catalogue entry instead of dumping its bytes.
+void PrintTo(const BadInput& bad, std::ostream* os) { *os << bad.name; }
+}  // namespace hvsa::test
 
 namespace fs = std::filesystem;
 using namespace hvsa::test;
@@ -158,8 +164,8 @@ TEST(ReadMesh, ObjWithTexturesNormalsGroupsAndPolylines) {
        idx(q[3][3]) + "//1\n";  // v//vn, tab separated
   s += "l 1 2\n";               // a polyline: ignored
   for (int f = 4; f < 6; ++f)   // v/vt
-    s += "f " + idx(q[f][0]) + "/1 " + idx(q[f][1]) + "/2 " + idx(q[f][2]) + "/3 " +
-         idx(q[f][3]) + "/4 # comment\n";
+    s += "f " + idx(q[f][0]) + "/1 " + idx(q[f][1]) + "/2 " + idx(q[f][2]) + "/3 " + idx(q[f][3]) +
+         "/4 # comment\n";
   const hvsa::Mesh m = hvsa::read_mesh(write("cube_tokens.obj", s));
   expect_outward_cube(m);
   EXPECT_EQ(m.input_face_count, 6u);
@@ -193,6 +199,15 @@ TEST(ReadMesh, PlyBinaryLittleEndian) {
 TEST(ReadMesh, PlyBinaryBigEndian) {
   const std::string bytes = ply_binary(cube_vertices(), cube_quads(), true);
   expect_outward_cube(hvsa::read_mesh(write("cube_be.ply", bytes)));
+}
+
+TEST(ReadMesh, PlyWith32BitListLengths) {
+  expect_outward_cube(hvsa::read_mesh(
+      write("cube_uint_lengths.ply", ply_binary(cube_vertices(), cube_quads(), false, true))));
+  expect_outward_cube(hvsa::read_mesh(
+      write("cube_uint_lengths_be.ply", ply_binary(cube_vertices(), cube_quads(), true, true))));
+  expect_outward_cube(hvsa::read_mesh(
+      write("cube_int_lengths.ply", ply_ascii(cube_vertices(), cube_quads(), "int"))));
 }
 
 TEST(ReadMesh, PlyWithColoursAndExtraElements) {
@@ -245,9 +260,9 @@ TEST(ReadMesh, OffWithCommentsBlankLinesAndCrlf) {
 
 TEST(ReadMesh, MixedPolygonsKeepTheirSourceFace) {
   // Three separate polygons in the plane z = 0, counter-clockwise.
-  const std::vector<Vertex> v = {{0, 0, 0},  {1, 0, 0},    {0, 1, 0},  {2, 0, 0},
-                                 {3, 0, 0},  {3, 1, 0},    {2, 1, 0},  {4, 0, 0},
-                                 {5, 0, 0},  {5.5f, 1, 0}, {4.5f, 2, 0}, {3.5f, 1, 0}};
+  const std::vector<Vertex> v = {{0, 0, 0}, {1, 0, 0},    {0, 1, 0},    {2, 0, 0},
+                                 {3, 0, 0}, {3, 1, 0},    {2, 1, 0},    {4, 0, 0},
+                                 {5, 0, 0}, {5.5f, 1, 0}, {4.5f, 2, 0}, {3.5f, 1, 0}};
   const std::vector<Face> f = {{0, 1, 2}, {3, 4, 5, 6}, {7, 8, 9, 10, 11}};
   const hvsa::Mesh m = hvsa::read_mesh(write("mixed.off", off_text(v, f)));
   expect_sane(m);
@@ -256,9 +271,9 @@ TEST(ReadMesh, MixedPolygonsKeepTheirSourceFace) {
   EXPECT_EQ(m.source_face, (std::vector<int>{0, 1, 1, 2, 2, 2}));
   double area = 0;
   for (const auto& t : m.triangles) {
-    const double a = (m.positions[t[1]] - m.positions[t[0]])
-                         .cross(m.positions[t[2]] - m.positions[t[0]])
-                         .z() / 2;
+    const double a =
+        (m.positions[t[1]] - m.positions[t[0]]).cross(m.positions[t[2]] - m.positions[t[0]]).z() /
+        2;
     EXPECT_GE(a, 0.0);
     area += a;
   }
@@ -283,9 +298,9 @@ TEST(ReadMesh, NonConvexQuadIsCutAlongItsInnerDiagonal) {
   ASSERT_EQ(m.num_faces(), 2u);
   double area = 0;
   for (const auto& t : m.triangles) {
-    const double a = (m.positions[t[1]] - m.positions[t[0]])
-                         .cross(m.positions[t[2]] - m.positions[t[0]])
-                         .z() / 2;
+    const double a =
+        (m.positions[t[1]] - m.positions[t[0]]).cross(m.positions[t[2]] - m.positions[t[0]]).z() /
+        2;
     EXPECT_GT(a, 0.0) << "no folded triangle";
     area += a;
   }
@@ -347,7 +362,8 @@ TEST(ReadMesh, QuadsAreOrientedBeforeTriangulation) {
   auto quads = cube_quads();
   std::reverse(quads[0].begin(), quads[0].end());
   std::reverse(quads[3].begin(), quads[3].end());
-  const hvsa::Mesh m = hvsa::read_mesh(write("flipped_quads.obj", obj_text(cube_vertices(), quads)));
+  const hvsa::Mesh m =
+      hvsa::read_mesh(write("flipped_quads.obj", obj_text(cube_vertices(), quads)));
   expect_outward_cube(m);
   EXPECT_EQ(m.source_face, (std::vector<int>{0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 5, 5}));
 }
@@ -359,8 +375,8 @@ TEST(ReadMesh, ZeroAreaFaceIsKept) {
   auto v = cube_vertices();
   v.push_back({0.5f, 0, 0});  // on the edge 0-1
   auto f = cube_triangles();
-  f.push_back({0, 8, 1});     // collinear
-  f.push_back({0, 0, 1});     // repeated vertex
+  f.push_back({0, 8, 1});  // collinear
+  f.push_back({0, 0, 1});  // repeated vertex
   const hvsa::Mesh m = hvsa::read_mesh(write("zero_area.off", off_text(v, f)));
   expect_sane(m);
   EXPECT_EQ(m.num_faces(), 14u);
@@ -394,7 +410,7 @@ TEST(ReadMesh, NonManifoldEdgeIsKept) {
 TEST(ReadMesh, NonManifoldVertexKeepsOneVertex) {
   // Two tetrahedra touching at vertex 0: CGAL's orientation duplicates it;
   // read_mesh maps the copy back.
-  const std::vector<Vertex> v = {{0, 0, 0},  {1, 0, 0},  {0, 1, 0},  {0, 0, 1},
+  const std::vector<Vertex> v = {{0, 0, 0},  {1, 0, 0},  {0, 1, 0}, {0, 0, 1},
                                  {-1, 0, 0}, {0, -1, 0}, {0, 0, -1}};
   const std::vector<Face> f = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3},
                                {0, 4, 5}, {0, 6, 4}, {0, 5, 6}, {4, 6, 5}};
@@ -521,8 +537,9 @@ TEST(ReadMeshRobustness, MutatedFiles) {
       {"mb.stl", stl_binary(cube_soup())},
   };
   std::mt19937 rng(20240607);
-  const std::string pieces[] = {" ", "\n", "-1", "0", "7", "99999999999", "nan", "1e400",
-                                "#", "x", "4", "3 0 1 2\n", "/", "\t", std::string(1, '\0')};
+  const std::string pieces[] = {" ",           "\n",        "-1",    "0",  "7",
+                                "99999999999", "nan",       "1e400", "#",  "x",
+                                "4",           "3 0 1 2\n", "/",     "\t", std::string(1, '\0')};
   for (const auto& [name, base] : bases) {
     for (int trial = 0; trial < 150; ++trial) {
       std::string s = base;
@@ -530,10 +547,18 @@ TEST(ReadMeshRobustness, MutatedFiles) {
       for (int e = 0; e < edits && !s.empty(); ++e) {
         const std::size_t at = rng() % s.size();
         switch (rng() % 4) {
-          case 0: s.resize(at); break;
-          case 1: s[at] = char(rng() % 256); break;
-          case 2: s.insert(at, pieces[rng() % std::size(pieces)]); break;
-          case 3: s.erase(at, 1 + rng() % 8); break;
+          case 0:
+            s.resize(at);
+            break;
+          case 1:
+            s[at] = char(rng() % 256);
+            break;
+          case 2:
+            s.insert(at, pieces[rng() % std::size(pieces)]);
+            break;
+          case 3:
+            s.erase(at, 1 + rng() % 8);
+            break;
         }
       }
       const std::string what = name + " trial " + std::to_string(trial);

@@ -54,7 +54,31 @@ nlohmann::json proxy_parameters(const Proxy& proxy) {
   return std::visit(
       [](const auto& p) -> nlohmann::json {
         using T = std::decay_t<decltype(p)>;
-        if constexpr (std::is_same_v<T, Plane>) return {{"point", vec(p.point)}, {"normal", vec(p.normal)}};
+        if constexpr (std::is_same_v<T, Plane>) {
+          return {{"point", vec(p.point)}, {"normal", vec(p.normal)}};
+        } else if constexpr (std::is_same_v<T, Sphere>) {
+          return {{"center", vec(p.center)}, {"radius", p.radius}};
+        } else if constexpr (std::is_same_v<T, Cylinder>) {
+          return {{"point", vec(p.point)}, {"axis", vec(p.axis)}, {"radius", p.radius}};
+        } else {
+          static_assert(std::is_same_v<T, Blend>);
+          nlohmann::json control = nlohmann::json::array();
+          for (const auto& c : p.control) control.push_back(vec(c));
+          // Clamped uniform knots over m = #control - 2 segments, on [0, 1].
+          const int m = static_cast<int>(p.control.size()) - 2;
+          nlohmann::json knots = nlohmann::json::array();
+          for (int i = 0; i < 3; ++i) knots.push_back(0.0);
+          for (int i = 1; i < m; ++i) knots.push_back(double(i) / m);
+          for (int i = 0; i < 3; ++i) knots.push_back(1.0);
+          const auto& P = p.control;
+          return {{"degree", 2},
+                  {"control_points", control},
+                  {"knots", knots},
+                  {"radius", p.radius},
+                  {"start_ray", {{"origin", vec(P.front())}, {"direction", vec((P[0] - P[1]).normalized())}}},
+                  {"end_ray", {{"origin", vec(P.back())},
+                               {"direction", vec((P[P.size() - 1] - P[P.size() - 2]).normalized())}}}};
+        }
       },
       proxy);
 }

@@ -1,37 +1,74 @@
-// Shape proxies. A proxy answers two questions, the signed distance of a point
-// and the unit normal at a point (paper §3, "Modified Metrics"); fitting lives
-// in fit.h. New types are added to the variant and the compiler lists every
-// std::visit that must learn them; the partitioning never changes.
+// Shape proxies (paper §3, "New Surface Elements"). A proxy answers two
+// questions, the signed distance of a point and the unit normal at a point
+// (paper §3, "Modified Metrics"); fitting lives in fit.h. A new type is added
+// to the variant and the compiler lists every std::visit that must learn it;
+// the partitioning never changes.
 #pragma once
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <string_view>
 #include <variant>
+#include <vector>
 
 namespace hvsa {
 
-/// The plane {x : normal·(x - point) = 0}; `normal` has unit length.
+/// The plane {x : normal·(x − point) = 0}; `normal` has unit length.
 struct Plane {
   Eigen::Vector3d point = Eigen::Vector3d::Zero();
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
 };
 
-using Proxy = std::variant<Plane>;
+/// The sphere |x − center| = radius, radius > 0.
+struct Sphere {
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
+  double radius = 1.0;
+};
 
-/// Signed distance from p to the proxy surface (positive on the normal side).
+/// The infinite cylinder of points at `radius` > 0 from the axis line through
+/// `point` with unit direction `axis`.
+struct Cylinder {
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
+  double radius = 1.0;
+};
+
+/// Rolling-ball blend (paper §3.3): the envelope of a ball of `radius` > 0
+/// whose centre runs along c(t), a uniform quadratic B-spline clamped at both
+/// ends (knots 0,0,0,1,2,…,m,m,m over m = #control − 2 segments, mapped to
+/// t ∈ [0,1]), extended beyond both ends by rays along its end tangents
+/// (c(0) + s(P0 − P1), c(1) + s(Pn − Pn−1), s ≥ 0). Distance of x:
+/// d(x, c) − radius, with d(x, c) the distance to the curve or the rays.
+struct Blend {
+  std::vector<Eigen::Vector3d> control;  ///< >= 3 control points of c(t)
+  double radius = 1.0;
+};
+
+using Proxy = std::variant<Plane, Sphere, Cylinder, Blend>;
+
+enum class ProxyType { Plane = 0, Sphere = 1, Cylinder = 2, Blend = 3 };
+
+inline ProxyType type_of(const Proxy& proxy) { return static_cast<ProxyType>(proxy.index()); }
+
+/// Signed distance from p to the proxy surface (positive on the normal side:
+/// the plane's normal side, outside the sphere, cylinder or blend tube).
 double signed_distance(const Proxy& proxy, const Eigen::Vector3d& p);
 
-/// Unit normal of the proxy at (the projection of) p.
+/// Unit normal of the proxy at (the projection of) p, pointing to the
+/// positive side. Points on an axis or centre get an arbitrary unit normal.
 Eigen::Vector3d normal_at(const Proxy& proxy, const Eigen::Vector3d& p);
 
 /// Closest point of the proxy surface to p.
 Eigen::Vector3d project(const Proxy& proxy, const Eigen::Vector3d& p);
 
-/// The proxy moved by `offset` (used to go between the engine's centred frame
-/// and the input's coordinates).
+/// The proxy moved by `offset` (between the engine's centred frame and the
+/// input's coordinates).
 Proxy translated(const Proxy& proxy, const Eigen::Vector3d& offset);
 
-/// "plane", "sphere", ...
+/// "plane", "sphere", "cylinder", "blend".
 std::string_view type_name(const Proxy& proxy);
+std::string_view type_name(ProxyType type);
+
+/// True when every parameter is finite and radii are positive.
+bool is_valid(const Proxy& proxy);
 
 }  // namespace hvsa

@@ -98,8 +98,8 @@ inline std::string vertex_line(const std::string& prefix, const Vertex& v) {
 
 /// ASCII OFF: line 1 "OFF", line 2 the counts, then one line per vertex, then one per face.
 inline std::string off_text(const std::vector<Vertex>& vertices, const std::vector<Face>& faces) {
-  std::string s = "OFF\n" + std::to_string(vertices.size()) + " " + std::to_string(faces.size()) +
-                  " 0\n";
+  std::string s =
+      "OFF\n" + std::to_string(vertices.size()) + " " + std::to_string(faces.size()) + " 0\n";
   for (const Vertex& v : vertices) s += vertex_line("", v);
   for (const Face& f : faces) {
     s += std::to_string(f.size());
@@ -143,16 +143,20 @@ inline std::string first_lines(const std::string& text, int count) {
   return text.substr(0, end);
 }
 
-inline std::string ply_header(const std::string& format, std::size_t vertices, std::size_t faces) {
+/// PLY header of 10 lines; `length_type` is the type of the face list lengths.
+inline std::string ply_header(const std::string& format, std::size_t vertices, std::size_t faces,
+                              const std::string& length_type = "uchar") {
   return "ply\nformat " + format + " 1.0\ncomment written by hvsa tests\nelement vertex " +
          std::to_string(vertices) +
          "\nproperty float x\nproperty float y\nproperty float z\nelement face " +
-         std::to_string(faces) + "\nproperty list uchar int vertex_indices\nend_header\n";
+         std::to_string(faces) + "\nproperty list " + length_type +
+         " int vertex_indices\nend_header\n";
 }
 
 /// ASCII PLY (header of 10 lines, then one line per vertex and per face).
-inline std::string ply_ascii(const std::vector<Vertex>& vertices, const std::vector<Face>& faces) {
-  std::string s = ply_header("ascii", vertices.size(), faces.size());
+inline std::string ply_ascii(const std::vector<Vertex>& vertices, const std::vector<Face>& faces,
+                             const std::string& length_type = "uchar") {
+  std::string s = ply_header("ascii", vertices.size(), faces.size(), length_type);
   for (const Vertex& v : vertices) s += vertex_line("", v);
   for (const Face& f : faces) {
     s += std::to_string(f.size());
@@ -175,15 +179,19 @@ inline void put_f32(std::string& s, float f, bool big_endian = false) {
   put_u32(s, std::bit_cast<std::uint32_t>(f), big_endian);
 }
 
-/// Binary PLY, float coordinates, faces as "list uchar int vertex_indices".
+/// Binary PLY, float coordinates, faces as "list uchar int vertex_indices"
+/// (or "list uint int" with `uint_lengths`).
 inline std::string ply_binary(const std::vector<Vertex>& vertices, const std::vector<Face>& faces,
-                              bool big_endian = false) {
+                              bool big_endian = false, bool uint_lengths = false) {
   std::string s = ply_header(big_endian ? "binary_big_endian" : "binary_little_endian",
-                             vertices.size(), faces.size());
+                             vertices.size(), faces.size(), uint_lengths ? "uint" : "uchar");
   for (const Vertex& v : vertices)
     for (float c : v) put_f32(s, c, big_endian);
   for (const Face& f : faces) {
-    s += static_cast<char>(f.size());
+    if (uint_lengths)
+      put_u32(s, static_cast<std::uint32_t>(f.size()), big_endian);
+    else
+      s += static_cast<char>(f.size());
     for (int i : f) put_u32(s, static_cast<std::uint32_t>(i), big_endian);
   }
   return s;
@@ -239,6 +247,10 @@ inline std::vector<BadInput> bad_inputs() {
 
   std::vector<Vertex> nan_vertices = cube_vertices();
   nan_vertices[2][1] = std::bit_cast<float>(0x7FC00000u);  // quiet NaN
+  const std::string uint_lists = ply_binary(cube_vertices(), cube_quads(), false, true);
+  std::string huge_list_binary = uint_lists;
+  const std::size_t first_face = uint_lists.find("end_header\n") + 11 + 8 * 12;
+  huge_list_binary.replace(first_face, 4, std::string("\x00\x28\x6b\xee", 4));  // 4e9
   auto nan_soup = cube_soup();
   nan_soup[0][1][0] = std::bit_cast<float>(0x7FC00000u);
 
@@ -272,17 +284,21 @@ inline std::vector<BadInput> bad_inputs() {
        "face 2 lists 2 of 3 vertex indices", 13},
       {"off_garbled_index", "garbled_index.off", replace_line(off, 16, "3 0 x 2"),
        "expected a vertex index, got 'x'", 16},
+      {"off_huge_polygon", "huge_polygon.off", replace_line(off, 11, "99999999999 0 3 2"),
+       "face 0 lists 3 of 99999999999 vertex indices", 11},
       {"off_no_faces", "no_faces.off", off_text(cube_vertices(), {}), "mesh has no faces"},
       {"off_bad_keyword", "keyword.off", replace_line(off, 1, "OFX"),
        "expected an OFF header, got 'OFX'", 1},
       {"off_two_counts", "two_counts.off", replace_line(off, 2, "8 12"),
        "expected 3 counts (vertices faces edges), got '8 12'", 2},
+      {"off_huge_edge_count", "huge_edge_count.off", replace_line(off, 2, "8 12 -2147483648"),
+       "bad edge count '-2147483648'", 2},
       {"off_negative_count", "negative_count.off", replace_line(off, 2, "-8 12 0"),
        "bad vertex count '-8'", 2},
       {"off_huge_counts", "huge_counts.off", "OFF\n2000000000 2000000000 0\n0 0 0\n",
        "file ends after 1 of 2000000000 vertices (truncated)"},
-      {"off_homogeneous_zero_w", "zero_w.off",
-       "4OFF\n3 1 0\n0 0 0 0\n1 0 0 1\n0 1 0 1\n3 0 1 2\n", "homogeneous coordinate w is 0", 3},
+      {"off_homogeneous_zero_w", "zero_w.off", "4OFF\n3 1 0\n0 0 0 0\n1 0 0 1\n0 1 0 1\n3 0 1 2\n",
+       "homogeneous coordinate w is 0", 3},
 
       // OBJ (cube: vertices on lines 1-8, quads on lines 9-14).
       {"obj_index_out_of_range", "index.obj", replace_line(obj, 11, "f 1 2 57 4"),
@@ -291,13 +307,13 @@ inline std::vector<BadInput> bad_inputs() {
        "face index 9 out of range (file has 8 vertices)", 12},
       {"obj_index_zero", "index_zero.obj", replace_line(obj, 9, "f 0 1 2"),
        "face index 0 out of range", 9},
-      {"obj_relative_index_before_first_vertex", "relative.obj", replace_line(obj, 10, "f -1 -2 -9"),
+      {"obj_relative_index_before_first_vertex", "relative.obj",
+       replace_line(obj, 10, "f -1 -2 -9"),
        "face index -9 out of range (8 vertices before this line)", 10},
       {"obj_garbled_coordinate", "garbled.obj", replace_line(obj, 3, "v 0 abc 0"),
        "expected 3 coordinates, got 'abc'", 3},
       {"obj_nan", "nan.obj", replace_line(obj, 4, "v 0 nan 0"), "non-finite coordinate 'nan'", 4},
-      {"obj_inf", "inf.obj", replace_line(obj, 5, "v -inf 0 0"), "non-finite coordinate '-inf'",
-       5},
+      {"obj_inf", "inf.obj", replace_line(obj, 5, "v -inf 0 0"), "non-finite coordinate '-inf'", 5},
       {"obj_garbled_index", "garbled_index.obj", replace_line(obj, 13, "f 1 2 abc"),
        "expected a vertex index, got 'abc'", 13},
       {"obj_two_vertex_face", "two_vertex_face.obj", replace_line(obj, 14, "f 1 2"),
@@ -333,9 +349,24 @@ inline std::vector<BadInput> bad_inputs() {
        "must be a list of int or uint", 8},
       {"ply_huge_element", "huge_element.ply",
        "ply\nformat ascii 1.0\nelement junk 1000000000000\nend_header\n", "(truncated)", 3},
+      {"ply_huge_list_ascii", "huge_list_ascii.ply",
+       replace_line(ply_ascii(cube_vertices(), cube_quads(), "int"), 22, "4000000000 2 3 7 6"),
+       "PLY list length '4000000000' in face 3 runs past the end of the file", 22},
+      {"ply_huge_list_binary", "huge_list_binary.ply", huge_list_binary,
+       "PLY list length 4000000000 in face 0 runs past the end of the file"},
+      {"ply_truncated_binary_lists", "truncated_lists.ply",
+       uint_lists.substr(0, uint_lists.size() - 10),
+       "PLY list length 4 in face 5 runs past the end of the file"},
+      {"ply_truncated_ascii_lists", "truncated_ascii_lists.ply",
+       first_lines(ply_ascii(cube_vertices(), cube_quads(), "int"), 21) + "4 2 3",
+       "PLY list length '4' in face 3 runs past the end of the file", 22},
+      {"ply_truncated_ascii_vertices", "truncated_ascii_vertices.ply",
+       first_lines(ply_ascii(cube_vertices(), cube_quads(), "int"), 14) + "0 1",
+       "PLY data ends inside vertex 4 (truncated)"},
       {"ply_truncated_data", "truncated.ply", one_triangle_ply_head + "0 0 0\n1 0 0\n",
        "cannot parse PLY content (truncated or garbled file)"},
-      {"ply_index_out_of_range", "index.ply", one_triangle_ply_head + "0 0 0\n1 0 0\n0 1 0\n3 0 1 9\n",
+      {"ply_index_out_of_range", "index.ply",
+       one_triangle_ply_head + "0 0 0\n1 0 0\n0 1 0\n3 0 1 9\n",
        "face index 9 out of range in face 0 (file has 3 vertices)"},
       {"ply_binary_nan", "nan_binary.ply", ply_binary(nan_vertices, cube_quads()),
        "non-finite coordinate nan in vertex 2"},
@@ -345,7 +376,8 @@ inline std::vector<BadInput> bad_inputs() {
        "binary STL header announces 12 triangles but the file holds data for 3 (truncated)"},
       {"stl_binary_too_short", "short.stl", std::string(40, '\0'),
        "file is too short for a binary STL"},
-      {"stl_binary_nan", "nan.stl", stl_binary(nan_soup), "non-finite coordinate nan in triangle 0"},
+      {"stl_binary_nan", "nan.stl", stl_binary(nan_soup),
+       "non-finite coordinate nan in triangle 0"},
       {"stl_ascii_truncated_short", "truncated_short.stl",
        "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n", "has no 'endsolid' line"},
       {"stl_ascii_truncated", "truncated_ascii.stl", stl_ascii(cube_soup()).substr(0, 400),
