@@ -35,8 +35,11 @@ add_library(hvsa
   src/face_data.cpp
   src/proxy.cpp
   src/bspline.cpp
+  src/curvature.cpp
   src/metric.cpp
   src/fit.cpp
+  src/fit_sphere.cpp
+  src/fit_cylinder.cpp
   src/adjacency.cpp
   src/partition.cpp
   src/seeding.cpp

@@ -231,31 +231,38 @@ std::optional<Problem> check_coordinates(const std::vector<std::string_view>& to
 constexpr long long max_off_edges = 1LL << 29;
 
 /// Whether the edge count of an OFF header (ASCII or binary) is one CGAL can
-/// take without a signed overflow. True when there is no count to read: then
-/// CGAL fails by itself.
+/// take without a signed overflow. Reads the header the way CGAL does (stream
+/// extraction, so "12-5" is two numbers); true when there is no count to
+/// read, as CGAL then fails by itself.
 bool off_edge_count_is_sane(std::string_view text) {
-  Lines lines(text);
-  std::string_view line;
-  std::vector<std::string_view> tokens;
-  while (tokens.empty() && lines.next(line)) tokens = split(strip_comment(line));
-  if (tokens.empty()) return true;
-  const std::size_t before_edges = tokens[0].find('n') != std::string_view::npos ? 3 : 2;
-  if (tokens.size() > 1 && tokens[1] == "BINARY") {  // big-endian int32 counts on the next line
-    const std::size_t at = lines.offset() + 4 * before_edges;
+  std::istringstream in(std::string(text.substr(0, std::min<std::size_t>(text.size(), 1 << 16))));
+  const auto skip_comments = [&in](char& c) {
+    while ((in >> c) && c == '#') in.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
+    return static_cast<bool>(in);
+  };
+  char c = 0;
+  if (!skip_comments(c)) return true;
+  std::string keyword(1, c);
+  while (in.get(c) && std::isalnum(static_cast<unsigned char>(c))) keyword += c;
+  const int before_edges = keyword.find('n') != std::string::npos ? 3 : 2;
+  if (!skip_comments(c)) return true;
+  long long edges = 0;
+  if (std::isdigit(static_cast<unsigned char>(c))) {
+    in.putback(c);
+    int count = 0;
+    for (int k = 0; k < before_edges; ++k)
+      if (!(in >> count)) return true;
+    if (!(in >> edges)) return true;
+  } else {  // "BINARY": big-endian int32 counts after the end of the line
+    if (c != '\n') in.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
+    if (!in) return true;
+    const std::size_t at = static_cast<std::size_t>(in.tellg()) + 4 * before_edges;
     if (at + 4 > text.size()) return true;
     std::uint32_t word = 0;
     for (std::size_t k = 0; k < 4; ++k)
       word = (word << 8) | static_cast<unsigned char>(text[at + k]);
-    const long long edges = static_cast<std::int32_t>(word);
-    return edges >= -max_off_edges && edges <= max_off_edges;
+    edges = static_cast<std::int32_t>(word);
   }
-  tokens.erase(tokens.begin());  // the keyword; the counts may span lines
-  while (tokens.size() <= before_edges && lines.next(line)) {
-    const auto more = split(strip_comment(line));
-    tokens.insert(tokens.end(), more.begin(), more.end());
-  }
-  long long edges = 0;
-  if (tokens.size() <= before_edges || !parse_integer(tokens[before_edges], edges)) return true;
   return edges >= -max_off_edges && edges <= max_off_edges;
 }
 

@@ -1,6 +1,7 @@
 // Fitting a proxy to a set of faces.
 #pragma once
 #include <Eigen/Core>
+#include <optional>
 #include <span>
 
 #include "hvsa/face_data.h"
@@ -38,5 +39,49 @@ Plane fit_plane_l21(const PlaneMoments& m);
 /// L2,1: 2A - 2|Σ|T|n_T|;  L2: smallest eigenvalue of the covariance.
 double plane_fit_energy_l21(const PlaneMoments& m);
 double plane_fit_energy_l2(const PlaneMoments& m);
+
+/// Parameters of the sphere, cylinder and blend fits.
+struct FitOptions {
+  /// A sphere, cylinder or blend whose radius exceeds this many times the RMS
+  /// distance of the region's barycentres to their centroid is rejected: the
+  /// region is (nearly) flat and a plane serves it (paper §3.1: A → 0).
+  double max_radius_ratio = 50.0;
+  /// Cylinder axis from curvature: rejected as isotropic when the spread of the
+  /// least-curvature directions, 1 − λ_max/trace of Σ w γγᵀ, exceeds this.
+  double max_axis_spread = 0.25;
+  /// Refine spheres and cylinders by Levenberg–Marquardt on the geometric distance.
+  bool refine = true;
+  /// Blends (paper §3.3): at most this many control points of h(t) and c(t)...
+  int blend_max_control_points = 15;
+  /// ... circles fitted to windows of this many barycentres ...
+  int blend_window = 30;
+  /// ... and rejected when std(radius)/mean(radius) exceeds this.
+  double blend_max_radius_deviation = 0.1;
+  /// Weight ω of the end linearity constraints, relative to the data weights.
+  double blend_end_weight = 100.0;
+};
+
+/// L2 energy Σ eq.(1) of the faces against a proxy.
+double l2_energy(const FaceData& faces, std::span<const int> face_ids, const Proxy& proxy);
+
+/// Pratt's sphere through the area-weighted barycentres (paper §3.1), then
+/// (options.refine) Levenberg–Marquardt on Σ|T| (|g − c| − r)². Empty when
+/// fewer than 4 faces have area, the barycentres coincide, or the radius
+/// exceeds options.max_radius_ratio × the region's RMS size (a flat region).
+std::optional<Sphere> fit_sphere(const FaceData& faces, std::span<const int> face_ids,
+                                 const FitOptions& options = {});
+
+/// Cylinder (paper §3.2 and beyond): axis candidates from the robust mean of
+/// the least-curvature directions of the region's vertices (`least_curvature`,
+/// per vertex of faces.positions; rejected when their spread exceeds
+/// options.max_axis_spread) and from the least eigenvector of the normal
+/// covariance Σ|T| n nᵀ; for each, a Pratt circle of the barycentres projected
+/// on the plane ⟂ axis, then (options.refine) Levenberg–Marquardt on the
+/// geometric distance with the radius kept positive (r = r0·e^ρ). The
+/// candidate of least L2 energy is returned; empty when no candidate is
+/// admissible (isotropic normals, radius beyond the bound, too few faces).
+std::optional<Cylinder> fit_cylinder(const FaceData& faces, std::span<const int> face_ids,
+                                     std::span<const Eigen::Vector3d> least_curvature,
+                                     const FitOptions& options = {});
 
 }  // namespace hvsa

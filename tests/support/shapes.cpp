@@ -1,7 +1,9 @@
 #include "support/shapes.h"
 
 #include <fstream>
+#include <cmath>
 #include <iomanip>
+#include <random>
 
 namespace hvsa::test {
 
@@ -71,6 +73,57 @@ Mesh cube(int n, bool open_top) {
   for (auto& t : m.triangles)
     for (int& v : t) v = remap[v];
   m.positions = unique;
+  return m;
+}
+
+Mesh sphere_cap(const Eigen::Vector3d& center, double radius, double theta_max, int rings,
+                int sectors) {
+  Mesh m;
+  m.positions.push_back(center + Eigen::Vector3d(0, 0, radius));
+  for (int i = 1; i <= rings; ++i) {
+    const double th = theta_max * i / rings;
+    for (int j = 0; j < sectors; ++j) {
+      const double ph = 2 * M_PI * j / sectors;
+      m.positions.push_back(center + radius * Eigen::Vector3d(std::sin(th) * std::cos(ph),
+                                                              std::sin(th) * std::sin(ph), std::cos(th)));
+    }
+  }
+  auto id = [&](int i, int j) { return 1 + (i - 1) * sectors + (j % sectors); };
+  for (int j = 0; j < sectors; ++j) m.triangles.push_back({0, id(1, j), id(1, j + 1)});
+  for (int i = 1; i < rings; ++i)
+    for (int j = 0; j < sectors; ++j) {
+      m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  return m;
+}
+
+Mesh cylinder_strip(double radius, double angle, double length, int around, int along) {
+  Mesh m;
+  for (int j = 0; j <= along; ++j)
+    for (int i = 0; i <= around; ++i) {
+      const double ph = angle * i / around;
+      m.positions.push_back(Eigen::Vector3d(radius * std::cos(ph), radius * std::sin(ph),
+                                            length * j / along));
+    }
+  auto id = [&](int i, int j) { return j * (around + 1) + i; };
+  for (int j = 0; j < along; ++j)
+    for (int i = 0; i < around; ++i) {
+      m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  return m;
+}
+
+Mesh transformed(Mesh m, const Eigen::Matrix3d& R, double scale, const Eigen::Vector3d& t) {
+  for (auto& p : m.positions) p = scale * (R * p) + t;
+  return m;
+}
+
+Mesh with_noise(Mesh m, double sigma, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> n(0, sigma);
+  for (auto& p : m.positions) p += Eigen::Vector3d(n(rng), n(rng), n(rng));
   return m;
 }
 

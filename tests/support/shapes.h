@@ -15,6 +15,30 @@ Mesh cube(int n = 1, bool open_top = false);
 Mesh plane_grid(int n, const Eigen::Vector3d& origin, const Eigen::Vector3d& u,
                 const Eigen::Vector3d& v);
 
+/// Sphere cap of polar angle theta_max around +z (rings × sectors quads,
+/// a fan at the pole), vertices exactly on the sphere.
+Mesh sphere_cap(const Eigen::Vector3d& center, double radius, double theta_max, int rings,
+                int sectors);
+
+/// Strip of the cylinder x² + y² = r² (axis z), angles [0, angle], z in
+/// [0, length], vertices exactly on the cylinder.
+Mesh cylinder_strip(double radius, double angle, double length, int around, int along);
+
+/// Height field z = f(x, y) on [-h, h]², n × n quads.
+template <class F>
+Mesh height_field(int n, double h, F&& f) {
+  Mesh m = plane_grid(n, Eigen::Vector3d(-h, -h, 0), Eigen::Vector3d(2 * h, 0, 0),
+                      Eigen::Vector3d(0, 2 * h, 0));
+  for (auto& p : m.positions) p.z() = f(p.x(), p.y());
+  return m;
+}
+
+/// x ↦ scale·R·x + t for every vertex.
+Mesh transformed(Mesh m, const Eigen::Matrix3d& R, double scale, const Eigen::Vector3d& t);
+
+/// Every vertex moved by N(0, sigma²) in each coordinate, from `seed`.
+Mesh with_noise(Mesh m, double sigma, unsigned seed);
+
 /// Concatenation of two meshes (indices of b shifted).
 Mesh concatenate(const Mesh& a, const Mesh& b);
 
