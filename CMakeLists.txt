@@ -42,6 +42,7 @@ add_library(hvsa
   src/fit_cylinder.cpp
   src/adjacency.cpp
   src/partition.cpp
+  src/region_fitting.cpp
   src/seeding.cpp
   src/hybrid_vsa.cpp
   src/approximate.cpp

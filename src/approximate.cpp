@@ -30,19 +30,49 @@ Result approximate(const Mesh& mesh, const Options& options) {
   const auto t1 = Clock::now();
   vsa.initialize_seeds();
   const auto t2 = Clock::now();
-  const bool converged = vsa.run_to_convergence(options.max_iterations);
-  const auto t3 = Clock::now();
+  Result r;
+  double lloyd = 0, teleport = 0;
+  bool converged = false;
   // Teleport until three attempts in a row fail to lower the energy.
   const int attempts = options.max_teleports < 0 ? options.proxies : options.max_teleports;
-  for (int a = 0, failures = 0; a < attempts && failures < 3; ++a)
-    failures = vsa.teleport() ? 0 : failures + 1;
-  const auto t4 = Clock::now();
-  Result r = vsa.result();
+  auto run_phase = [&](const char* name) {
+    const auto a = Clock::now();
+    const int it0 = vsa.iterations();
+    converged = vsa.run_to_convergence(options.max_iterations);
+    const auto b = Clock::now();
+    int kept = 0;
+    for (int n = 0, failures = 0; n < attempts && failures < 3; ++n) {
+      const bool ok = vsa.teleport();
+      kept += ok;
+      failures = ok ? 0 : failures + 1;
+    }
+    const auto c = Clock::now();
+    lloyd += seconds(a, b);
+    teleport += seconds(b, c);
+    r.phases.push_back({name, vsa.iterations() - it0, kept, vsa.energy(), seconds(a, c)});
+  };
+  // Progressive partitioning (paper §3): planes, then spheres and cylinders,
+  // then blends, each until the energy is stable.
+  run_phase("planes");
+  const Primitives& p = options.primitives;
+  if (p.sphere || p.cylinder) {
+    vsa.set_phase(1);
+    run_phase("spheres+cylinders");
+  }
+  if (p.blend) {
+    vsa.set_phase(2);
+    run_phase("blends");
+  }
+  const auto t3 = Clock::now();
+  std::vector<PhaseReport> phases = std::move(r.phases);
+  r = vsa.result();
+  r.phases = std::move(phases);
   r.converged = converged;
   r.seconds_setup = seconds(t0, t1);
   r.seconds_seeding = seconds(t1, t2);
-  r.seconds_lloyd = seconds(t2, t3);
-  r.seconds_teleport = seconds(t3, t4);
+  r.seconds_lloyd = lloyd;
+  r.seconds_teleport = teleport;
+  (void)t3;
   return r;
 }
 

@@ -6,6 +6,7 @@
 
 #include "detail/vsa_state.h"
 #include "hvsa/approximate.h"
+#include "hvsa/curvature.h"
 #include "hvsa/errors.h"
 
 namespace hvsa {
@@ -20,7 +21,7 @@ struct HybridVsa::Impl {
   // What a step or a teleport may have to undo.
   struct Snapshot {
     std::vector<int> label;
-    std::vector<Proxy> proxies;
+    std::vector<detail::RegionProxy> proxies;
     std::vector<double> face_error, region_energy;
     double energy;
   };
@@ -115,6 +116,31 @@ double HybridVsa::step() {
   return e;
 }
 
+double HybridVsa::set_phase(int phase) {
+  VsaState& s = impl_->s;
+  const Primitives& p = s.options.primitives;
+  s.allowed.plane = phase == 0 || p.plane;
+  s.allowed.sphere = phase >= 1 && p.sphere;
+  s.allowed.cylinder = phase >= 1 && p.cylinder;
+  s.allowed.blend = phase >= 2 && p.blend;
+  if (s.allowed.cylinder && s.least_curvature.empty()) {
+    Mesh local;
+    local.positions = s.faces.positions;
+    local.triangles = s.faces.triangles;
+    s.least_curvature.reserve(local.positions.size());
+    for (const auto& c : curvature_tensor(local, s.options.curvature_rings))
+      s.least_curvature.push_back(c.valid ? c.dir_least : Eigen::Vector3d::Zero());
+  }
+  impl_->rejected.clear();
+  const double before = s.energy;
+  Impl::Snapshot snap = impl_->snapshot();
+  detail::fit_proxies(s);
+  detail::evaluate_energy(s);
+  // Without planes allowed the refit may cost energy; with them it cannot.
+  if (s.allowed.plane && s.energy > before) impl_->restore(std::move(snap));
+  return s.energy;
+}
+
 bool HybridVsa::run_to_convergence(int max_iterations) {
   return impl_->converge(max_iterations, true);
 }
@@ -144,6 +170,18 @@ bool HybridVsa::teleport() {
     }
   std::sort(pairs.begin(), pairs.end());
   pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  // Beyond planes the merge cost needs a fit of the union (Pratt only, no
+  // refinement: it ranks pairs, the teleport itself is then measured).
+  const bool hybrid = s.allowed.sphere || s.allowed.cylinder || s.allowed.blend;
+  std::vector<int> offsets, region_faces, both;
+  if (hybrid) {
+    offsets.assign(k + 1, 0);
+    for (int l : s.label) ++offsets[l + 1];
+    for (int i = 0; i < k; ++i) offsets[i + 1] += offsets[i];
+    region_faces.resize(s.num_faces());
+    std::vector<int> fill(offsets.begin(), offsets.end() - 1);
+    for (int f = 0; f < s.num_faces(); ++f) region_faces[fill[s.label[f]]++] = f;
+  }
   int bi = -1, bj = -1;
   double best_cost = std::numeric_limits<double>::infinity();
   for (auto [a, b] : pairs) {
@@ -152,7 +190,13 @@ bool HybridVsa::teleport() {
       continue;
     PlaneMoments m = s.moments[a];
     m += s.moments[b];
-    const double cost = detail::fitted_energy(s, m) - s.region_energy[a] - s.region_energy[b];
+    double merged = detail::fitted_energy(s, m);
+    if (hybrid) {
+      both.assign(region_faces.begin() + offsets[a], region_faces.begin() + offsets[a + 1]);
+      both.insert(both.end(), region_faces.begin() + offsets[b], region_faces.begin() + offsets[b + 1]);
+      merged = std::min(merged, detail::fit_region(s, both, m, false).energy);
+    }
+    const double cost = merged - s.region_energy[a] - s.region_energy[b];
     if (cost < best_cost) best_cost = cost, bi = a, bj = b;
   }
   if (bi < 0) return false;
@@ -170,7 +214,7 @@ bool HybridVsa::teleport() {
   p.point = s.faces.barycenter[worst_face];
   p.normal = s.faces.normal[worst_face].squaredNorm() > 0 ? s.faces.normal[worst_face]
                                                            : Eigen::Vector3d::UnitZ();
-  s.proxies[bj] = p;
+  s.proxies[bj] = {p, false};
   detail::choose_seeds(s, forced);
   detail::flood(s);
   detail::fit_proxies(s);
@@ -210,7 +254,8 @@ Result HybridVsa::result() const {
     if (new_id[i] < 0) continue;
     Region& g = r.regions[new_id[i]];
     g.id = new_id[i];
-    g.proxy = translated(s.proxies[i], s.faces.origin);
+    g.proxy = translated(s.proxies[i].shape, s.faces.origin);
+    g.normal_flipped = s.proxies[i].flip;
     g.energy = s.region_energy[i];
   }
   for (int f = 0; f < nf; ++f) {

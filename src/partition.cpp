@@ -8,11 +8,11 @@
 
 namespace hvsa::detail {
 
-double VsaState::error(int f, const Proxy& proxy) const {
+double VsaState::error(int f, const RegionProxy& proxy) const {
   if (options.metric == Metric::L21)
-    return l21_error(proxy, faces.normal[f], faces.barycenter[f], faces.area[f]);
+    return l21_error(proxy.shape, faces.normal[f], faces.barycenter[f], faces.area[f], proxy.flip);
   const auto& t = faces.triangles[f];
-  return l2_error(proxy, faces.positions[t[0]], faces.positions[t[1]], faces.positions[t[2]],
+  return l2_error(proxy.shape, faces.positions[t[0]], faces.positions[t[1]], faces.positions[t[2]],
                   faces.area[f]);
 }
 
@@ -99,13 +99,6 @@ void flood(VsaState& s) {
 void accumulate_moments(VsaState& s) {
   s.moments.assign(s.num_proxies(), PlaneMoments{});
   for (int f = 0; f < s.num_faces(); ++f) s.moments[s.label[f]].add_face(s.faces, f);
-}
-
-void fit_proxies(VsaState& s) {
-  accumulate_moments(s);
-  for (int i = 0; i < s.num_proxies(); ++i)
-    s.proxies[i] = s.options.metric == Metric::L21 ? fit_plane_l21(s.moments[i])
-                                                   : fit_plane_l2(s.moments[i]);
 }
 
 void evaluate_energy(VsaState& s) {

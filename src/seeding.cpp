@@ -11,11 +11,11 @@
 namespace hvsa::detail {
 namespace {
 
-Proxy plane_at_face(const VsaState& s, int f) {
+RegionProxy plane_at_face(const VsaState& s, int f) {
   Plane p;
   p.point = s.faces.barycenter[f];
   p.normal = s.faces.normal[f].squaredNorm() > 0 ? s.faces.normal[f] : Eigen::Vector3d::UnitZ();
-  return p;
+  return {p, false};
 }
 
 void report(const VsaState& s, const char* phase) {

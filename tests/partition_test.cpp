@@ -83,6 +83,14 @@ void expect_valid_partition(const Mesh& mesh, const Result& r, int k, Metric met
   EXPECT_TRUE(std::isfinite(r.energy));
 }
 
+// The planar engine of CSAD04: every region a plane.
+Options planar(int k) {
+  Options o;
+  o.proxies = k;
+  o.primitives = {true, false, false, false};
+  return o;
+}
+
 Mesh load(const std::string& name) {
   const std::string path = test::find_mesh(name);
   if (path.empty()) throw std::runtime_error(name + " not found in " + test::mesh_search_path());
@@ -94,8 +102,7 @@ Mesh load(const std::string& name) {
 TEST(Partition, CubeGivesSixPlanes) {
   for (const Seeding seeding : {Seeding::Hierarchical, Seeding::Farthest, Seeding::Random}) {
     const Mesh m = test::cube(4);
-    Options o;
-    o.proxies = 6;
+    Options o = planar(6);
     o.seeding = seeding;
     const Result r = approximate(m, o);
     expect_valid_partition(m, r, 6, Metric::L21);
@@ -107,8 +114,7 @@ TEST(Partition, CubeGivesSixPlanes) {
 TEST(Partition, TwelveTriangleCubeGivesSixPlanes) {
   // The reference VSA caps k at #faces/3 and cannot do this.
   const Mesh m = test::cube(1);
-  Options o;
-  o.proxies = 6;
+  Options o = planar(6);
   const Result r = approximate(m, o);
   expect_valid_partition(m, r, 6, Metric::L21);
   EXPECT_NEAR(r.energy, 0.0, 1e-12);
@@ -117,8 +123,7 @@ TEST(Partition, TwelveTriangleCubeGivesSixPlanes) {
 TEST(Partition, OpenCubeGivesFivePlanes) {
   const Mesh m = test::cube(4, true);
   for (Metric metric : {Metric::L21, Metric::L2}) {
-    Options o;
-    o.proxies = 5;
+    Options o = planar(5);
     o.metric = metric;
     const Result r = approximate(m, o);
     expect_valid_partition(m, r, 5, metric);
@@ -129,8 +134,7 @@ TEST(Partition, OpenCubeGivesFivePlanes) {
 TEST(Partition, CgalCubeMeshes) {
   for (const char* name : {"cube.off", "cube-meshed.off"}) {
     const Mesh m = load(name);
-    Options o;
-    o.proxies = 6;
+    Options o = planar(6);
     const Result r = approximate(m, o);
     expect_valid_partition(m, r, 6, Metric::L21);
     EXPECT_NEAR(r.energy, 0.0, 1e-9) << name;
@@ -139,8 +143,7 @@ TEST(Partition, CgalCubeMeshes) {
 
 TEST(Partition, EveryComponentGetsARegion) {
   const Mesh m = test::concatenate(test::cube(2), test::translated(test::cube(2), Vector3d(5, 0, 0)));
-  Options o;
-  o.proxies = 1;
+  Options o = planar(1);
   EXPECT_THROW(approximate(m, o), InputError);
   try {
     approximate(m, o);
@@ -155,8 +158,7 @@ TEST(Partition, EveryComponentGetsARegion) {
 
 TEST(Partition, RejectsBadK) {
   const Mesh m = test::cube(1);
-  Options o;
-  o.proxies = 0;
+  Options o = planar(0);
   EXPECT_THROW(approximate(m, o), UsageError);
   o.proxies = 13;
   EXPECT_THROW(approximate(m, o), InputError);
@@ -179,8 +181,7 @@ TEST(Partition, DegenerateFacesAndNonManifoldEdges) {
   m.positions.push_back(Vector3d(9, 9, 9));
   const int lone = int(m.positions.size()) - 1;
   m.triangles.push_back({lone, lone, lone});                   // isolated, no area
-  Options o;
-  o.proxies = 7;
+  Options o = planar(7);
   const Result r = approximate(m, o);
   ASSERT_EQ(r.labels.size(), m.num_faces());
   EXPECT_EQ(r.components, 1);
@@ -192,8 +193,7 @@ TEST(Partition, DegenerateFacesAndNonManifoldEdges) {
 
 TEST(Partition, HugeCoordinatesKeepPrecision) {
   const Mesh m = test::translated(test::cube(3), Vector3d(1e8, -1e8, 1e8));
-  Options o;
-  o.proxies = 6;
+  Options o = planar(6);
   o.metric = Metric::L2;
   const Result r = approximate(m, o);
   expect_valid_partition(m, r, 6, Metric::L2);
@@ -204,8 +204,7 @@ TEST(Partition, HugeCoordinatesKeepPrecision) {
 TEST(Partition, SameSeedSameLabels) {
   const Mesh m = load("fandisk.off");
   for (const Seeding seeding : {Seeding::Hierarchical, Seeding::Random}) {
-    Options o;
-    o.proxies = 24;
+    Options o = planar(24);
     o.seeding = seeding;
     o.seed = 42;
     const Result a = approximate(m, o), b = approximate(m, o);
@@ -226,8 +225,7 @@ class RealMeshPartition : public ::testing::TestWithParam<RealCase> {};
 TEST_P(RealMeshPartition, Invariants) {
   const RealCase c = GetParam();
   const Mesh m = load(c.mesh);
-  Options o;
-  o.proxies = c.k;
+  Options o = planar(c.k);
   o.metric = c.metric;
   o.seeding = c.seeding;
   const Result r = approximate(m, o);

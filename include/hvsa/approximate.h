@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "hvsa/fit.h"
 #include "hvsa/mesh.h"
 #include "hvsa/metric.h"
 #include "hvsa/proxy.h"
@@ -28,6 +29,11 @@ struct Progress {
   double energy = 0;  ///< current total energy
 };
 
+/// The proxy types a region may take (paper §3). Planes start every run.
+struct Primitives {
+  bool plane = true, sphere = true, cylinder = true, blend = true;
+};
+
 struct Options {
   int proxies = 20;                        ///< k, the number of regions; 1 <= k <= #faces
   Metric metric = Metric::L21;             ///< error metric for partitioning and energy
@@ -37,6 +43,11 @@ struct Options {
   double tolerance = 1e-4;                 ///< stop when |E_{t-1} - E_t| <= tolerance * E_{t-1}
   int relaxations = 3;                     ///< Lloyd iterations after each seeding round
   int max_teleports = -1;                  ///< teleport attempts; -1 = up to k, 0 = none
+  /// Types allowed after the planar phase (progressive partitioning, paper §3:
+  /// planes until stable, then + spheres and cylinders, then + blends).
+  Primitives primitives;
+  FitOptions fit;                          ///< sphere, cylinder and blend fits
+  int curvature_rings = 2;                 ///< neighbourhood of the curvature tensor (cylinder axes)
   std::function<void(const Progress&)> progress;  ///< called after each step; may be empty
 };
 
@@ -44,9 +55,19 @@ struct Options {
 struct Region {
   int id = 0;
   Proxy proxy;             ///< in input coordinates
+  bool normal_flipped = false;  ///< L2,1 uses −normal_at() for this region (paper §3)
   std::vector<int> faces;  ///< mesh triangle indices, ascending
   double area = 0;
   double energy = 0;       ///< under Options::metric
+};
+
+/// One phase of progressive partitioning.
+struct PhaseReport {
+  std::string name;      ///< "planes", "spheres+cylinders", "blends"
+  int iterations = 0;    ///< Lloyd iterations (teleport runs included)
+  int teleports = 0;     ///< teleports kept
+  double energy = 0;     ///< at the end of the phase
+  double seconds = 0;
 };
 
 struct Result {
@@ -59,6 +80,7 @@ struct Result {
   int teleports = 0;                ///< teleports kept
   int teleports_tried = 0;
   int components = 0;               ///< connected components of positive area
+  std::vector<PhaseReport> phases;  ///< progressive partitioning, in order
   double seconds_setup = 0, seconds_seeding = 0, seconds_lloyd = 0, seconds_teleport = 0;
 };
 
@@ -84,6 +106,10 @@ class HybridVsa {
   void initialize_seeds();
   /// One Lloyd iteration: flood from the current proxies, refit; returns the energy.
   double step();
+  /// Allows the types of the next phase of progressive partitioning: 1 adds
+  /// spheres and cylinders, 2 adds blends (each only if options.primitives
+  /// allows it), then refits. Returns the energy.
+  double set_phase(int phase);
   /// Steps until the relative energy change is <= tolerance or `max_iterations`;
   /// a step that raises the energy is undone. Returns whether it converged.
   bool run_to_convergence(int max_iterations);

@@ -18,6 +18,20 @@ struct FloodEntry {
   int proxy;
 };
 
+/// A region's proxy, with the L2,1 normal flip of paper §3 ("Modified
+/// Metrics"): N is negated for the whole region when most of its area
+/// disagrees with the proxy's outward normal (e.g. the inside of a hole).
+struct RegionProxy {
+  Proxy shape;
+  bool flip = false;
+};
+
+/// Which proxy types a fit may choose in the current phase of progressive
+/// partitioning (paper §3): planes, then + spheres and cylinders, then + blends.
+struct AllowedTypes {
+  bool plane = true, sphere = false, cylinder = false, blend = false;
+};
+
 struct VsaState {
   Options options;
   FaceData faces;
@@ -29,7 +43,9 @@ struct VsaState {
   Random random{0};
 
   std::vector<int> label;        ///< per face: region id
-  std::vector<Proxy> proxies;    ///< per region, local frame
+  std::vector<RegionProxy> proxies;  ///< per region, local frame
+  AllowedTypes allowed;              ///< of the current phase
+  std::vector<Eigen::Vector3d> least_curvature;  ///< per vertex, filled when cylinders are first allowed
   std::vector<double> face_error;    ///< per face: error against its own proxy
   std::vector<double> region_energy; ///< per region
   double energy = 0;
@@ -45,7 +61,7 @@ struct VsaState {
   int num_faces() const { return static_cast<int>(faces.size()); }
   int num_proxies() const { return static_cast<int>(proxies.size()); }
 
-  double error(int f, const Proxy& proxy) const;
+  double error(int f, const RegionProxy& proxy) const;
 };
 
 // partition.cpp
@@ -54,8 +70,16 @@ struct VsaState {
 void choose_seeds(VsaState& s, const std::vector<int>& forced);
 /// CSAD04 flooding from s.seeds with a single priority queue; fills s.label.
 void flood(VsaState& s);
-/// Refits every proxy to its region (plane under the chosen metric).
+/// Refits every proxy to its region: the allowed type of least energy.
 void fit_proxies(VsaState& s);
+/// Best allowed proxy for a set of faces and its energy under the metric;
+/// `refine` = false skips the Levenberg–Marquardt refinements (merge costs).
+struct RegionFit {
+  RegionProxy proxy;
+  double energy;
+};
+RegionFit fit_region(const VsaState& s, std::span<const int> faces, const PlaneMoments& moments,
+                     bool refine);
 /// Per-face errors, region energies and the total energy.
 void evaluate_energy(VsaState& s);
 /// Closed-form energy of a region's faces against the best plane.

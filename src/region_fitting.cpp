@@ -1,0 +1,97 @@
+// Fitting phase of the hybrid Lloyd iteration (paper §3, "New Elements
+// Embedding"): every allowed type is fitted to a region, guided by L2, and the
+// one of least energy under the chosen metric is kept.
+#include <limits>
+
+#include "detail/vsa_state.h"
+#include "hvsa/metric.h"
+
+namespace hvsa::detail {
+namespace {
+
+// Flip N for the region when most of its area disagrees with it.
+bool majority_flip(const VsaState& s, std::span<const int> faces, const Proxy& shape) {
+  double agree = 0;
+  for (int f : faces) {
+    const double a = s.faces.area[f];
+    if (a > 0) agree += a * (s.faces.normal[f].dot(normal_at(shape, s.faces.barycenter[f])) >= 0 ? 1 : -1);
+  }
+  return agree < 0;
+}
+
+double energy_of(const VsaState& s, std::span<const int> faces, const RegionProxy& p) {
+  double e = 0;
+  for (int f : faces) e += s.error(f, p);
+  return e;
+}
+
+RegionFit candidate(const VsaState& s, std::span<const int> faces, Proxy shape) {
+  RegionProxy p{std::move(shape), false};
+  if (s.options.metric == Metric::L21 && type_of(p.shape) != ProxyType::Plane)
+    p.flip = majority_flip(s, faces, p.shape);
+  return {p, energy_of(s, faces, p)};
+}
+
+}  // namespace
+
+RegionFit fit_region(const VsaState& s, std::span<const int> faces, const PlaneMoments& moments,
+                     bool refine) {
+  const bool l21 = s.options.metric == Metric::L21;
+  const Plane plane = l21 ? fit_plane_l21(moments) : fit_plane_l2(moments);
+  RegionFit best{{plane, false}, std::numeric_limits<double>::infinity()};
+  if (s.allowed.plane || !(s.allowed.sphere || s.allowed.cylinder || s.allowed.blend))
+    best.energy = energy_of(s, faces, best.proxy);
+  FitOptions quick = s.options.fit;
+  quick.refine = false;
+  // Candidates in order of simplicity; a later type must be strictly better.
+  if (s.allowed.sphere)
+    if (auto sphere = fit_sphere(s.faces, faces, quick)) {
+      RegionFit c = candidate(s, faces, *sphere);
+      if (c.energy < best.energy) best = c;
+    }
+  if (s.allowed.cylinder)
+    if (auto cyl = fit_cylinder(s.faces, faces, s.least_curvature, quick)) {
+      RegionFit c = candidate(s, faces, *cyl);
+      if (c.energy < best.energy) best = c;
+    }
+  // Refine only the winner: Levenberg–Marquardt is the expensive part.
+  if (refine && s.options.fit.refine) {
+    std::optional<RegionFit> refined;
+    if (type_of(best.proxy.shape) == ProxyType::Sphere) {
+      if (auto sphere = fit_sphere(s.faces, faces, s.options.fit)) refined = candidate(s, faces, *sphere);
+    } else if (type_of(best.proxy.shape) == ProxyType::Cylinder) {
+      if (auto cyl = fit_cylinder(s.faces, faces, s.least_curvature, s.options.fit))
+        refined = candidate(s, faces, *cyl);
+    }
+    if (refined && refined->energy <= best.energy) best = *refined;
+  }
+  if (!std::isfinite(best.energy)) best.energy = energy_of(s, faces, best.proxy);
+  return best;
+}
+
+void fit_proxies(VsaState& s) {
+  accumulate_moments(s);
+  const int k = s.num_proxies();
+  const bool planes_only = !(s.allowed.sphere || s.allowed.cylinder || s.allowed.blend);
+  if (planes_only) {
+    for (int i = 0; i < k; ++i)
+      s.proxies[i] = {s.options.metric == Metric::L21 ? fit_plane_l21(s.moments[i])
+                                                      : fit_plane_l2(s.moments[i]),
+                      false};
+    return;
+  }
+  // Faces of each region in compressed rows.
+  std::vector<int> offsets(k + 1, 0), faces(s.num_faces());
+  for (int l : s.label) ++offsets[l + 1];
+  for (int i = 0; i < k; ++i) offsets[i + 1] += offsets[i];
+  {
+    std::vector<int> fill(offsets.begin(), offsets.end() - 1);
+    for (int f = 0; f < s.num_faces(); ++f) faces[fill[s.label[f]]++] = f;
+  }
+  for (int i = 0; i < k; ++i) {
+    const std::span<const int> region(faces.data() + offsets[i], offsets[i + 1] - offsets[i]);
+    s.proxies[i] = fit_region(s, region, s.moments[i], true).proxy;
+  }
+}
+
+}  // namespace hvsa::detail
