@@ -57,7 +57,7 @@ class Cli : public ::testing::Test {
 
 TEST_F(Cli, WritesTheFourOutputs) {
   const std::string mesh = cube_off(), out = (dir_ / "out").string();
-  const RunResult r = run("approximate " + mesh + " -k 6 -o " + out + " --quiet");
+  const RunResult r = run("approximate " + mesh + " -k 6 -o " + out + " --quiet --primitives plane");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(r.err, "") << "--quiet";
   // labels.txt: one id per input face.
@@ -128,6 +128,8 @@ TEST_F(Cli, UsageErrorsExitTwoWithOneLine) {
       {"approximate MESH -k 6 -o OUT --max-iters 0", "max-iters"},
       {"approximate MESH -k 6 -o OUT --tol -1", "tol"},
       {"approximate MESH -k 6 -o OUT --frobnicate", "frobnicate"},
+      {"approximate MESH -k 6 -o OUT --primitives plane,cone", "cone"},
+      {"approximate MESH -k 6 -o OUT --color-by mood", "mood"},
       {"transmogrify", "subcommand"},
   };
   for (const auto& c : cases) {

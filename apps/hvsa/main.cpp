@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <sstream>
 
 #include "hvsa/approximate.h"
 #include "hvsa/errors.h"
@@ -25,6 +26,8 @@ struct ApproximateArgs {
   int max_iters = 200;
   double tol = 1e-4;
   int teleports = -1;
+  std::string primitives = "plane,sphere,cylinder,blend";
+  std::string color_by = "region";
   bool quiet = false;
 };
 
@@ -44,6 +47,23 @@ int run_approximate(const ApproximateArgs& a) {
   opt.max_iterations = a.max_iters;
   opt.tolerance = a.tol;
   opt.max_teleports = a.teleports;
+  opt.primitives = {false, false, false, false};
+  {
+    std::stringstream list(a.primitives);
+    std::string name;
+    int count = 0;
+    while (std::getline(list, name, ',')) {
+      if (name == "plane") opt.primitives.plane = true;
+      else if (name == "sphere") opt.primitives.sphere = true;
+      else if (name == "cylinder") opt.primitives.cylinder = true;
+      else if (name == "blend") opt.primitives.blend = true;
+      else
+        throw hvsa::UsageError("--primitives: unknown type '" + name +
+                               "' (expected plane, sphere, cylinder or blend)");
+      ++count;
+    }
+    if (count == 0) throw hvsa::UsageError("--primitives: empty list");
+  }
   if (opt.proxies < 1) throw hvsa::UsageError("-k must be at least 1 (got " + std::to_string(a.k) + ")");
   if (opt.max_iterations < 1) throw hvsa::UsageError("--max-iters must be at least 1");
   if (fs::exists(a.outdir) && !fs::is_directory(a.outdir))
@@ -79,8 +99,13 @@ int run_approximate(const ApproximateArgs& a) {
   hvsa::cli::write_labels((fs::path(a.outdir) / "labels.txt").string(), labels);
   hvsa::cli::write_json((fs::path(a.outdir) / "proxies.json").string(),
                         hvsa::cli::proxies_json(result, labels, opt));
-  hvsa::cli::write_segmentation((fs::path(a.outdir) / "segmentation.ply").string(), mesh, result);
+  hvsa::cli::write_segmentation((fs::path(a.outdir) / "segmentation.ply").string(), mesh, result,
+                                a.color_by == "type");
 
+  nlohmann::json phases = nlohmann::json::array();
+  for (const auto& ph : result.phases)
+    phases.push_back({{"name", ph.name}, {"iterations", ph.iterations}, {"teleports", ph.teleports},
+                      {"energy", ph.energy}, {"seconds", ph.seconds}});
   std::map<std::string, int> types;
   for (const auto& r : result.regions) ++types[std::string(hvsa::type_name(r.proxy))];
   nlohmann::json report = {
@@ -97,8 +122,10 @@ int run_approximate(const ApproximateArgs& a) {
                    {"max_iters", opt.max_iterations},
                    {"tol", opt.tolerance},
                    {"relaxations", opt.relaxations},
-                   {"max_teleports", opt.max_teleports}}},
+                   {"max_teleports", opt.max_teleports},
+                   {"primitives", a.primitives}}},
       {"regions", result.regions.size()},
+      {"phases", phases},
       {"regions_by_type", types},
       {"energy", result.energy},
       {"energy_per_iteration", result.energy_history},
@@ -160,6 +187,16 @@ int main(int argc, char** argv) {
   approx->add_option("--teleports", a.teleports,
                      "Teleport attempts after convergence (-1: up to k; 0: none)")
       ->check(CLI::Range(-1, 1 << 30))
+      ->capture_default_str();
+  approx->add_option("--primitives", a.primitives,
+                     "Comma-separated proxy types a region may take after the planar phase: "
+                     "plane, sphere, cylinder, blend (progressive: planes, then spheres and "
+                     "cylinders, then blends)")
+      ->capture_default_str();
+  approx->add_option("--color-by", a.color_by,
+                     "Face colours of segmentation.ply: region (one colour per region) or type "
+                     "(gray plane, red sphere, green cylinder, blue blend)")
+      ->check(CLI::IsMember({"region", "type"}))
       ->capture_default_str();
   approx->add_flag("-q,--quiet", a.quiet, "No progress or summary on stderr");
 

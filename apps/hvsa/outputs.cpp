@@ -103,6 +103,7 @@ nlohmann::json proxies_json(const Result& result, const std::vector<int>& input_
     list.push_back({{"id", r.id},
                     {"type", std::string(type_name(r.proxy))},
                     {"parameters", proxy_parameters(r.proxy)},
+                    {"normal_flipped", r.normal_flipped},
                     {"face_count", faces[r.id].size()},
                     {"area", r.area},
                     {"energy", r.energy},
@@ -120,9 +121,22 @@ void write_json(const std::string& path, const nlohmann::json& j) {
   write_file_atomically(path, j.dump(1) + "\n");
 }
 
-void write_segmentation(const std::string& path, const Mesh& mesh, const Result& result) {
+std::array<std::uint8_t, 3> type_color(ProxyType type) {
+  switch (type) {
+    case ProxyType::Plane: return {160, 160, 160};
+    case ProxyType::Sphere: return {220, 40, 40};
+    case ProxyType::Cylinder: return {40, 180, 60};
+    case ProxyType::Blend: return {50, 80, 220};
+  }
+  return {255, 255, 255};
+}
+
+void write_segmentation(const std::string& path, const Mesh& mesh, const Result& result,
+                        bool by_type) {
   std::vector<std::array<std::uint8_t, 3>> colors(mesh.num_faces());
-  for (std::size_t f = 0; f < mesh.num_faces(); ++f) colors[f] = region_color(result.labels[f]);
+  for (std::size_t f = 0; f < mesh.num_faces(); ++f)
+    colors[f] = by_type ? type_color(type_of(result.regions[result.labels[f]].proxy))
+                        : region_color(result.labels[f]);
   write_colored_ply(path, mesh, colors);
 }
 

@@ -20,7 +20,10 @@ void write_labels(const std::string& path, const std::vector<int>& labels);
 nlohmann::json proxies_json(const Result& result, const std::vector<int>& input_labels,
                             const Options& options);
 void write_json(const std::string& path, const nlohmann::json& j);
-void write_segmentation(const std::string& path, const Mesh& mesh, const Result& result);
+/// Colours by region, or by proxy type with the paper's colours.
+void write_segmentation(const std::string& path, const Mesh& mesh, const Result& result,
+                        bool by_type = false);
+std::array<std::uint8_t, 3> type_color(ProxyType type);
 
 std::string metric_name(Metric m);
 std::string seeding_name(Seeding s);
