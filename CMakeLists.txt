@@ -40,6 +40,7 @@ add_library(hvsa
   src/fit.cpp
   src/fit_sphere.cpp
   src/fit_cylinder.cpp
+  src/fit_blend.cpp
   src/adjacency.cpp
   src/partition.cpp
   src/region_fitting.cpp

@@ -61,9 +61,18 @@ ClosestOnCurve closest_on_extended_curve(std::span<const Eigen::Vector3d> contro
     const double d = (q - p).norm();
     if (d < best.distance) best = {q, t, d};
   };
+  // Start from the nearer end so that far segments are skipped at once.
+  consider(control.front(), 0.0);
+  consider(control.back(), 1.0);
   for (int j = 0; j < segments; ++j) {
     Eigen::Vector3d b0, b1, b2;
     bezier(control, j, b0, b1, b2);
+    // The segment lies in the convex hull of b0, b1, b2: skip it when a ball
+    // around them is farther than the best point so far.
+    const Eigen::Vector3d mid = (b0 + b1 + b2) / 3.0;
+    const double reach = std::sqrt(std::max({(b0 - mid).squaredNorm(), (b1 - mid).squaredNorm(),
+                                             (b2 - mid).squaredNorm()}));
+    if ((p - mid).norm() - reach > best.distance) continue;
     // b(u) = b0 + 2u e1 + u² e2, e1 = b1 - b0, e2 = b0 - 2 b1 + b2.
     const Eigen::Vector3d e1 = b1 - b0, e2 = b0 - 2 * b1 + b2, r = b0 - p;
     // g(u) = (b(u) - p)·b'(u)/2 = c3 u³ + c2 u² + c1 u + c0.

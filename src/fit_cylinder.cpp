@@ -32,10 +32,7 @@ bool mean_direction(const std::vector<Eigen::Vector3d>& dirs, const std::vector<
   return true;
 }
 
-struct Candidate {
-  Cylinder cylinder;
-  double energy;
-};
+Cylinder refine_cylinder(Cylinder c, const detail::L2Residuals& l2);
 
 // Circle fit in the plane ⟂ axis, then geometric refinement.
 std::optional<Cylinder> cylinder_for_axis(const std::vector<Eigen::Vector3d>& g,
@@ -59,6 +56,12 @@ std::optional<Cylinder> cylinder_for_axis(const std::vector<Eigen::Vector3d>& g,
   // cross-section: a long thin strip of a big cylinder is still a cylinder.
   Cylinder c{centroid + circle->center.x() * u + circle->center.y() * v, axis, circle->radius};
   if (!options.refine) return c;
+  return refine_cylinder(c, l2);
+}
+
+// Levenberg–Marquardt on eq. (1) from a starting cylinder.
+Cylinder refine_cylinder(Cylinder c, const detail::L2Residuals& l2) {
+  const Eigen::Vector3d axis = c.axis, u = axis.unitOrthogonal(), v = axis.cross(u);
   const double r0 = c.radius;
   const Eigen::Vector3d p0 = c.point;
   // x = (axis tilt along u, v; point shift along u, v in units of r0; log radius ratio).
@@ -129,13 +132,20 @@ std::optional<Cylinder> fit_cylinder(const FaceData& d, std::span<const int> fac
   if (tr > 0 && es.eigenvalues()(1) > 1e-8 * tr) axes.push_back(es.eigenvectors().col(0));
 
   const detail::L2Residuals l2(d, face_ids);
+  // Candidates compared before refinement; only the best is refined.
+  FitOptions quick = options;
+  quick.refine = false;
   std::optional<Cylinder> best;
   double best_energy = std::numeric_limits<double>::infinity();
   for (const auto& axis : axes) {
-    auto c = cylinder_for_axis(g, w, axis.normalized(), l2, options);
+    auto c = cylinder_for_axis(g, w, axis.normalized(), l2, quick);
     if (!c || c->radius > options.max_radius_ratio * size) continue;
     const double e = l2_energy(d, face_ids, *c);
     if (e < best_energy) best_energy = e, best = c;
+  }
+  if (best && options.refine) {
+    const Cylinder refined = refine_cylinder(*best, l2);
+    if (refined.radius <= options.max_radius_ratio * size) best = refined;
   }
   return best;
 }

@@ -54,6 +54,11 @@ RegionFit fit_region(const VsaState& s, std::span<const int> faces, const PlaneM
       RegionFit c = candidate(s, faces, *cyl);
       if (c.energy < best.energy) best = c;
     }
+  if (s.allowed.blend && refine)
+    if (auto blend = fit_blend(s.faces, faces, s.options.fit)) {
+      RegionFit c = candidate(s, faces, std::move(*blend));
+      if (c.energy < best.energy) best = std::move(c);
+    }
   // Refine only the winner: Levenberg–Marquardt is the expensive part.
   if (refine && s.options.fit.refine) {
     std::optional<RegionFit> refined;

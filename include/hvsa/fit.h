@@ -84,4 +84,19 @@ std::optional<Cylinder> fit_cylinder(const FaceData& faces, std::span<const int>
                                      std::span<const Eigen::Vector3d> least_curvature,
                                      const FitOptions& options = {});
 
+/// Rolling-ball blend (paper §3.3): (1) a clamped uniform quadratic B-spline
+/// h(t) with at most options.blend_max_control_points control points through
+/// the barycentres, parameters from the projection on their least-squares line
+/// (or, for ring-shaped regions, their angle around the centroid, whichever
+/// fits better), with the end linearity constraints ω(p0 − 2p1 + p2) = 0 and
+/// ω(pn−2 − 2pn−1 + pn) = 0; (2) parameters corrected so that g − h(t) ⟂ h′(t),
+/// barycentres sorted by t and windows of options.blend_window of them
+/// projected on the plane through h(t_mid) ⟂ h′(t_mid), a Pratt circle in each;
+/// (3) rejected when std/mean of the radii exceeds
+/// options.blend_max_radius_deviation, else the centre trajectory c(t) fitted
+/// as another B-spline to the circle centres and r = their mean radius.
+/// Empty when the region has fewer than two windows of faces or a step fails.
+std::optional<Blend> fit_blend(const FaceData& faces, std::span<const int> face_ids,
+                               const FitOptions& options = {});
+
 }  // namespace hvsa

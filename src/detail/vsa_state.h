@@ -73,7 +73,8 @@ void flood(VsaState& s);
 /// Refits every proxy to its region: the allowed type of least energy.
 void fit_proxies(VsaState& s);
 /// Best allowed proxy for a set of faces and its energy under the metric;
-/// `refine` = false skips the Levenberg–Marquardt refinements (merge costs).
+/// `refine` = false gives a quick estimate for merge costs: no
+/// Levenberg–Marquardt refinement and no blend.
 struct RegionFit {
   RegionProxy proxy;
   double energy;
