@@ -71,7 +71,8 @@ std::vector<double> line_parameters(const std::vector<Eigen::Vector3d>& g, const
 // directions, cut at the largest angular gap: for ring-shaped regions (a
 // fillet around a boss), where a line projection folds the ring onto itself.
 std::vector<double> angle_parameters(const std::vector<Eigen::Vector3d>& g,
-                                     const Eigen::Vector3d& centroid, const Eigen::Matrix3d& basis) {
+                                     const Eigen::Vector3d& centroid, const Eigen::Matrix3d& basis,
+                                     double& largest_gap) {
   const int n = static_cast<int>(g.size());
   std::vector<double> a(n);
   for (int i = 0; i < n; ++i) {
@@ -83,6 +84,7 @@ std::vector<double> angle_parameters(const std::vector<Eigen::Vector3d>& g,
   double gap = sorted.front() + 2 * M_PI - sorted.back(), cut = sorted.front();
   for (int i = 1; i < n; ++i)
     if (sorted[i] - sorted[i - 1] > gap) gap = sorted[i] - sorted[i - 1], cut = sorted[i];
+  largest_gap = gap;
   const double span = 2 * M_PI - gap;
   std::vector<double> t(n);
   for (int i = 0; i < n; ++i) {
@@ -103,6 +105,89 @@ double curve_residual(const std::vector<Eigen::Vector3d>& g, const std::vector<d
     e += w[i] * c.distance * c.distance;
   }
   return e;
+}
+
+// Gauss–Newton on the geometric distance of the corners, Σ w (|x − c(t*)| − r)²,
+// over all control points and the radius, with the foot points t* held fixed
+// in each step (the distance's derivative along the curve vanishes there, so
+// the Jacobian is exact to first order). On the rays beyond the ends the foot
+// point depends on the two end control points only. The end linearity
+// constraints are kept as weighted rows; a step that does not lower the cost
+// ends the refinement.
+void refine_blend(Blend& b, const std::vector<Eigen::Vector3d>& x, const std::vector<double>& w,
+                  double end_weight, int iterations) {
+  const int nc = static_cast<int>(b.control.size()), n = 3 * nc + 1, segments = nc - 2;
+  auto cost_of = [&](const Blend& c) {
+    double e = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      const double d = detail::closest_on_extended_curve(c.control, x[i]).distance - c.radius;
+      e += w[i] * d * d;
+    }
+    return e;
+  };
+  double cost = cost_of(b);
+  double wsum = 0;
+  for (double v : w) wsum += v;
+  for (int it = 0; it < iterations; ++it) {
+    Eigen::MatrixXd JtJ = Eigen::MatrixXd::Zero(n, n);
+    Eigen::VectorXd Jtr = Eigen::VectorXd::Zero(n);
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      const auto foot = detail::closest_on_extended_curve(b.control, x[i]);
+      if (!(foot.distance > 0)) continue;
+      const Eigen::Vector3d u = (x[i] - foot.point) / foot.distance;
+      // c(t*) as a combination of control points.
+      int idx[3];
+      double wt[3];
+      int count = 0;
+      if (foot.t < 0) {
+        const double s = -foot.t * 2 * segments;
+        idx[0] = 0, wt[0] = 1 + s, idx[1] = 1, wt[1] = -s, count = 2;
+      } else if (foot.t > 1) {
+        const double s = (foot.t - 1) * 2 * segments;
+        idx[0] = nc - 1, wt[0] = 1 + s, idx[1] = nc - 2, wt[1] = -s, count = 2;
+      } else {
+        const int j = detail::quadratic_basis(nc, foot.t, wt);
+        idx[0] = j, idx[1] = j + 1, idx[2] = j + 2, count = 3;
+      }
+      // r_i = |x − c| − r;  ∂r_i/∂P_k = −wt_k uᵀ,  ∂r_i/∂r = −1.
+      Eigen::VectorXd row = Eigen::VectorXd::Zero(n);
+      for (int a = 0; a < count; ++a) row.segment<3>(3 * idx[a]) += -wt[a] * u;
+      row(n - 1) = -1;
+      const double r = foot.distance - b.radius;
+      JtJ.noalias() += w[i] * row * row.transpose();
+      Jtr.noalias() += w[i] * r * row;
+    }
+    // End linearity rows ω(P0 − 2P1 + P2) = 0, ω(Pn−2 − 2Pn−1 + Pn) = 0, per coordinate.
+    const double omega2 = end_weight * wsum / nc;
+    for (int end = 0; end < 2; ++end) {
+      const int j = end == 0 ? 0 : nc - 3;
+      const Eigen::Vector3d second = b.control[j] - 2 * b.control[j + 1] + b.control[j + 2];
+      for (int c = 0; c < 3; ++c) {
+        Eigen::VectorXd row = Eigen::VectorXd::Zero(n);
+        row(3 * j + c) = 1, row(3 * (j + 1) + c) = -2, row(3 * (j + 2) + c) = 1;
+        JtJ.noalias() += omega2 * row * row.transpose();
+        Jtr.noalias() += omega2 * second(c) * row;
+      }
+    }
+    JtJ.diagonal().array() += 1e-9 * (JtJ.diagonal().maxCoeff() + 1e-300);
+    const Eigen::VectorXd step = JtJ.ldlt().solve(-Jtr);
+    if (!step.allFinite()) return;
+    // Backtracking: halve the step until the cost falls (foot points move).
+    Blend trial;
+    double c = INFINITY;
+    for (double scale = 1.0; scale > 1e-3; scale *= 0.5) {
+      trial = b;
+      for (int k = 0; k < nc; ++k) trial.control[k] += scale * step.segment<3>(3 * k);
+      trial.radius += scale * step(n - 1);
+      if (!(trial.radius > 0)) continue;
+      c = cost_of(trial);
+      if (c < cost) break;
+    }
+    if (!(c < cost)) return;
+    const bool tiny = cost - c <= 1e-12 * cost;
+    b = std::move(trial), cost = c;
+    if (tiny) return;
+  }
 }
 
 }  // namespace
@@ -134,9 +219,14 @@ std::optional<Blend> fit_blend(const FaceData& d, std::span<const int> face_ids,
   std::vector<Eigen::Vector3d> h;
   std::vector<double> t;
   double best = INFINITY;
-  for (int init = 0; init < 2; ++init) {
-    std::vector<double> ti = init == 0 ? line_parameters(g, w, centroid, basis)
-                                       : angle_parameters(g, centroid, basis);
+  // A ring (points all around their centroid, two comparable principal
+  // spreads) is parameterised by angle; anything else by its line. Residuals
+  // cannot choose: a folded curve through a strip can fit it closely.
+  double gap = 2 * M_PI;
+  const std::vector<double> by_angle = angle_parameters(g, centroid, basis, gap);
+  const bool ring = gap < 0.5 * M_PI && es.eigenvalues()(1) > 0.25 * es.eigenvalues()(2);
+  {
+    std::vector<double> ti = ring ? by_angle : line_parameters(g, w, centroid, basis);
     std::vector<Eigen::Vector3d> hi;
     double e = INFINITY;
     // Fit, correct the parameters, fit again (the paper's step 2 correction,
@@ -174,12 +264,28 @@ std::optional<Blend> fit_blend(const FaceData& d, std::span<const int> face_ids,
     if (!circle) continue;
     centers.push_back(o + circle->center.x() * e1 + circle->center.y() * e2);
     radii.push_back(circle->radius);
-    center_t.push_back(tm);
+      center_t.push_back(tm);
     center_w.push_back(1.0);
   }
   if (centers.size() < 2) return std::nullopt;
 
-  // (3) Consistent radii, then the centre trajectory.
+  // (3) Consistent radii, then the centre trajectory. Windows at the ends mix
+  // barycentres whose parameters were clamped to 0 or 1 and give wrong
+  // circles: windows off the median radius by more than 25 % are dropped
+  // first, and at least half of them must remain.
+  std::vector<double> sorted_r = radii;
+  std::nth_element(sorted_r.begin(), sorted_r.begin() + sorted_r.size() / 2, sorted_r.end());
+  const double median = sorted_r[sorted_r.size() / 2];
+  {
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < radii.size(); ++i)
+      if (std::abs(radii[i] - median) <= 0.25 * median) {
+        radii[kept] = radii[i], centers[kept] = centers[i], center_t[kept] = center_t[i];
+        ++kept;
+      }
+    if (kept < 2 || 2 * kept < radii.size()) return std::nullopt;
+    radii.resize(kept), centers.resize(kept), center_t.resize(kept), center_w.resize(kept);
+  }
   const double rmean = std::accumulate(radii.begin(), radii.end(), 0.0) / radii.size();
   double var = 0;
   for (double r : radii) var += (r - rmean) * (r - rmean);
@@ -201,6 +307,16 @@ std::optional<Blend> fit_blend(const FaceData& d, std::span<const int> face_ids,
   if (!((blend.control[1] - blend.control[0]).norm() > 0) ||
       !((blend.control.back() - blend.control[blend.control.size() - 2]).norm() > 0))
     return std::nullopt;
+  if (options.refine) {
+    std::vector<Eigen::Vector3d> corners;
+    std::vector<double> cw;
+    for (int f : face_ids)
+      if (d.area[f] > 0)
+        for (int v : d.triangles[f]) corners.push_back(d.positions[v]), cw.push_back(d.area[f] / 3);
+    refine_blend(blend, corners, cw, options.blend_end_weight, options.blend_refine_iterations);
+    for (const auto& c : blend.control)
+      if (!c.allFinite()) return std::nullopt;
+  }
   return blend;
 }
 

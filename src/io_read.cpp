@@ -653,8 +653,7 @@ std::optional<Problem> check_ply_header(std::string_view bytes) {
       if (!p->list ||
           (p->type != "int" && p->type != "int32" && p->type != "uint" && p->type != "uint32"))
         return Problem{p->line, "PLY face property '" + p->name +
-                                    "' must be a list of int or "
-                                    "uint (got " +
+                                    "' must be a list of int or uint (got " +
                                     (p->list ? "list of " + p->type : p->type) + ")"};
     } else if (e.name == "halfedge") {
       for (const char* end : {"source", "target"}) {
@@ -849,9 +848,10 @@ void orient(Soup& soup) {
       if (v >= vertex_count) v = copy_of[v - vertex_count];
   soup.points.resize(vertex_count);
 
-  // Components of polygons glued along edges used exactly twice, in opposite directions.
-  std::vector<std::tuple<std::size_t, std::size_t, std::size_t, bool>>
-      edges;  // (a, b, polygon, a->b)
+  // Components of polygons glued along edges used exactly twice, in opposite
+  // directions. An edge use: (smaller vertex, larger vertex, polygon, runs upwards).
+  using EdgeUse = std::tuple<std::size_t, std::size_t, std::size_t, bool>;
+  std::vector<EdgeUse> edges;
   for (std::size_t p = 0; p < polygons.size(); ++p) {
     const Polygon& polygon = polygons[p];
     for (std::size_t k = 0; k < polygon.size(); ++k) {

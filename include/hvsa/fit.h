@@ -59,6 +59,10 @@ struct FitOptions {
   double blend_max_radius_deviation = 0.1;
   /// Weight ω of the end linearity constraints, relative to the data weights.
   double blend_end_weight = 100.0;
+  /// Gauss–Newton steps on the corners' geometric distance after the paper's
+  /// three steps (beyond the paper; 0 = none). Each costs a closest-point
+  /// query per corner.
+  int blend_refine_iterations = 10;
 };
 
 /// L2 energy Σ eq.(1) of the faces against a proxy.
