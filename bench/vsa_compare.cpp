@@ -31,6 +31,7 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "hvsa/hvsa.h"
@@ -267,12 +268,14 @@ struct ToolRun {
   int proxies = 0;              // as reported by the tool
   double own_energy = 0;        // as reported by the tool
   int teleports = 0, teleports_tried = 0;  // hvsa only
+  int non_planes = 0;                      // hvsa only: regions whose proxy is not a Plane
   std::vector<std::int64_t> labels;
 };
 
 ToolRun run_hvsa(const hvsa::Mesh& mesh, int k) {
-  hvsa::Options options;  // all defaults but k
+  hvsa::Options options;  // all defaults but k, and planes only: this compares the planar engine
   options.proxies = k;
+  options.primitives = {true, false, false, false};
   ToolRun r;
   const auto t0 = Clock::now();
   const hvsa::Result result = hvsa::approximate(mesh, options);
@@ -286,6 +289,8 @@ ToolRun run_hvsa(const hvsa::Mesh& mesh, int k) {
   r.own_energy = result.energy;
   r.teleports = result.teleports;
   r.teleports_tried = result.teleports_tried;
+  for (const auto& region : result.regions)
+    if (!std::holds_alternative<hvsa::Plane>(region.proxy)) ++r.non_planes;
   r.labels.assign(result.labels.begin(), result.labels.end());
   return r;
 }
@@ -463,7 +468,8 @@ std::string report(const Config& c, const std::vector<Row>& rows) {
   o << "Setup. Each mesh is read once with `CGAL::IO::read_polygon_mesh` into a "
        "`CGAL::Surface_mesh`; the `hvsa::Mesh` is built from it (same vertices, same "
        "triangles, same corner order), so both tools see the same mesh. Metric L2,1 for all.\n\n"
-       "- **hvsa**: `hvsa::approximate(mesh, opts)` with `opts.proxies = k`, every other option "
+       "- **hvsa**: `hvsa::approximate(mesh, opts)` with `opts.proxies = k` and "
+       "`opts.primitives = {plane only}` (this compares the planar engine), every other option "
        "default (hierarchical seeding, 3 relaxations, tolerance 1e-4, up to 200 iterations, "
        "teleports up to k).\n"
        "- **CGAL-hier / CGAL-incr**: `L21_metric_plane_proxy` + `Variational_shape_approximation`, "
@@ -614,6 +620,9 @@ std::string report(const Config& c, const std::vector<Row>& rows) {
                         " faces unlabelled.");
       if (!s->run.converged)
         notes.push_back(where + ": " + name + " stopped at its iteration cap, not converged.");
+      if (s->run.non_planes)
+        notes.push_back(where + ": " + name + " has " + std::to_string(s->run.non_planes) +
+                        " non-plane regions.");
       if (!s->labels_stable)
         notes.push_back(where + ": " + name + " gave different labels in different repeats.");
       const double rel = std::abs(s->run.own_energy - s->shared.energy) /
