@@ -10,5 +10,7 @@ ctest --test-dir build/release --output-on-failure -j "$jobs"
 echo "== Debug tests under AddressSanitizer + UBSan" >&2
 cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=Debug -DHVSA_SANITIZE=ON >/dev/null
 cmake --build build/asan -j "$jobs"
+# The real-mesh hybrid runs (label "slow") take minutes under the sanitizers
+# and reach no code the other tests do not; the Release run has them.
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-  ctest --test-dir build/asan --output-on-failure -j "$jobs"
+  ctest --test-dir build/asan --output-on-failure -j "$jobs" -LE slow

@@ -6,7 +6,12 @@ include(GoogleTest)
 set(HVSA_CGAL_MESHES "${PROJECT_SOURCE_DIR}/data/cgal/data/meshes" CACHE PATH "CGAL's meshes")
 set(HVSA_SHARED_MESHES "${PROJECT_SOURCE_DIR}/../shared/data/meshes" CACHE PATH "Developer meshes")
 
+# hvsa_test(NAME sources... [LABELS l...]): one GoogleTest executable, its
+# tests discovered by CTest. Label "slow" marks real-mesh runs that the
+# sanitizer build skips (they exercise no code the fast tests do not).
 function(hvsa_test name)
+  cmake_parse_arguments(T "" "" "LABELS" ${ARGN})
+  set(ARGN ${T_UNPARSED_ARGUMENTS})
   add_executable(${name} ${name}.cpp ${ARGN})
   target_link_libraries(${name} PRIVATE hvsa GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
@@ -14,7 +19,7 @@ function(hvsa_test name)
   target_compile_definitions(${name} PRIVATE
     HVSA_CGAL_MESHES="${HVSA_CGAL_MESHES}" HVSA_SHARED_MESHES="${HVSA_SHARED_MESHES}"
     HVSA_CLI="$<TARGET_FILE:hvsa_cli>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS "${T_LABELS}")
 endfunction()
 
 hvsa_test(fit_test support/shapes.cpp)
@@ -22,6 +27,7 @@ hvsa_test(metric_test support/shapes.cpp)
 hvsa_test(partition_test support/shapes.cpp support/meshes.cpp)
 hvsa_test(primitive_fit_test support/shapes.cpp)
 hvsa_test(blend_fit_test support/shapes.cpp)
+hvsa_test(hybrid_test support/shapes.cpp support/meshes.cpp LABELS slow)
 hvsa_test(io_test)
 hvsa_test(cli_test support/shapes.cpp)
 target_link_libraries(cli_test PRIVATE nlohmann_json::nlohmann_json)

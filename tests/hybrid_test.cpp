@@ -1,0 +1,106 @@
+// The hybrid engine on real meshes: with the right primitive per region the
+// L2 energy falls below the planar engine's at the same k (paper §4).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "hvsa/approximate.h"
+#include "hvsa/io.h"
+#include "support/meshes.h"
+#include "support/shapes.h"
+
+using namespace hvsa;
+
+namespace {
+
+struct Case {
+  const char* mesh;
+  int k;
+  bool shared_only;  // only in ../shared: skipped, saying so, when absent
+};
+
+void expect_valid(const Result& r) {
+  ASSERT_TRUE(std::isfinite(r.energy));
+  for (const auto& g : r.regions) {
+    EXPECT_TRUE(is_valid(g.proxy)) << "region " << g.id << " " << type_name(g.proxy);
+    EXPECT_TRUE(std::isfinite(g.energy));
+    std::visit(
+        [&](const auto& p) {
+          using T = std::decay_t<decltype(p)>;
+          if constexpr (!std::is_same_v<T, Plane>) {
+            EXPECT_GT(p.radius, 0.0);
+            EXPECT_TRUE(std::isfinite(p.radius));
+          }
+        },
+        g.proxy);
+  }
+}
+
+class RealMeshHybrid : public ::testing::TestWithParam<Case> {};
+
+TEST_P(RealMeshHybrid, L2EnergyBelowPlanarAtSameK) {
+  const Case c = GetParam();
+  const std::string path = test::find_mesh(c.mesh);
+  if (path.empty()) {
+    if (c.shared_only) GTEST_SKIP() << c.mesh << " is only in ../shared/data/meshes, not present here";
+    FAIL() << c.mesh << " not found in " << test::mesh_search_path();
+  }
+  const Mesh m = read_mesh(path);
+  Options planar;
+  planar.proxies = c.k;
+  planar.metric = Metric::L2;
+  planar.primitives = {true, false, false, false};
+  Options hybrid = planar;
+  hybrid.primitives = {};
+  const Result p = approximate(m, planar), h = approximate(m, hybrid);
+  expect_valid(h);
+  EXPECT_LT(h.energy, p.energy) << c.mesh << ": hybrid " << h.energy << " planar " << p.energy;
+  EXPECT_EQ(int(h.regions.size()), c.k);
+  // The progressive phases ran in order and never raised the energy.
+  ASSERT_EQ(h.phases.size(), 3u);
+  EXPECT_EQ(h.phases[0].name, "planes");
+  for (std::size_t i = 1; i < h.phases.size(); ++i) EXPECT_LE(h.phases[i].energy, h.phases[i - 1].energy);
+  // L2,1 too: the default metric.
+  Options hybrid21 = hybrid;
+  hybrid21.metric = Metric::L21;
+  const Result h21 = approximate(m, hybrid21);
+  expect_valid(h21);
+}
+
+INSTANTIATE_TEST_SUITE_P(Meshes, RealMeshHybrid,
+                         ::testing::Values(Case{"fandisk.off", 24, false},
+                                           Case{"mech-holes-shark.off", 30, false},
+                                           Case{"couplingdown.off", 30, false},
+                                           Case{"anchor_dense.off", 30, false},
+                                           Case{"rocker-arm.off", 30, true},
+                                           Case{"bunny00.off", 31, false}),
+                         [](const auto& test_info) {
+                           std::string n = test_info.param.mesh;
+                           for (char& ch : n)
+                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                           return n + "_k" + std::to_string(test_info.param.k);
+                         });
+
+TEST(Hybrid, SphereMeshBecomesOneSphere) {
+  const std::string path = test::find_mesh("sphere.off");
+  ASSERT_FALSE(path.empty()) << "sphere.off not found in " << test::mesh_search_path();
+  const Mesh m = read_mesh(path);
+  Options o;
+  o.proxies = 1;
+  const Result r = approximate(m, o);
+  ASSERT_EQ(r.regions.size(), 1u);
+  EXPECT_EQ(type_of(r.regions[0].proxy), ProxyType::Sphere);
+}
+
+TEST(Hybrid, CylinderStripWithPlanesOff) {
+  // Only cylinders allowed after the planar phase: a cylinder strip is one.
+  const Mesh m = test::cylinder_strip(1.0, 3.0, 2.0, 30, 10);
+  Options o;
+  o.proxies = 1;
+  o.primitives = {false, false, true, false};
+  const Result r = approximate(m, o);
+  ASSERT_EQ(type_of(r.regions[0].proxy), ProxyType::Cylinder);
+  EXPECT_NEAR(std::get<Cylinder>(r.regions[0].proxy).radius, 1.0, 1e-6);
+}
+
+}  // namespace
