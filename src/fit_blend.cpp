@@ -149,13 +149,19 @@ void refine_blend(Blend& b, const std::vector<Eigen::Vector3d>& x, const std::ve
         const int j = detail::quadratic_basis(nc, foot.t, wt);
         idx[0] = j, idx[1] = j + 1, idx[2] = j + 2, count = 3;
       }
-      // r_i = |x − c| − r;  ∂r_i/∂P_k = −wt_k uᵀ,  ∂r_i/∂r = −1.
-      Eigen::VectorXd row = Eigen::VectorXd::Zero(n);
-      for (int a = 0; a < count; ++a) row.segment<3>(3 * idx[a]) += -wt[a] * u;
-      row(n - 1) = -1;
+      // r_i = |x − c| − r;  ∂r_i/∂P_k = −wt_k uᵀ,  ∂r_i/∂r = −1. The row has
+      // at most 3·3 + 1 non-zeros: accumulate only those.
+      int col[10];
+      double val[10];
+      int nz = 0;
+      for (int a = 0; a < count; ++a)
+        for (int c = 0; c < 3; ++c) col[nz] = 3 * idx[a] + c, val[nz++] = -wt[a] * u(c);
+      col[nz] = n - 1, val[nz++] = -1;
       const double r = foot.distance - b.radius;
-      JtJ.noalias() += w[i] * row * row.transpose();
-      Jtr.noalias() += w[i] * r * row;
+      for (int a = 0; a < nz; ++a) {
+        Jtr(col[a]) += w[i] * r * val[a];
+        for (int c = 0; c < nz; ++c) JtJ(col[a], col[c]) += w[i] * val[a] * val[c];
+      }
     }
     // End linearity rows ω(P0 − 2P1 + P2) = 0, ω(Pn−2 − 2Pn−1 + Pn) = 0, per coordinate.
     const double omega2 = end_weight * wsum / nc;

@@ -132,6 +132,7 @@ double HybridVsa::set_phase(int phase) {
       s.least_curvature.push_back(c.valid ? c.dir_least : Eigen::Vector3d::Zero());
   }
   impl_->rejected.clear();
+  for (auto& proxy : s.proxies) proxy.fitted_to = 0;  // new types: every region is refitted
   const double before = s.energy;
   Impl::Snapshot snap = impl_->snapshot();
   detail::fit_proxies(s);

@@ -1,6 +1,7 @@
 // Fitting phase of the hybrid Lloyd iteration (paper §3, "New Elements
 // Embedding"): every allowed type is fitted to a region, guided by L2, and the
 // one of least energy under the chosen metric is kept.
+#include <Eigen/Eigenvalues>
 #include <limits>
 
 #include "detail/vsa_state.h"
@@ -17,6 +18,23 @@ bool majority_flip(const VsaState& s, std::span<const int> faces, const Proxy& s
     if (a > 0) agree += a * (s.faces.normal[f].dot(normal_at(shape, s.faces.barycenter[f])) >= 0 ? 1 : -1);
   }
   return agree < 0;
+}
+
+// Whether the region's normals spread beyond ~2° (λ₁ of Σ|T|nnᵀ / trace).
+bool normals_bend(const VsaState& s, std::span<const int> faces) {
+  Eigen::Matrix3d c = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  double area = 0;
+  for (int f : faces) {
+    const double a = s.faces.area[f];
+    mean += a * s.faces.normal[f];
+    c += a * s.faces.normal[f] * s.faces.normal[f].transpose();
+    area += a;
+  }
+  if (!(area > 0)) return false;
+  mean /= area;
+  c = c / area - mean * mean.transpose();
+  return c.trace() > 1e-3;
 }
 
 double energy_of(const VsaState& s, std::span<const int> faces, const RegionProxy& p) {
@@ -54,8 +72,10 @@ RegionFit fit_region(const VsaState& s, std::span<const int> faces, const PlaneM
       RegionFit c = candidate(s, faces, *cyl);
       if (c.energy < best.energy) best = c;
     }
-  if (s.allowed.blend && refine)
-    if (auto blend = fit_blend(s.faces, faces, s.options.fit)) {
+  // A blend needs bent normals: a flat region (normals within about 2° of
+  // each other) is left to the plane without the costly fit.
+  if (s.allowed.blend && refine && normals_bend(s, faces))
+    if (auto blend = fit_blend(s.faces, faces, quick)) {
       RegionFit c = candidate(s, faces, std::move(*blend));
       if (c.energy < best.energy) best = std::move(c);
     }
@@ -67,6 +87,9 @@ RegionFit fit_region(const VsaState& s, std::span<const int> faces, const PlaneM
     } else if (type_of(best.proxy.shape) == ProxyType::Cylinder) {
       if (auto cyl = fit_cylinder(s.faces, faces, s.least_curvature, s.options.fit))
         refined = candidate(s, faces, *cyl);
+    } else if (type_of(best.proxy.shape) == ProxyType::Blend) {
+      if (auto blend = fit_blend(s.faces, faces, s.options.fit))
+        refined = candidate(s, faces, std::move(*blend));
     }
     if (refined && refined->energy <= best.energy) best = *refined;
   }
@@ -93,9 +116,20 @@ void fit_proxies(VsaState& s) {
     std::vector<int> fill(offsets.begin(), offsets.end() - 1);
     for (int f = 0; f < s.num_faces(); ++f) faces[fill[s.label[f]]++] = f;
   }
+  // Order-independent fingerprint of each face set (sum of mixed ids).
+  std::vector<std::uint64_t> print(k, 0);
+  for (int f = 0; f < s.num_faces(); ++f) {
+    std::uint64_t z = static_cast<std::uint64_t>(f) + 0x9e3779b97f4a7c15ull;
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    print[s.label[f]] += z ^ (z >> 31);
+  }
   for (int i = 0; i < k; ++i) {
+    const std::uint64_t fp = print[i] ^ (static_cast<std::uint64_t>(offsets[i + 1] - offsets[i]) << 40) ^ 1u;
+    if (s.proxies[i].fitted_to == fp) continue;
     const std::span<const int> region(faces.data() + offsets[i], offsets[i + 1] - offsets[i]);
     s.proxies[i] = fit_region(s, region, s.moments[i], true).proxy;
+    s.proxies[i].fitted_to = fp;
   }
 }
 

@@ -1,6 +1,7 @@
 // The state of a variational partition, shared by the flooding, the seeding
 // and the stepwise engine. All per-face data are flat arrays indexed by face.
 #pragma once
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -24,6 +25,10 @@ struct FloodEntry {
 struct RegionProxy {
   Proxy shape;
   bool flip = false;
+  /// Fingerprint of the face set the proxy was last fitted to (0: none). A
+  /// region whose faces did not change keeps its fit: fitting is
+  /// deterministic, and late Lloyd iterations move few regions.
+  std::uint64_t fitted_to = 0;
 };
 
 /// Which proxy types a fit may choose in the current phase of progressive
