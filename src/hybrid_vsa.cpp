@@ -32,6 +32,7 @@ struct HybridVsa::Impl {
     s.face_error = std::move(snap.face_error);
     s.region_energy = std::move(snap.region_energy);
     s.energy = snap.energy;
+    s.face_error_valid = true;  // snapshots are taken right after an evaluation
   }
   void report(const char* phase) const {
     if (s.options.progress) s.options.progress({phase, s.iterations, s.num_proxies(), s.energy});
@@ -70,6 +71,7 @@ void check_options(const Options& o) {
   if (!(o.tolerance >= 0.0) || !std::isfinite(o.tolerance))
     throw UsageError("tol must be a finite number >= 0");
   if (o.relaxations < 0) throw UsageError("relaxations must be >= 0");
+  if (o.teleport_iterations < 1) throw UsageError("teleport iterations must be >= 1");
 }
 }  // namespace
 
@@ -208,6 +210,7 @@ bool HybridVsa::teleport() {
   Impl::Snapshot before = im.snapshot();
   for (int& l : s.label)
     if (l == bj) l = bi;
+  s.face_error_valid = false;
   detail::fit_proxies(s);
   std::vector<int> forced(k, -1);
   forced[bj] = worst_face;
@@ -221,7 +224,7 @@ bool HybridVsa::teleport() {
   detail::fit_proxies(s);
   detail::evaluate_energy(s);
   ++s.iterations;
-  im.converge(s.options.max_iterations, false);
+  im.converge(s.options.teleport_iterations, false);
   if (s.energy < before.energy * (1.0 - 1e-12)) {
     ++im.teleports;
     s.history.push_back(s.energy);

@@ -4,14 +4,15 @@
 //
 // Pipeline:
 //   1. extension -> format, whole file read into memory;
-//   2. cheap header guards on the happy path (PLY header, OFF counts), because
-//      CGAL dereferences null pointers or allocates the announced sizes up front
-//      on some malformed headers;
+//   2. cheap guards on the happy path, where CGAL would crash, hang, allocate
+//      what a garbled file announces, or lose data: the PLY header (and its
+//      32-bit list lengths), the OFF counts, the floats of a binary STL; OBJ
+//      text is adapted (tabs, "l" lines) to what CGAL's reader takes;
 //   3. CGAL reads the soup from an in-memory stream;
 //   4. our own checks: finite coordinates, indices in range, >= 3 vertices per
 //      polygon, at least one polygon;
 //   5. only when 3. or 4. failed: a small line scanner (ASCII OFF and OBJ) or a
-//      size check (binary STL) looks for a precise message;
+//      size check (STL) looks for a precise message;
 //   6. weld identical points, orient consistently, triangulate polygons.
 //
 // What CGAL 5.5 accepts silently and we therefore check ourselves: OFF faces
@@ -19,11 +20,15 @@
 // in its range check) and index 0; OBJ "f 1 2 abc" (read as a 2-gon); PLY
 // indices out of range; PLY vertex element without x, y or z (reads 0); PLY
 // properties of an unknown type (silently dropped, so the data are misread);
-// truncated ASCII STL shorter than 84 bytes (reads as an empty file).
-// What makes CGAL crash in release builds (assertions off) and is guarded here:
-// PLY "property" before any "element", PLY x/y/z of an integer type, PLY
-// halfedge source/target not of type uint; OFF header counts far beyond the
-// file size (points and polygons are resized up front).
+// truncated ASCII STL shorter than 84 bytes (reads as an empty file); NaN in a
+// binary STL (its point map may merge the NaN point into another one).
+// What makes CGAL crash, hang or overflow with assertions off (release builds)
+// and is guarded here: PLY "property" before any "element", PLY x/y/z of an
+// integer type, PLY halfedge source/target not of type uint, PLY element
+// counts beyond the file size, PLY 32-bit list lengths beyond the file size;
+// OFF vertex/face counts, polygon sizes and edge counts beyond the file size
+// (CGAL resizes its arrays to them up front, and doubles the edge count in an
+// int). With assertions on, CGAL throws instead, which read_mesh also catches.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/OBJ.h>
 #include <CGAL/IO/OFF.h>
@@ -503,8 +508,8 @@ std::size_t ply_type_size(std::string_view t) {
 /// Walks the data of a PLY file through its lists, without storing anything,
 /// and reports a list longer than what follows it in the file.
 std::optional<Problem> check_ply_list_lengths(std::string_view bytes, std::size_t pos,
-                                              const std::vector<PlyElement>& elements, bool ascii) {
-  const bool big_endian = !ascii && bytes.find("binary_big_endian") < pos;
+                                              const std::vector<PlyElement>& elements, bool ascii,
+                                              bool big_endian) {
   std::size_t line = 1 + static_cast<std::size_t>(std::count(
                              bytes.begin(), bytes.begin() + static_cast<long>(pos), '\n'));
   const std::string past_the_end = "runs past the end of the file (truncated or garbled file)";
@@ -568,12 +573,13 @@ std::optional<Problem> check_ply_header(std::string_view bytes) {
   if (!lines.next(line) || split(line).size() != 1 || split(line)[0] != "ply")
     return Problem{1, "not a PLY file (the first line is not 'ply')"};
   if (!lines.next(line)) return Problem{0, "PLY header has no format line (truncated)"};
-  bool ascii = false;
+  bool ascii = false, big_endian = false;
   {
     const auto tokens = split(line);
     if (tokens.size() != 3 || tokens[0] != "format")
       return Problem{2, "garbled PLY header line " + quote(line) + " (expected the format)"};
     ascii = tokens[1] == "ascii";
+    big_endian = tokens[1] == "binary_big_endian";
     if (tokens[1] != "ascii" && tokens[1] != "binary_little_endian" &&
         tokens[1] != "binary_big_endian")
       return Problem{2, "unknown PLY format " + quote(tokens[1]) +
@@ -671,7 +677,7 @@ std::optional<Problem> check_ply_header(std::string_view bytes) {
   for (const PlyElement& e : elements)
     for (const PlyProperty& p : e.properties)
       if (p.list && ply_type_size(p.size_type) == 4)
-        return check_ply_list_lengths(bytes, data_start, elements, ascii);
+        return check_ply_list_lengths(bytes, data_start, elements, ascii, big_endian);
   return std::nullopt;
 }
 

@@ -36,7 +36,10 @@ void choose_seeds(VsaState& s, const std::vector<int>& forced) {
     const double a = s.faces.area[f];
     const bool has_area = a > 0.0;
     if (best_has_area[i] && !has_area) continue;
-    const double density = has_area ? s.error(f, s.proxies[i]) / a : 0.0;
+    // face_error holds the error against the current proxies when they were
+    // evaluated last (always, after a fit); otherwise compute it.
+    const double e = s.face_error_valid ? s.face_error[f] : s.error(f, s.proxies[i]);
+    const double density = has_area ? e / a : 0.0;
     if ((has_area && !best_has_area[i]) || density < best[i]) {
       best[i] = density;
       best_has_area[i] = has_area;
@@ -60,13 +63,21 @@ struct Later {
 void flood(VsaState& s) {
   const int nf = s.num_faces(), k = s.num_proxies();
   s.label.assign(nf, -1);
+  s.face_error_valid = false;
   auto& heap = s.heap;
   heap.clear();
+  // Lowest error a face has been queued with: a queued entry of higher error
+  // can never be the one that labels the face, so it is not queued at all.
+  auto& queued = s.queued_error;
+  queued.assign(nf, std::numeric_limits<double>::infinity());
   const Later later;
   auto push_neighbours = [&](int f, int i) {
     for (int g : s.adjacency.of(f))
       if (s.label[g] < 0) {
-        heap.push_back({s.error(g, s.proxies[i]), g, i});
+        const double e = s.error(g, s.proxies[i]);
+        if (!(e < queued[g])) continue;
+        queued[g] = e;
+        heap.push_back({e, g, i});
         std::push_heap(heap.begin(), heap.end(), later);
       }
   };
@@ -103,6 +114,7 @@ void accumulate_moments(VsaState& s) {
 
 void evaluate_energy(VsaState& s) {
   const int nf = s.num_faces();
+  s.face_error_valid = true;
   s.face_error.resize(nf);
   s.region_energy.assign(s.num_proxies(), 0.0);
   for (int f = 0; f < nf; ++f) {

@@ -98,6 +98,7 @@ RegionFit fit_region(const VsaState& s, std::span<const int> faces, const PlaneM
 }
 
 void fit_proxies(VsaState& s) {
+  s.face_error_valid = false;
   accumulate_moments(s);
   const int k = s.num_proxies();
   const bool planes_only = !(s.allowed.sphere || s.allowed.cylinder || s.allowed.blend);

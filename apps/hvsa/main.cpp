@@ -26,6 +26,7 @@ struct ApproximateArgs {
   int max_iters = 200;
   double tol = 1e-4;
   int teleports = -1;
+  int relaxations = 3, teleport_iterations = 10;
   std::string primitives = "plane,sphere,cylinder,blend";
   std::string color_by = "region";
   bool quiet = false;
@@ -47,6 +48,8 @@ int run_approximate(const ApproximateArgs& a) {
   opt.max_iterations = a.max_iters;
   opt.tolerance = a.tol;
   opt.max_teleports = a.teleports;
+  opt.relaxations = a.relaxations;
+  opt.teleport_iterations = a.teleport_iterations;
   opt.primitives = {false, false, false, false};
   {
     std::stringstream list(a.primitives);
@@ -123,6 +126,7 @@ int run_approximate(const ApproximateArgs& a) {
                    {"tol", opt.tolerance},
                    {"relaxations", opt.relaxations},
                    {"max_teleports", opt.max_teleports},
+                   {"teleport_iterations", opt.teleport_iterations},
                    {"primitives", a.primitives}}},
       {"regions", result.regions.size()},
       {"phases", phases},
@@ -187,6 +191,14 @@ int main(int argc, char** argv) {
   approx->add_option("--teleports", a.teleports,
                      "Teleport attempts after convergence (-1: up to k; 0: none)")
       ->check(CLI::Range(-1, 1 << 30))
+      ->capture_default_str();
+  approx->add_option("--relaxations", a.relaxations,
+                     "Lloyd iterations after each seeding round")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  approx->add_option("--teleport-iters", a.teleport_iterations,
+                     "Lloyd iterations run after a teleport before it is judged")
+      ->check(CLI::PositiveNumber)
       ->capture_default_str();
   approx->add_option("--primitives", a.primitives,
                      "Comma-separated proxy types a region may take after the planar phase: "

@@ -42,7 +42,8 @@ struct Options {
   int max_iterations = 200;                ///< cap on Lloyd iterations after seeding (>= 1)
   double tolerance = 1e-4;                 ///< stop when |E_{t-1} - E_t| <= tolerance * E_{t-1}
   int relaxations = 3;                     ///< Lloyd iterations after each seeding round
-  int max_teleports = -1;                  ///< teleport attempts; -1 = up to k, 0 = none
+  int max_teleports = -1;                  ///< teleport attempts per phase; -1 = up to k, 0 = none
+  int teleport_iterations = 10;            ///< Lloyd iterations that judge a teleport (>= 1)
   /// Types allowed after the planar phase (progressive partitioning, paper §3:
   /// planes until stable, then + spheres and cylinders, then + blends).
   Primitives primitives;

@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <cstddef>
+#include <string>
 #include <vector>
 
 namespace hvsa {

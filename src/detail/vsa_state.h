@@ -52,6 +52,7 @@ struct VsaState {
   AllowedTypes allowed;              ///< of the current phase
   std::vector<Eigen::Vector3d> least_curvature;  ///< per vertex, filled when cylinders are first allowed
   std::vector<double> face_error;    ///< per face: error against its own proxy
+  bool face_error_valid = false;     ///< face_error matches label and proxies
   std::vector<double> region_energy; ///< per region
   double energy = 0;
 
@@ -60,6 +61,7 @@ struct VsaState {
 
   // Reused work space: no allocation per face in the hot loops.
   std::vector<FloodEntry> heap;
+  std::vector<double> queued_error;
   std::vector<PlaneMoments> moments;
   std::vector<int> seeds;
 
