@@ -46,19 +46,29 @@ struct HybridVsa::Impl {
     return s.energy;
   }
   // Returns whether it converged; records accepted energies when `record`.
+  // Flooding is greedy, so a step may raise the energy and a later one lower
+  // it again: up to `patience` steps without a new best are tried, then the
+  // best partition seen is restored. Only new bests are recorded, so the
+  // recorded energies never increase.
   bool converge(int max_iterations, bool record) {
+    Snapshot best = snapshot();
+    int misses = 0;
     for (int it = 0; it < max_iterations; ++it) {
-      const double before = s.energy;
-      Snapshot snap = snapshot();
       step();
-      if (s.energy > before) {  // flooding is greedy: keep the better partition
-        restore(std::move(snap));
+      if (s.energy < best.energy) {
+        const double gain = best.energy - s.energy;
+        const double previous = best.energy;
+        best = snapshot();
+        misses = 0;
+        if (record) s.history.push_back(s.energy);
+        report("lloyd");
+        if (gain <= s.options.tolerance * previous) return true;
+      } else if (++misses > s.options.patience) {
+        restore(std::move(best));
         return true;
       }
-      if (record) s.history.push_back(s.energy);
-      if (before - s.energy <= s.options.tolerance * before) return true;
-      report("lloyd");
     }
+    if (s.energy > best.energy) restore(std::move(best));
     return false;
   }
 };
@@ -72,6 +82,7 @@ void check_options(const Options& o) {
     throw UsageError("tol must be a finite number >= 0");
   if (o.relaxations < 0) throw UsageError("relaxations must be >= 0");
   if (o.teleport_iterations < 1) throw UsageError("teleport iterations must be >= 1");
+  if (o.patience < 0) throw UsageError("patience must be >= 0");
 }
 }  // namespace
 

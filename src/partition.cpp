@@ -1,6 +1,7 @@
 // Partitioning: seeds, priority-queue flooding (CSAD04 §3.3), proxy fitting
 // and energy evaluation.
 #include <algorithm>
+#include <cstdint>
 #include <limits>
 
 #include "detail/vsa_state.h"
@@ -49,18 +50,17 @@ void choose_seeds(VsaState& s, const std::vector<int>& forced) {
 }
 
 namespace {
-// Min-heap order with ties broken by face then proxy, so the flooding does not
-// depend on the heap's internal layout.
+// Min-heap order with ties broken by face then proxy (packed in `key`), so
+// the flooding does not depend on the heap's internal layout.
 struct Later {
   bool operator()(const FloodEntry& a, const FloodEntry& b) const {
-    if (a.error != b.error) return a.error > b.error;
-    if (a.face != b.face) return a.face > b.face;
-    return a.proxy > b.proxy;
+    return a.error != b.error ? a.error > b.error : a.key > b.key;
   }
 };
-}  // namespace
 
-void flood(VsaState& s) {
+// The flooding proper, over an error function err(face, proxy).
+template <class Error>
+void flood_with(VsaState& s, Error&& err) {
   const int nf = s.num_faces(), k = s.num_proxies();
   s.label.assign(nf, -1);
   s.face_error_valid = false;
@@ -74,10 +74,10 @@ void flood(VsaState& s) {
   auto push_neighbours = [&](int f, int i) {
     for (int g : s.adjacency.of(f))
       if (s.label[g] < 0) {
-        const double e = s.error(g, s.proxies[i]);
+        const double e = err(g, i);
         if (!(e < queued[g])) continue;
         queued[g] = e;
-        heap.push_back({e, g, i});
+        heap.push_back({e, (std::uint64_t(std::uint32_t(g)) << 32) | std::uint32_t(i)});
         std::push_heap(heap.begin(), heap.end(), later);
       }
   };
@@ -89,9 +89,10 @@ void flood(VsaState& s) {
     std::pop_heap(heap.begin(), heap.end(), later);
     const FloodEntry e = heap.back();
     heap.pop_back();
-    if (s.label[e.face] >= 0) continue;
-    s.label[e.face] = e.proxy;
-    push_neighbours(e.face, e.proxy);
+    const int face = int(e.key >> 32), proxy = int(e.key & 0xffffffffu);
+    if (s.label[face] >= 0) continue;
+    s.label[face] = proxy;
+    push_neighbours(face, proxy);
   }
   // Faces no seed reached: only components of zero area are never seeded.
   // They take the proxy of least error; having no area they weigh nothing.
@@ -100,10 +101,46 @@ void flood(VsaState& s) {
     int best = 0;
     double best_error = std::numeric_limits<double>::infinity();
     for (int i = 0; i < k; ++i) {
-      const double err = s.error(f, s.proxies[i]);
-      if (err < best_error) best_error = err, best = i;
+      const double e = err(f, i);
+      if (e < best_error) best_error = e, best = i;
     }
     s.label[f] = best;
+  }
+}
+
+}  // namespace
+
+void flood(VsaState& s) {
+  const int k = s.num_proxies();
+  bool planes = true;
+  for (const auto& p : s.proxies) planes = planes && type_of(p.shape) == ProxyType::Plane;
+  if (!planes) {
+    flood_with(s, [&](int f, int i) { return s.error(f, s.proxies[i]); });
+    return;
+  }
+  // All planes (the planar engine, and the first phase of the hybrid one):
+  // the same errors as VsaState::error from flat per-proxy normals, without
+  // the variant dispatch in the innermost loop.
+  auto& normal = s.plane_normal;
+  auto& offset = s.plane_offset;
+  normal.resize(k);
+  offset.resize(k);
+  for (int i = 0; i < k; ++i) {
+    const Plane& p = std::get<Plane>(s.proxies[i].shape);
+    normal[i] = p.normal;
+    offset[i] = p.normal.dot(p.point);
+  }
+  const auto& F = s.faces;
+  if (s.options.metric == Metric::L21) {
+    flood_with(s, [&](int f, int i) { return (F.normal[f] - normal[i]).squaredNorm() * F.area[f]; });
+  } else {
+    flood_with(s, [&](int f, int i) {
+      const auto& t = F.triangles[f];
+      const Eigen::Vector3d& n = normal[i];
+      return l2_error_from_distances(n.dot(F.positions[t[0]]) - offset[i],
+                                     n.dot(F.positions[t[1]]) - offset[i],
+                                     n.dot(F.positions[t[2]]) - offset[i], F.area[f]);
+    });
   }
 }
 

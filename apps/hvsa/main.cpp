@@ -26,7 +26,8 @@ struct ApproximateArgs {
   int max_iters = 200;
   double tol = 1e-4;
   int teleports = -1;
-  int relaxations = 3, teleport_iterations = 10;
+  int relaxations = hvsa::Options{}.relaxations, teleport_iterations = hvsa::Options{}.teleport_iterations;
+  int patience = hvsa::Options{}.patience;
   std::string primitives = "plane,sphere,cylinder,blend";
   std::string color_by = "region";
   bool quiet = false;
@@ -50,6 +51,7 @@ int run_approximate(const ApproximateArgs& a) {
   opt.max_teleports = a.teleports;
   opt.relaxations = a.relaxations;
   opt.teleport_iterations = a.teleport_iterations;
+  opt.patience = a.patience;
   opt.primitives = {false, false, false, false};
   {
     std::stringstream list(a.primitives);
@@ -127,6 +129,7 @@ int run_approximate(const ApproximateArgs& a) {
                    {"relaxations", opt.relaxations},
                    {"max_teleports", opt.max_teleports},
                    {"teleport_iterations", opt.teleport_iterations},
+                   {"patience", opt.patience},
                    {"primitives", a.primitives}}},
       {"regions", result.regions.size()},
       {"phases", phases},
@@ -199,6 +202,11 @@ int main(int argc, char** argv) {
   approx->add_option("--teleport-iters", a.teleport_iterations,
                      "Lloyd iterations run after a teleport before it is judged")
       ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  approx->add_option("--patience", a.patience,
+                     "Lloyd steps without a new lowest energy tried before stopping (flooding is "
+                     "greedy; the best partition is kept)")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   approx->add_option("--primitives", a.primitives,
                      "Comma-separated proxy types a region may take after the planar phase: "

@@ -41,9 +41,10 @@ struct Options {
   std::uint64_t seed = 0;                  ///< seed of every random choice
   int max_iterations = 200;                ///< cap on Lloyd iterations after seeding (>= 1)
   double tolerance = 1e-4;                 ///< stop when |E_{t-1} - E_t| <= tolerance * E_{t-1}
-  int relaxations = 3;                     ///< Lloyd iterations after each seeding round
+  int relaxations = 2;                     ///< Lloyd iterations after each seeding round
   int max_teleports = -1;                  ///< teleport attempts per phase; -1 = up to k, 0 = none
-  int teleport_iterations = 10;            ///< Lloyd iterations that judge a teleport (>= 1)
+  int teleport_iterations = 4;             ///< Lloyd iterations that judge a teleport (>= 1)
+  int patience = 2;                        ///< Lloyd steps without a new lowest energy before stopping
   /// Types allowed after the planar phase (progressive partitioning, paper §3:
   /// planes until stable, then + spheres and cylinders, then + blends).
   Primitives primitives;

@@ -15,8 +15,7 @@ namespace hvsa::detail {
 
 struct FloodEntry {
   double error;
-  int face;
-  int proxy;
+  std::uint64_t key;  ///< face << 32 | proxy
 };
 
 /// A region's proxy, with the L2,1 normal flip of paper §3 ("Modified
@@ -62,6 +61,8 @@ struct VsaState {
   // Reused work space: no allocation per face in the hot loops.
   std::vector<FloodEntry> heap;
   std::vector<double> queued_error;
+  std::vector<Eigen::Vector3d> plane_normal;  ///< flat copies for the planar flooding
+  std::vector<double> plane_offset;
   std::vector<PlaneMoments> moments;
   std::vector<int> seeds;
 
