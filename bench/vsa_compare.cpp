@@ -470,8 +470,11 @@ std::string report(const Config& c, const std::vector<Row>& rows) {
        "triangles, same corner order), so both tools see the same mesh. Metric L2,1 for all.\n\n"
        "- **hvsa**: `hvsa::approximate(mesh, opts)` with `opts.proxies = k` and "
        "`opts.primitives = {plane only}` (this compares the planar engine), every other option "
-       "default (hierarchical seeding, 3 relaxations, tolerance 1e-4, up to 200 iterations, "
-       "teleports up to k).\n"
+       "default (hierarchical seeding, "
+    << hvsa::Options{}.relaxations << " relaxations per round, tolerance " << hvsa::Options{}.tolerance
+    << ", patience " << hvsa::Options{}.patience << ", up to " << hvsa::Options{}.max_iterations
+    << " iterations, teleports up to k, each judged after " << hvsa::Options{}.teleport_iterations
+    << " iterations).\n"
        "- **CGAL-hier / CGAL-incr**: `L21_metric_plane_proxy` + `Variational_shape_approximation`, "
        "`initialize_seeds(seeding_method(HIERARCHICAL or INCREMENTAL).max_number_of_proxies(k)`"
        ".number_of_relaxations("
