@@ -163,16 +163,20 @@ void refine_blend(Blend& b, const std::vector<Eigen::Vector3d>& x, const std::ve
         for (int c = 0; c < nz; ++c) JtJ(col[a], col[c]) += w[i] * val[a] * val[c];
       }
     }
-    // End linearity rows ω(P0 − 2P1 + P2) = 0, ω(Pn−2 − 2Pn−1 + Pn) = 0, per coordinate.
+    // End linearity rows ω(P0 − 2P1 + P2) = 0, ω(Pn−2 − 2Pn−1 + Pn) = 0, per
+    // coordinate, and weak second differences everywhere: moving control
+    // points along the path barely changes the distances, and without them
+    // the path may zig-zag (even turn back) while fitting the surface.
     const double omega2 = end_weight * wsum / nc;
-    for (int end = 0; end < 2; ++end) {
-      const int j = end == 0 ? 0 : nc - 3;
+    for (int j = 0; j + 3 <= nc; ++j) {
+      const bool end = j == 0 || j == nc - 3;
+      const double weight = end ? omega2 : 1e-2 * wsum / nc;
       const Eigen::Vector3d second = b.control[j] - 2 * b.control[j + 1] + b.control[j + 2];
       for (int c = 0; c < 3; ++c) {
         Eigen::VectorXd row = Eigen::VectorXd::Zero(n);
         row(3 * j + c) = 1, row(3 * (j + 1) + c) = -2, row(3 * (j + 2) + c) = 1;
-        JtJ.noalias() += omega2 * row * row.transpose();
-        Jtr.noalias() += omega2 * second(c) * row;
+        JtJ.noalias() += weight * row * row.transpose();
+        Jtr.noalias() += weight * second(c) * row;
       }
     }
     JtJ.diagonal().array() += 1e-9 * (JtJ.diagonal().maxCoeff() + 1e-300);
@@ -194,6 +198,28 @@ void refine_blend(Blend& b, const std::vector<Eigen::Vector3d>& x, const std::ve
     b = std::move(trial), cost = c;
     if (tiny) return;
   }
+}
+
+// A rolling ball needs a centre path that neither turns back on itself at an
+// end (a folded end leg puts the end ray inside the tube and turns the blend
+// into a capsule that swallows neighbouring caps) nor bends tighter than the
+// ball (curvature < 1/r, else the envelope self-intersects).
+bool admissible_path(const Blend& b) {
+  const auto& P = b.control;
+  Eigen::Vector3d previous = Eigen::Vector3d::Zero();
+  for (int s = 0; s <= 64; ++s) {
+    const double t = s / 64.0, h = 1e-4;
+    const Eigen::Vector3d d1 = detail::curve_derivative(P, t);
+    const Eigen::Vector3d d2 =
+        (detail::curve_derivative(P, std::min(1.0, t + h)) - detail::curve_derivative(P, std::max(0.0, t - h))) /
+        (std::min(1.0, t + h) - std::max(0.0, t - h));
+    const double speed = d1.norm();
+    if (!(speed > 0)) return false;
+    if (s > 0 && d1.dot(previous) <= 0) return false;  // the path turns back
+    previous = d1;
+    if (d1.cross(d2).norm() / (speed * speed * speed) * b.radius >= 1.0) return false;
+  }
+  return true;
 }
 
 }  // namespace
@@ -313,15 +339,18 @@ std::optional<Blend> fit_blend(const FaceData& d, std::span<const int> face_ids,
   if (!((blend.control[1] - blend.control[0]).norm() > 0) ||
       !((blend.control.back() - blend.control[blend.control.size() - 2]).norm() > 0))
     return std::nullopt;
+  if (!admissible_path(blend)) return std::nullopt;
   if (options.refine) {
     std::vector<Eigen::Vector3d> corners;
     std::vector<double> cw;
     for (int f : face_ids)
       if (d.area[f] > 0)
         for (int v : d.triangles[f]) corners.push_back(d.positions[v]), cw.push_back(d.area[f] / 3);
+    Blend start = blend;
     refine_blend(blend, corners, cw, options.blend_end_weight, options.blend_refine_iterations);
     for (const auto& c : blend.control)
       if (!c.allFinite()) return std::nullopt;
+    if (!admissible_path(blend)) blend = std::move(start);
   }
   return blend;
 }
