@@ -257,8 +257,23 @@ std::optional<Blend> fit_blend(const FaceData& d, std::span<const int> face_ids,
   double gap = 2 * M_PI;
   const std::vector<double> by_angle = angle_parameters(g, centroid, basis, gap);
   const bool ring = gap < 0.5 * M_PI && es.eigenvalues()(1) > 0.25 * es.eigenvalues()(2);
-  {
-    std::vector<double> ti = ring ? by_angle : line_parameters(g, w, centroid, basis);
+  if (ring) {
+    // An open path around a ring leaves a gap where its ends do not meet: the
+    // barycentres within 20° of the cut are repeated past the other end, so
+    // that the two ends overlap and the tube closes. Their angle is already a
+    // parameter along the ring; the closest-point correction would fold the
+    // copies back onto one branch, so it is not applied.
+    const double span = 2 * M_PI - gap, overlap = (M_PI / 9) / span;
+    const std::size_t n0 = g.size();
+    std::vector<double> tr = by_angle;
+    for (std::size_t i = 0; i < n0; ++i) {
+      if (by_angle[i] < overlap) g.push_back(g[i]), w.push_back(w[i]), tr.push_back(by_angle[i] + 1);
+      if (by_angle[i] > 1 - overlap) g.push_back(g[i]), w.push_back(w[i]), tr.push_back(by_angle[i] - 1);
+    }
+    for (double& x : tr) x = (x + overlap) / (1 + 2 * overlap);
+    if (fit_curve(g, w, tr, nc, options.blend_end_weight, h)) best = 0, t = tr;
+  } else {
+    std::vector<double> ti = line_parameters(g, w, centroid, basis);
     std::vector<Eigen::Vector3d> hi;
     double e = INFINITY;
     // Fit, correct the parameters, fit again (the paper's step 2 correction,
@@ -272,14 +287,15 @@ std::optional<Blend> fit_blend(const FaceData& d, std::span<const int> face_ids,
   if (!std::isfinite(best)) return std::nullopt;
 
   // (2) Circles in windows of m barycentres sorted by t (stride m/2).
-  std::vector<int> order(n);
+  const int count = static_cast<int>(g.size());  // rings repeat some barycentres
+  std::vector<int> order(count);
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return t[a] < t[b]; });
   std::vector<Eigen::Vector3d> centers;
   std::vector<double> radii, center_t, center_w;
   std::vector<Eigen::Vector2d> q(m);
   std::vector<double> qw(m);
-  for (int start = 0; start + m <= n; start += std::max(1, m / 2)) {
+  for (int start = 0; start + m <= count; start += std::max(1, m / 2)) {
     const double tm = 0.5 * (t[order[start]] + t[order[start + m - 1]]);
     const Eigen::Vector3d o = detail::curve_point(h, tm);
     Eigen::Vector3d normal = detail::curve_derivative(h, tm);

@@ -34,6 +34,12 @@ struct HybridVsa::Impl {
     s.energy = snap.energy;
     s.face_error_valid = true;  // snapshots are taken right after an evaluation
   }
+  bool hybrid() const { return s.allowed.sphere || s.allowed.cylinder || s.allowed.blend; }
+  double tolerance() const { return hybrid() ? s.options.hybrid_tolerance : s.options.tolerance; }
+  int patience() const { return hybrid() ? s.options.hybrid_patience : s.options.patience; }
+  int teleport_iterations() const {
+    return hybrid() ? s.options.hybrid_teleport_iterations : s.options.teleport_iterations;
+  }
   void report(const char* phase) const {
     if (s.options.progress) s.options.progress({phase, s.iterations, s.num_proxies(), s.energy});
   }
@@ -62,8 +68,8 @@ struct HybridVsa::Impl {
         misses = 0;
         if (record) s.history.push_back(s.energy);
         report("lloyd");
-        if (gain <= s.options.tolerance * previous) return true;
-      } else if (++misses > s.options.patience) {
+        if (gain <= tolerance() * previous) return true;
+      } else if (++misses > patience()) {
         restore(std::move(best));
         return true;
       }
@@ -78,11 +84,13 @@ void check_options(const Options& o) {
   if (o.proxies < 1) throw UsageError("k must be at least 1 (got " + std::to_string(o.proxies) + ")");
   if (o.max_iterations < 1)
     throw UsageError("max-iters must be at least 1 (got " + std::to_string(o.max_iterations) + ")");
-  if (!(o.tolerance >= 0.0) || !std::isfinite(o.tolerance))
+  if (!(o.tolerance >= 0.0) || !std::isfinite(o.tolerance) || !(o.hybrid_tolerance >= 0.0) ||
+      !std::isfinite(o.hybrid_tolerance))
     throw UsageError("tol must be a finite number >= 0");
   if (o.relaxations < 0) throw UsageError("relaxations must be >= 0");
-  if (o.teleport_iterations < 1) throw UsageError("teleport iterations must be >= 1");
-  if (o.patience < 0) throw UsageError("patience must be >= 0");
+  if (o.teleport_iterations < 1 || o.hybrid_teleport_iterations < 1)
+    throw UsageError("teleport iterations must be >= 1");
+  if (o.patience < 0 || o.hybrid_patience < 0) throw UsageError("patience must be >= 0");
 }
 }  // namespace
 
@@ -235,7 +243,7 @@ bool HybridVsa::teleport() {
   detail::fit_proxies(s);
   detail::evaluate_energy(s);
   ++s.iterations;
-  im.converge(s.options.teleport_iterations, false);
+  im.converge(im.teleport_iterations(), false);
   if (s.energy < before.energy * (1.0 - 1e-12)) {
     ++im.teleports;
     s.history.push_back(s.energy);

@@ -28,6 +28,9 @@ struct ApproximateArgs {
   int teleports = -1;
   int relaxations = hvsa::Options{}.relaxations, teleport_iterations = hvsa::Options{}.teleport_iterations;
   int patience = hvsa::Options{}.patience;
+  double hybrid_tol = hvsa::Options{}.hybrid_tolerance;
+  int hybrid_patience = hvsa::Options{}.hybrid_patience;
+  int hybrid_teleport_iterations = hvsa::Options{}.hybrid_teleport_iterations;
   std::string primitives = "plane,sphere,cylinder,blend";
   std::string color_by = "region";
   bool quiet = false;
@@ -52,6 +55,9 @@ int run_approximate(const ApproximateArgs& a) {
   opt.relaxations = a.relaxations;
   opt.teleport_iterations = a.teleport_iterations;
   opt.patience = a.patience;
+  opt.hybrid_tolerance = a.hybrid_tol;
+  opt.hybrid_patience = a.hybrid_patience;
+  opt.hybrid_teleport_iterations = a.hybrid_teleport_iterations;
   opt.primitives = {false, false, false, false};
   {
     std::stringstream list(a.primitives);
@@ -130,6 +136,9 @@ int run_approximate(const ApproximateArgs& a) {
                    {"max_teleports", opt.max_teleports},
                    {"teleport_iterations", opt.teleport_iterations},
                    {"patience", opt.patience},
+                   {"hybrid_tol", opt.hybrid_tolerance},
+                   {"hybrid_patience", opt.hybrid_patience},
+                   {"hybrid_teleport_iterations", opt.hybrid_teleport_iterations},
                    {"primitives", a.primitives}}},
       {"regions", result.regions.size()},
       {"phases", phases},
@@ -207,6 +216,16 @@ int main(int argc, char** argv) {
                      "Lloyd steps without a new lowest energy tried before stopping (flooding is "
                      "greedy; the best partition is kept)")
       ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  approx->add_option("--hybrid-tol", a.hybrid_tol, "--tol for the phases with spheres, cylinders, blends")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  approx->add_option("--hybrid-patience", a.hybrid_patience, "--patience for those phases")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  approx->add_option("--hybrid-teleport-iters", a.hybrid_teleport_iterations,
+                     "--teleport-iters for those phases")
+      ->check(CLI::PositiveNumber)
       ->capture_default_str();
   approx->add_option("--primitives", a.primitives,
                      "Comma-separated proxy types a region may take after the planar phase: "

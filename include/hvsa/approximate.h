@@ -45,6 +45,13 @@ struct Options {
   int max_teleports = -1;                  ///< teleport attempts per phase; -1 = up to k, 0 = none
   int teleport_iterations = 4;             ///< Lloyd iterations that judge a teleport (>= 1)
   int patience = 2;                        ///< Lloyd steps without a new lowest energy before stopping
+  /// The same three for the phases with spheres, cylinders and blends. They
+  /// are stricter: a region changing type moves the energy landscape, the
+  /// energy often rises for a few steps before it falls far, and a plateau
+  /// can hide the right partition (measured on tests/structure_test.cpp).
+  double hybrid_tolerance = 1e-6;
+  int hybrid_teleport_iterations = 10;
+  int hybrid_patience = 6;
   /// Types allowed after the planar phase (progressive partitioning, paper §3:
   /// planes until stable, then + spheres and cylinders, then + blends).
   Primitives primitives;

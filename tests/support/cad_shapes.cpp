@@ -141,7 +141,7 @@ void zip(Builder& b, const std::vector<int>& inner, const std::vector<double>& i
     const int size = static_cast<int>(a.size());
     return i < size ? a[i] : a[i - size] + 2 * kPi;
   };
-  int i = 0, j = 0;
+  int i = n == 1 ? 1 : 0, j = 0;  // a centre has no edge of its own to walk
   while (i < n || j < m) {
     const bool inner_next =
         n > 1 && i < n && (j == m || angle(inner_angle, i + 1) <= angle(outer_angle, j + 1));
