@@ -16,3 +16,20 @@ target_compile_definitions(vsa_compare PRIVATE
   HVSA_BENCH_SHARED_MESHES="${HVSA_BENCH_SHARED_MESHES}"
   HVSA_BENCH_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
   HVSA_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+
+# Hybrid vs planar at the same k (no CGAL), and the ABC ground-truth report.
+foreach(tool hybrid_compare abc_report)
+  add_executable(${tool} ${tool}.cpp)
+  target_link_libraries(${tool} PRIVATE hvsa)
+  target_compile_options(${tool} PRIVATE ${HVSA_WARNINGS})
+  target_compile_definitions(${tool} PRIVATE
+    HVSA_BENCH_CGAL_MESHES="${HVSA_BENCH_CGAL_MESHES}"
+    HVSA_BENCH_SHARED_MESHES="${HVSA_BENCH_SHARED_MESHES}")
+endforeach()
+
+# Google Benchmark micro-benchmarks of one Lloyd step.
+find_package(benchmark REQUIRED)
+add_executable(micro_bench micro_bench.cpp)
+target_link_libraries(micro_bench PRIVATE hvsa benchmark::benchmark)
+target_compile_options(micro_bench PRIVATE ${HVSA_WARNINGS})
+target_compile_definitions(micro_bench PRIVATE HVSA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

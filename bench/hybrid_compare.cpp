@@ -1,0 +1,114 @@
+// Hybrid vs planar engine on the same meshes and k (issue: hybrid proxies):
+// final energy of each under L2 and L2,1, regions per type, and the
+// hybrid/planar time ratio, side by side in one run.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "hvsa/approximate.h"
+#include "hvsa/io.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct Row {
+  std::string file;
+  int k;
+};
+
+std::string find(const std::string& name) {
+  for (const std::string& dir : {std::string(HVSA_BENCH_CGAL_MESHES), std::string(HVSA_BENCH_SHARED_MESHES)}) {
+    const auto p = std::filesystem::path(dir) / name;
+    if (std::filesystem::exists(p)) return p.string();
+  }
+  return "";
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+struct Run {
+  hvsa::Result result;
+  double seconds;
+};
+
+Run run(const hvsa::Mesh& mesh, int k, hvsa::Metric metric, bool hybrid, int repeat) {
+  hvsa::Options o;
+  o.proxies = k;
+  o.metric = metric;
+  if (!hybrid) o.primitives = {true, false, false, false};
+  std::vector<double> times;
+  Run r;
+  for (int i = 0; i < repeat; ++i) {
+    const auto t0 = Clock::now();
+    r.result = hvsa::approximate(mesh, o);
+    times.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
+  }
+  r.seconds = median(times);
+  return r;
+}
+
+std::string types(const hvsa::Result& r) {
+  std::map<std::string, int> n;
+  for (const auto& g : r.regions) ++n[std::string(hvsa::type_name(g.proxy))];
+  std::string out;
+  for (const char* t : {"plane", "sphere", "cylinder", "blend"})
+    out += (out.empty() ? "" : "/") + std::to_string(n[t]);
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int repeat = 1;
+  std::string output;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--repeat" && i + 1 < argc) repeat = std::max(1, std::atoi(argv[++i]));
+    else if (a == "--output" && i + 1 < argc) output = argv[++i];
+    else {
+      std::fprintf(stderr, "usage: hybrid_compare [--repeat N] [--output FILE]\n");
+      return 2;
+    }
+  }
+  const std::vector<Row> rows = {{"fandisk.off", 24},        {"fandisk.off", 150},
+                                 {"mech-holes-shark.off", 30}, {"mech-holes-shark.off", 200},
+                                 {"rocker-arm.off", 30},      {"rocker-arm.off", 200},
+                                 {"bunny00.off", 30},         {"bunny00.off", 200}};
+  std::ostringstream md;
+  md << "| mesh | faces | k | metric | planar E | hybrid E | hybrid/planar E | planar s | hybrid s "
+        "| hybrid/planar t | hybrid types p/s/c/b |\n|---|---:|---:|---|---:|---:|---:|---:|---:|---:|---|\n";
+  for (const Row& row : rows) {
+    const std::string path = find(row.file);
+    if (path.empty()) {
+      std::fprintf(stderr, "missing: %s\n", row.file.c_str());
+      md << "| " << row.file << " | | " << row.k << " | | missing | | | | | | |\n";
+      continue;
+    }
+    const hvsa::Mesh mesh = hvsa::read_mesh(path);
+    for (hvsa::Metric metric : {hvsa::Metric::L2, hvsa::Metric::L21}) {
+      const Run p = run(mesh, row.k, metric, false, repeat);
+      const Run h = run(mesh, row.k, metric, true, repeat);
+      char line[512];
+      std::snprintf(line, sizeof line,
+                    "| %s | %zu | %d | %s | %.6g | %.6g | %.3f | %.3f | %.3f | %.2f | %s |\n",
+                    row.file.c_str(), mesh.num_faces(), row.k, metric == hvsa::Metric::L2 ? "L2" : "L2,1",
+                    p.result.energy, h.result.energy, h.result.energy / p.result.energy, p.seconds,
+                    h.seconds, h.seconds / p.seconds, types(h.result).c_str());
+      md << line;
+      std::fputs(line, stdout);
+      std::fflush(stdout);
+    }
+  }
+  if (!output.empty()) std::ofstream(output) << md.str();
+  return 0;
+}
