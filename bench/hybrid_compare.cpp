@@ -60,10 +60,9 @@ Run run(const hvsa::Mesh& mesh, int k, hvsa::Metric metric, bool hybrid, int rep
 std::string types(const hvsa::Result& r) {
   std::map<std::string, int> n;
   for (const auto& g : r.regions) ++n[std::string(hvsa::type_name(g.proxy))];
-  std::string out;
-  for (const char* t : {"plane", "sphere", "cylinder", "blend"})
-    out += (out.empty() ? "" : "/") + std::to_string(n[t]);
-  return out;
+  std::ostringstream out;
+  out << n["plane"] << '/' << n["sphere"] << '/' << n["cylinder"] << '/' << n["blend"];
+  return out.str();
 }
 
 }  // namespace
