@@ -13,13 +13,15 @@ namespace {
 // Robust mean of unoriented directions: principal eigenvector of Σ w γγᵀ,
 // recomputed without the directions more than 30° off; returns the spread
 // 1 − λ_max / trace.
+constexpr double kCos30 = 0.86602540378443865;  // cos(30°)
+
 bool mean_direction(const std::vector<Eigen::Vector3d>& dirs, const std::vector<double>& w,
                     Eigen::Vector3d& mean, double& spread) {
   Eigen::Vector3d current = Eigen::Vector3d::Zero();
   for (int pass = 0; pass < 2; ++pass) {
     Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
     for (std::size_t i = 0; i < dirs.size(); ++i) {
-      if (pass == 1 && std::abs(dirs[i].dot(current)) < std::cos(M_PI / 6)) continue;
+      if (pass == 1 && std::abs(dirs[i].dot(current)) < kCos30) continue;
       S += w[i] * dirs[i] * dirs[i].transpose();
     }
     const double trace = S.trace();

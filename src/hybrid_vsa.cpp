@@ -196,14 +196,7 @@ bool HybridVsa::teleport() {
   // refinement: it ranks pairs, the teleport itself is then measured).
   const bool hybrid = s.allowed.sphere || s.allowed.cylinder || s.allowed.blend;
   std::vector<int> offsets, region_faces, both;
-  if (hybrid) {
-    offsets.assign(k + 1, 0);
-    for (int l : s.label) ++offsets[l + 1];
-    for (int i = 0; i < k; ++i) offsets[i + 1] += offsets[i];
-    region_faces.resize(s.num_faces());
-    std::vector<int> fill(offsets.begin(), offsets.end() - 1);
-    for (int f = 0; f < s.num_faces(); ++f) region_faces[fill[s.label[f]]++] = f;
-  }
+  if (hybrid) detail::faces_by_region(s, offsets, region_faces);
   int bi = -1, bj = -1;
   double best_cost = std::numeric_limits<double>::infinity();
   for (auto [a, b] : pairs) {

@@ -144,6 +144,16 @@ void flood(VsaState& s) {
   }
 }
 
+void faces_by_region(const VsaState& s, std::vector<int>& offsets, std::vector<int>& faces) {
+  const int k = s.num_proxies();
+  offsets.assign(k + 1, 0);
+  for (int l : s.label) ++offsets[l + 1];
+  for (int i = 0; i < k; ++i) offsets[i + 1] += offsets[i];
+  faces.resize(s.label.size());
+  std::vector<int> fill(offsets.begin(), offsets.end() - 1);
+  for (int f = 0; f < s.num_faces(); ++f) faces[fill[s.label[f]]++] = f;
+}
+
 void accumulate_moments(VsaState& s) {
   s.moments.assign(s.num_proxies(), PlaneMoments{});
   for (int f = 0; f < s.num_faces(); ++f) s.moments[s.label[f]].add_face(s.faces, f);

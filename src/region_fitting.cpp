@@ -109,14 +109,8 @@ void fit_proxies(VsaState& s) {
                       false};
     return;
   }
-  // Faces of each region in compressed rows.
-  std::vector<int> offsets(k + 1, 0), faces(s.num_faces());
-  for (int l : s.label) ++offsets[l + 1];
-  for (int i = 0; i < k; ++i) offsets[i + 1] += offsets[i];
-  {
-    std::vector<int> fill(offsets.begin(), offsets.end() - 1);
-    for (int f = 0; f < s.num_faces(); ++f) faces[fill[s.label[f]]++] = f;
-  }
+  std::vector<int> offsets, faces;
+  faces_by_region(s, offsets, faces);
   // Order-independent fingerprint of each face set (sum of mixed ids).
   std::vector<std::uint64_t> print(k, 0);
   for (int f = 0; f < s.num_faces(); ++f) {

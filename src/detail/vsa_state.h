@@ -93,6 +93,9 @@ RegionFit fit_region(const VsaState& s, std::span<const int> faces, const PlaneM
 void evaluate_energy(VsaState& s);
 /// Closed-form energy of a region's faces against the best plane.
 double fitted_energy(const VsaState& s, const PlaneMoments& m);
+/// Faces of each region in compressed rows (a bucket sort by label): the
+/// faces of region i are faces[offsets[i] .. offsets[i+1]), ascending.
+void faces_by_region(const VsaState& s, std::vector<int>& offsets, std::vector<int>& faces);
 /// Accumulates s.moments per region.
 void accumulate_moments(VsaState& s);
 /// The face of largest error in `region` (where a new proxy goes). Near-ties,
