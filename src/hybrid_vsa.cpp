@@ -109,9 +109,25 @@ HybridVsa::HybridVsa(const Mesh& mesh, const Options& options) : impl_(std::make
   s.num_area_components =
       static_cast<int>(std::count(s.component_has_area.begin(), s.component_has_area.end(), 1));
   if (s.num_area_components == 0) throw InputError("mesh has zero total area");
-  if (options.proxies > s.num_faces())
+  // Input polygons (identity when every input face is a triangle).
+  const int nf = s.num_faces();
+  s.polygon.resize(nf);
+  for (int f = 0; f < nf; ++f) s.polygon[f] = mesh.source_face.empty() ? f : mesh.source_face[f];
+  s.num_polygons = mesh.source_face.empty() ? nf : static_cast<int>(mesh.num_input_faces());
+  s.polygon_offsets.assign(s.num_polygons + 1, 0);
+  for (int p : s.polygon) ++s.polygon_offsets[p + 1];
+  for (int p = 0; p < s.num_polygons; ++p) s.polygon_offsets[p + 1] += s.polygon_offsets[p];
+  s.polygon_faces.resize(nf);
+  {
+    std::vector<int> fill(s.polygon_offsets.begin(), s.polygon_offsets.end() - 1);
+    for (int f = 0; f < nf; ++f) s.polygon_faces[fill[s.polygon[f]]++] = f;
+  }
+  for (int p = 0; p < s.num_polygons; ++p)
+    if (s.polygon_offsets[p + 1] == s.polygon_offsets[p])
+      throw InputError("input face " + std::to_string(p) + " has no triangle");
+  if (options.proxies > s.num_polygons)
     throw InputError("k = " + std::to_string(options.proxies) + " exceeds the number of faces (" +
-                     std::to_string(s.num_faces()) + ")");
+                     std::to_string(s.num_polygons) + ")");
   if (options.proxies < s.num_area_components)
     throw InputError("k = " + std::to_string(options.proxies) + " is less than the number of " +
                      "connected components (" + std::to_string(s.num_area_components) +
@@ -173,8 +189,7 @@ bool HybridVsa::teleport() {
   const int k = s.num_proxies();
   if (k < 2) return false;
   detail::accumulate_moments(s);
-  std::vector<int> count(k, 0);
-  for (int l : s.label) ++count[l];
+  const std::vector<int> count = detail::polygons_per_region(s);
 
   // Worst region (with at least two faces) and its worst face.
   int worst = -1;

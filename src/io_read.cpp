@@ -36,6 +36,7 @@
 #include <CGAL/IO/STL.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
 
 #include <algorithm>
 #include <bit>
@@ -437,6 +438,13 @@ std::optional<Problem> check_binary_stl_coordinates(std::string_view bytes) {
   if (bytes.size() < 84) return std::nullopt;
   const std::uint64_t count = read_le32(bytes, 80);
   if (bytes.size() < 84 + 50 * count) return std::nullopt;  // not binary, or truncated
+  // More whole triangle records than the header announces: CGAL would read
+  // the announced ones and drop the rest silently.
+  const bool binary = bytes.find('\0') != std::string_view::npos;
+  if (binary && (bytes.size() - 84) % 50 == 0 && bytes.size() >= 84 + 50 * (count + 1))
+    return Problem{0, "binary STL header announces " + std::to_string(count) +
+                          " triangles but the file holds data for " +
+                          std::to_string((bytes.size() - 84) / 50)};
   for (std::uint64_t t = 0; t < count; ++t) {
     for (std::size_t k = 3; k < 12; ++k) {  // the 3 normal floats come first
       const float value = std::bit_cast<float>(read_le32(bytes, 84 + 50 * t + 4 * k));
@@ -926,10 +934,29 @@ void triangulate(const Soup& soup, Mesh& mesh) {
         add(p[1], p[2], p[3], f);
         add(p[1], p[3], p[0], f);
       }
-    } else {
-      // Triangle, or a fan from the first vertex for larger polygons: exact for
-      // convex polygons, acceptable for the mildly non-convex ones meshes hold.
+    } else if (p.size() == 3 || p.size() > 200) {
+      // Triangle, or (for the rare huge polygon, where the optimal search is
+      // cubic) a fan from the first vertex.
       for (std::size_t k = 1; k + 1 < p.size(); ++k) add(p[0], p[k], p[k + 1], f);
+    } else {
+      // CGAL's optimal polyline triangulation (least worst dihedral angle,
+      // then least area): for a planar polygon, convex or not, a triangle
+      // outside it would fold over, so the result lies inside. Falls back to
+      // a fan if it does not give n − 2 triangles.
+      std::vector<Point> ring;
+      ring.reserve(p.size());
+      for (std::size_t v : p) ring.push_back(soup.points[v]);
+      std::vector<CGAL::Triple<int, int, int>> tris;
+      try {
+        CGAL::Polygon_mesh_processing::triangulate_hole_polyline(ring, std::back_inserter(tris));
+      } catch (const std::exception&) {
+        tris.clear();
+      }
+      if (tris.size() == p.size() - 2) {
+        for (const auto& t : tris) add(p[t.first], p[t.second], p[t.third], f);
+      } else {
+        for (std::size_t k = 1; k + 1 < p.size(); ++k) add(p[0], p[k], p[k + 1], f);
+      }
     }
   }
   mesh.input_face_count = soup.polygons.size();

@@ -1,6 +1,7 @@
 #include "hvsa/mesh.h"
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "hvsa/errors.h"
@@ -21,6 +22,17 @@ void validate(const Mesh& mesh, const std::string& what) {
                          std::to_string(v) + " out of range (" + std::to_string(nv) +
                          " vertices)");
     }
+  }
+  // Areas are squares of lengths and L2 energies fourth powers: outside this
+  // range they overflow or underflow a double.
+  const double diagonal = bounding_box_diagonal(mesh);
+  if (diagonal > 1e60 || (diagonal > 0 && diagonal < 1e-60)) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf,
+                  ": bounding-box diagonal %.3g is outside the supported 1e-60 .. 1e60 "
+                  "(areas and energies would overflow or underflow); rescale the mesh",
+                  diagonal);
+    throw InputError(what + buf);
   }
   if (!mesh.source_face.empty()) {
     if (mesh.source_face.size() != mesh.triangles.size())

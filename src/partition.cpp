@@ -24,7 +24,7 @@ void choose_seeds(VsaState& s, const std::vector<int>& forced) {
   for (int i = 0; i < k && i < static_cast<int>(forced.size()); ++i)
     if (forced[i] >= 0) {
       s.seeds[i] = forced[i];
-      claimed[forced[i]] = 1;
+      for (int u : s.siblings(forced[i])) claimed[u] = 1;  // the whole input polygon
     }
   // Best face by error density, preferring faces with area (a zero-area face
   // has zero error against anything and says nothing about the fit).
@@ -81,18 +81,25 @@ void flood_with(VsaState& s, Error&& err) {
         std::push_heap(heap.begin(), heap.end(), later);
       }
   };
+  // A face is taken with all triangles of its input polygon.
+  auto take = [&](int face, int proxy) {
+    for (int u : s.siblings(face))
+      if (s.label[u] < 0) s.label[u] = proxy;
+    for (int u : s.siblings(face)) push_neighbours(u, proxy);
+  };
   for (int i = 0; i < k; ++i)
-    if (s.seeds[i] >= 0) s.label[s.seeds[i]] = i;
+    if (s.seeds[i] >= 0 && s.label[s.seeds[i]] < 0)
+      for (int u : s.siblings(s.seeds[i])) s.label[u] = i;
   for (int i = 0; i < k; ++i)
-    if (s.seeds[i] >= 0) push_neighbours(s.seeds[i], i);
+    if (s.seeds[i] >= 0 && s.label[s.seeds[i]] == i)
+      for (int u : s.siblings(s.seeds[i])) push_neighbours(u, i);
   while (!heap.empty()) {
     std::pop_heap(heap.begin(), heap.end(), later);
     const FloodEntry e = heap.back();
     heap.pop_back();
     const int face = int(e.key >> 32), proxy = int(e.key & 0xffffffffu);
     if (s.label[face] >= 0) continue;
-    s.label[face] = proxy;
-    push_neighbours(face, proxy);
+    take(face, proxy);
   }
   // Faces no seed reached: only components of zero area are never seeded.
   // They take the proxy of least error; having no area they weigh nothing.
@@ -104,7 +111,8 @@ void flood_with(VsaState& s, Error&& err) {
       const double e = err(f, i);
       if (e < best_error) best_error = e, best = i;
     }
-    s.label[f] = best;
+    for (int u : s.siblings(f))
+      if (s.label[u] < 0) s.label[u] = best;
   }
 }
 
@@ -142,6 +150,12 @@ void flood(VsaState& s) {
                                      n.dot(F.positions[t[2]]) - offset[i], F.area[f]);
     });
   }
+}
+
+std::vector<int> polygons_per_region(const VsaState& s) {
+  std::vector<int> count(s.num_proxies(), 0);
+  for (int p = 0; p < s.num_polygons; ++p) ++count[s.label[s.polygon_faces[s.polygon_offsets[p]]]];
+  return count;
 }
 
 void faces_by_region(const VsaState& s, std::vector<int>& offsets, std::vector<int>& faces) {

@@ -23,9 +23,13 @@ void report(const VsaState& s, const char* phase) {
 }
 
 // Adds one proxy per face of `at`, floods with those seeds forced and refits.
+// Two seeds in one input polygon would share it: the later ones are dropped.
 void add_proxies(VsaState& s, const std::vector<int>& at) {
   std::vector<int> forced(s.num_proxies(), -1);
+  std::vector<int> used;
   for (int f : at) {
+    if (std::find(used.begin(), used.end(), s.polygon[f]) != used.end()) continue;
+    used.push_back(s.polygon[f]);
     s.proxies.push_back(plane_at_face(s, f));
     forced.push_back(f);
   }
@@ -65,8 +69,7 @@ void seed_farthest(VsaState& s) {
   report(s, "seeding");
   std::vector<int> count;
   while (s.num_proxies() < s.options.proxies) {
-    count.assign(s.num_proxies(), 0);
-    for (int l : s.label) ++count[l];
+    count = polygons_per_region(s);
     int worst = -1;
     for (int i = 0; i < s.num_proxies(); ++i)
       if (count[i] >= 2 && (worst < 0 || s.region_energy[i] > s.region_energy[worst])) worst = i;
@@ -89,16 +92,17 @@ void seed_hierarchical(VsaState& s) {
     // never more than a region's faces minus one.
     std::vector<double> area(n, 0.0);
     for (int f = 0; f < s.num_faces(); ++f) area[s.label[f]] += s.faces.area[f];
+    const std::vector<int> polygons = polygons_per_region(s);
     std::vector<int> extra(n, 0);
     using Key = std::tuple<double, double, int>;
     std::priority_queue<Key> pq;
     for (int i = 0; i < n; ++i)
-      if (offsets[i + 1] - offsets[i] >= 2) pq.emplace(s.region_energy[i], area[i], -i);
+      if (polygons[i] >= 2) pq.emplace(s.region_energy[i], area[i], -i);
     for (int given = 0; given < m && !pq.empty(); ++given) {
       const int i = -std::get<2>(pq.top());
       pq.pop();
       ++extra[i];
-      if (extra[i] < offsets[i + 1] - offsets[i] - 1)
+      if (extra[i] < polygons[i] - 1)
         pq.emplace(s.region_energy[i] / (extra[i] + 1), area[i] / (extra[i] + 1), -i);
     }
     // In each region, seeds at the worst faces, each excluding a ball of
@@ -147,7 +151,8 @@ void seed_hierarchical(VsaState& s) {
 void seed_random(VsaState& s) {
   seed_components(s);
   std::vector<char> taken(s.num_faces(), 0);
-  for (int f : s.seeds) taken[f] = 1;
+  for (int f : s.seeds)
+    for (int u : s.siblings(f)) taken[u] = 1;
   std::vector<int> pool;
   for (int f = 0; f < s.num_faces(); ++f)
     if (!taken[f] && s.faces.area[f] > 0) pool.push_back(f);
@@ -155,12 +160,15 @@ void seed_random(VsaState& s) {
   for (int f = 0; f < s.num_faces(); ++f)
     if (!taken[f] && !(s.faces.area[f] > 0)) rest.push_back(f);
   std::vector<int> at;
-  while (s.num_proxies() + static_cast<int>(at.size()) < s.options.proxies) {
+  while (s.num_proxies() + static_cast<int>(at.size()) < s.options.proxies && !(pool.empty() && rest.empty())) {
     auto& from = pool.empty() ? rest : pool;
     const std::size_t j = s.random.below(from.size());
-    at.push_back(from[j]);
+    const int f = from[j];
     from[j] = from.back();
     from.pop_back();
+    if (taken[f]) continue;  // a sibling of an earlier seed
+    for (int u : s.siblings(f)) taken[u] = 1;
+    at.push_back(f);
   }
   if (!at.empty()) add_proxies(s, at);
   relax(s, s.options.relaxations);

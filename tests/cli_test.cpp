@@ -130,6 +130,8 @@ TEST_F(Cli, UsageErrorsExitTwoWithOneLine) {
       {"approximate MESH -k 6 -o OUT --frobnicate", "frobnicate"},
       {"approximate MESH -k 6 -o OUT --primitives plane,cone", "cone"},
       {"approximate MESH -k 6 -o OUT --color-by mood", "mood"},
+      {"approximate MESH -k 6 -o OUT --seed -1", "non-negative"},
+      {"approximate MESH -k 6 -o OUT --seed 99999999999999999999", "larger"},
       {"transmogrify", "subcommand"},
   };
   for (const auto& c : cases) {
@@ -173,6 +175,40 @@ TEST_F(Cli, DataErrorsExitOneWithOneLineNamingTheFile) {
   const RunResult r = run("approximate " + mesh + " -k 6 -o " + (dir_ / "file").string());
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("not a directory"), std::string::npos) << r.err;
+}
+
+TEST_F(Cli, AnOutputThatCannotBeWrittenLeavesNoOtherOutput) {
+  // Regression: labels.txt and proxies.json were left behind when
+  // segmentation.ply could not be written.
+  const std::string mesh = cube_off(), out = (dir_ / "out").string();
+  fs::create_directories(fs::path(out) / "segmentation.ply");
+  const RunResult r = run("approximate " + mesh + " -k 6 -o " + out);
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("segmentation.ply"), std::string::npos) << r.err;
+  for (const char* name : {"labels.txt", "proxies.json", "report.json"})
+    EXPECT_FALSE(fs::exists(fs::path(out) / name)) << name;
+}
+
+TEST_F(Cli, CoordinatesBeyondDoubleRangeOfEnergiesAreRejected) {
+  // Regression: a mesh scaled by 1e80 gave null (overflowed) energies.
+  for (double scale : {1e80, 1e-90}) {
+    const std::string mesh = (dir_ / "scaled.off").string();
+    hvsa::test::write_off(mesh, hvsa::test::transformed(hvsa::test::cube(2), Eigen::Matrix3d::Identity(),
+                                                        scale, Eigen::Vector3d::Zero()));
+    const RunResult r = run("approximate " + mesh + " -k 6 -o " + (dir_ / "out").string());
+    EXPECT_EQ(r.code, 1) << r.err;
+    EXPECT_NE(r.err.find("rescale the mesh"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir_ / "out"));
+  }
+  // 1e50 still works, with finite output.
+  const std::string mesh = (dir_ / "big.off").string();
+  hvsa::test::write_off(mesh, hvsa::test::transformed(hvsa::test::cube(2), Eigen::Matrix3d::Identity(),
+                                                      1e50, Eigen::Vector3d::Zero()));
+  const RunResult r = run("approximate " + mesh + " -k 6 -q -o " + (dir_ / "out").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string json = read_all(dir_ / "out" / "proxies.json");
+  EXPECT_EQ(json.find("null"), std::string::npos);
 }
 
 TEST_F(Cli, EveryBadInputFileGivesItsError) {

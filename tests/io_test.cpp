@@ -7,7 +7,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
+#include <fstream>
+#include <unistd.h>
 #include <map>
 #include <random>
 #include <string>
@@ -594,3 +597,66 @@ TEST(ReadMeshRobustness, RandomPolygonSoups) {
 }
 
 }  // namespace
+
+// Regression: polygons with more than four corners were fanned from their
+// first vertex, covering area outside non-convex polygons.
+TEST(IoRegression, NonConvexPolygonsAreTriangulatedInside) {
+  const auto dir = std::filesystem::temp_directory_path() / ("hvsa_io_star_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "star.off").string();
+  {
+    // A 12-pointed star prism: radii alternate 1 and 0.5.
+    std::ofstream out(path);
+    out.precision(17);
+    out << "OFF\n24 14 0\n";
+    for (int z = 0; z < 2; ++z)
+      for (int i = 0; i < 12; ++i) {
+        const double r = i % 2 ? 0.5 : 1.0, a = 2 * M_PI * i / 12;
+        out << r * std::cos(a) << ' ' << r * std::sin(a) << ' ' << z << '\n';
+      }
+    out << "12";
+    for (int i = 11; i >= 0; --i) out << ' ' << i;
+    out << "\n12";
+    for (int i = 12; i < 24; ++i) out << ' ' << i;
+    out << '\n';
+    for (int i = 0; i < 12; ++i) out << "4 " << i << ' ' << (i + 1) % 12 << ' ' << 12 + (i + 1) % 12 << ' ' << 12 + i << '\n';
+  }
+  const hvsa::Mesh m = hvsa::read_mesh(path);
+  EXPECT_EQ(m.num_input_faces(), 14u);
+  EXPECT_EQ(m.num_faces(), 2u * 10 + 12 * 2);
+  double area = 0;
+  for (const auto& t : m.triangles)
+    area += 0.5 * (m.positions[t[1]] - m.positions[t[0]]).cross(m.positions[t[2]] - m.positions[t[0]]).norm();
+  // Star area: 12 triangles (centre, outer i, inner i±1) of ½·1·0.5·sin 30°, twice; sides 12 quads.
+  const double star = 12 * 0.5 * 1.0 * 0.5 * std::sin(M_PI / 6);
+  const double side = std::sqrt(1 + 0.25 - 2 * 0.5 * std::cos(M_PI / 6));
+  EXPECT_NEAR(area, 2 * star + 12 * side, 1e-9);
+  std::filesystem::remove_all(dir);
+}
+
+// Regression: a binary STL with more records than its header announces was
+// read short without a word.
+TEST(IoRegression, BinarySTLWithMoreDataThanAnnouncedIsRejected) {
+  const auto dir = std::filesystem::temp_directory_path() / ("hvsa_io_stl_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "two.stl").string();
+  {
+    std::string bytes(80, ' ');
+    const std::uint32_t announced = 1;
+    bytes.append(reinterpret_cast<const char*>(&announced), 4);
+    const float tri[2][12] = {{0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0}, {0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1, 0}};
+    for (const auto& t : tri) {
+      bytes.append(reinterpret_cast<const char*>(t), sizeof t);
+      bytes.append(2, '\0');
+    }
+    std::ofstream(path, std::ios::binary) << bytes;
+  }
+  try {
+    hvsa::read_mesh(path);
+    ADD_FAILURE() << "no error";
+  } catch (const hvsa::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("announces 1 triangles but the file holds data for 2"),
+              std::string::npos) << e.what();
+  }
+  std::filesystem::remove_all(dir);
+}

@@ -242,3 +242,23 @@ INSTANTIATE_TEST_SUITE_P(
                       RealCase{"mech-holes-shark.off", 30, Metric::L21, Seeding::Random},
                       RealCase{"couplingdown.off", 40, Metric::L2, Seeding::Hierarchical},
                       RealCase{"anchor_dense.off", 30, Metric::L21, Seeding::Farthest}));
+
+TEST(Partition, PolygonsStayWholeAndCountAsOneFace) {
+  // A cube of 24 quads, each cut into two triangles: regions are made of
+  // whole quads, and k counts quads (regression: k was checked against
+  // triangles and a quad could be split between regions).
+  Mesh m = test::cube(2);
+  m.source_face.resize(m.num_faces());
+  for (std::size_t t = 0; t < m.num_faces(); ++t) m.source_face[t] = int(t / 2);
+  m.input_face_count = m.num_faces() / 2;
+  for (const Seeding seeding : {Seeding::Hierarchical, Seeding::Farthest, Seeding::Random}) {
+    for (int k : {6, 13, 24}) {
+      Options o = planar(k);
+      o.seeding = seeding;
+      const Result r = approximate(m, o);
+      expect_valid_partition(m, r, k, Metric::L21);
+      for (std::size_t t = 0; t < m.num_faces(); t += 2) EXPECT_EQ(r.labels[t], r.labels[t + 1]);
+    }
+  }
+  EXPECT_THROW(approximate(m, planar(25)), InputError);
+}

@@ -40,6 +40,10 @@ double since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
+void write_outputs(const ApproximateArgs& a, const hvsa::Options& opt, const hvsa::Mesh& mesh,
+                   const hvsa::Result& result, double read_seconds, Clock::time_point start,
+                   Clock::time_point write_start);
+
 int run_approximate(const ApproximateArgs& a) {
   const auto start = Clock::now();
   hvsa::Options opt;
@@ -103,9 +107,32 @@ int run_approximate(const ApproximateArgs& a) {
   if (progress_shown) std::fprintf(stderr, "\r%79s\r", "");
 
   const auto write_start = Clock::now();
+  const char* names[] = {"labels.txt", "proxies.json", "segmentation.ply", "report.json"};
+  for (const char* name : names) {
+    const fs::path p = fs::path(a.outdir) / name;
+    if (fs::exists(p) && !fs::is_regular_file(p))
+      throw hvsa::InputError(p.string() + ": exists and is not a regular file");
+  }
   std::error_code ec;
   fs::create_directories(a.outdir, ec);
   if (ec) throw hvsa::InputError(a.outdir + ": cannot create directory (" + ec.message() + ")");
+  try {
+    write_outputs(a, opt, mesh, result, read_seconds, start, write_start);
+  } catch (...) {
+    // All or nothing: what this run wrote before the failure goes.
+    for (const char* name : names) fs::remove(fs::path(a.outdir) / name, ec);
+    throw;
+  }
+  if (!a.quiet)
+    std::fprintf(stderr, "hvsa: %zu regions, energy %.6g, %d iterations, %.3f s -> %s\n",
+                 result.regions.size(), result.energy, result.iterations, since(start),
+                 a.outdir.c_str());
+  return 0;
+}
+
+void write_outputs(const ApproximateArgs& a, const hvsa::Options& opt, const hvsa::Mesh& mesh,
+                   const hvsa::Result& result, double read_seconds, Clock::time_point start,
+                   Clock::time_point write_start) {
   const std::vector<int> labels = hvsa::cli::input_face_labels(mesh, result);
   hvsa::cli::write_labels((fs::path(a.outdir) / "labels.txt").string(), labels);
   hvsa::cli::write_json((fs::path(a.outdir) / "proxies.json").string(),
@@ -156,11 +183,6 @@ int run_approximate(const ApproximateArgs& a) {
   report["seconds"]["write"] = since(write_start);
   report["seconds"]["total"] = since(start);
   hvsa::cli::write_json((fs::path(a.outdir) / "report.json").string(), report);
-  if (!a.quiet)
-    std::fprintf(stderr, "hvsa: %zu regions, energy %.6g, %d iterations, %.3f s -> %s\n",
-                 result.regions.size(), result.energy, result.iterations, since(start),
-                 a.outdir.c_str());
-  return 0;
 }
 
 }  // namespace
@@ -191,6 +213,15 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"hierarchical", "farthest", "random"}))
       ->capture_default_str();
   approx->add_option("--seed", a.seed, "Seed of every random choice (same seed, same output)")
+      ->check(CLI::Validator(
+          [](std::string& value) -> std::string {
+            if (value.empty() || value.find_first_not_of("0123456789") != std::string::npos)
+              return "--seed must be a non-negative integer, got '" + value + "'";
+            if (value.size() > 20 || (value.size() == 20 && value > "18446744073709551615"))
+              return "--seed is larger than 18446744073709551615";
+            return {};
+          },
+          "UINT64"))
       ->capture_default_str();
   approx->add_option("--max-iters", a.max_iters, "Maximum Lloyd iterations after seeding")
       ->check(CLI::PositiveNumber)

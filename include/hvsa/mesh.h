@@ -28,7 +28,8 @@ struct Mesh {
   }
 };
 
-/// Checks indices and coordinates; throws InputError naming `what` otherwise.
+/// Checks indices and coordinates (finite, bounding-box diagonal within
+/// 1e-60 .. 1e60); throws InputError naming `what` otherwise.
 void validate(const Mesh& mesh, const std::string& what = "mesh");
 
 /// Length of the diagonal of the axis-aligned bounding box (0 for no vertices).

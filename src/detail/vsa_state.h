@@ -41,6 +41,11 @@ struct VsaState {
   FaceData faces;
   FaceAdjacency adjacency;
   std::vector<int> component;  ///< per face
+  /// Input polygons: a polygon cut into triangles is labelled as one piece,
+  /// so results per input face stay exact (polygon[f] = its polygon; the
+  /// triangles of polygon p are polygon_faces[polygon_offsets[p] .. [p+1])).
+  std::vector<int> polygon, polygon_offsets, polygon_faces;
+  int num_polygons = 0;
   std::vector<char> component_has_area;
   int num_components = 0;        ///< all, including zero-area ones
   int num_area_components = 0;   ///< those with positive area
@@ -67,6 +72,10 @@ struct VsaState {
   std::vector<int> seeds;
 
   int num_faces() const { return static_cast<int>(faces.size()); }
+  std::span<const int> siblings(int f) const {
+    const int p = polygon[f];
+    return {polygon_faces.data() + polygon_offsets[p], polygon_faces.data() + polygon_offsets[p + 1]};
+  }
   int num_proxies() const { return static_cast<int>(proxies.size()); }
 
   double error(int f, const RegionProxy& proxy) const;
@@ -96,6 +105,8 @@ double fitted_energy(const VsaState& s, const PlaneMoments& m);
 /// Faces of each region in compressed rows (a bucket sort by label): the
 /// faces of region i are faces[offsets[i] .. offsets[i+1]), ascending.
 void faces_by_region(const VsaState& s, std::vector<int>& offsets, std::vector<int>& faces);
+/// Number of input polygons in each region.
+std::vector<int> polygons_per_region(const VsaState& s);
 /// Accumulates s.moments per region.
 void accumulate_moments(VsaState& s);
 /// The face of largest error in `region` (where a new proxy goes). Near-ties,
