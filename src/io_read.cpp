@@ -1005,11 +1005,13 @@ std::string read_file(const std::string& path) {
 /// Reads OFF, OBJ, PLY or STL through CGAL, checks the result, welds identical
 /// points, orients the polygons consistently and triangulates them:
 /// triangles are kept, quads are cut along their inner (else shorter) diagonal,
-/// larger polygons are fanned from their first vertex. Nothing is removed:
+/// larger ones get CGAL's optimal polyline triangulation. Nothing is removed:
 /// zero-area, duplicate and non-manifold faces and isolated vertices are kept.
 Mesh read_mesh(const std::string& path) {
   const Format format = format_of(path);
   std::string content = read_file(path);
+  // A UTF-8 byte-order mark (some Windows editors write one) is not content.
+  if (format != Format::stl && content.rfind("\xEF\xBB\xBF", 0) == 0) content.erase(0, 3);
   if (content.empty()) fail(path, "file is empty");
   if (format == Format::ply)
     if (auto problem = check_ply_header(content)) fail(path, *problem);

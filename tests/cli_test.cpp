@@ -131,6 +131,9 @@ TEST_F(Cli, UsageErrorsExitTwoWithOneLine) {
       {"approximate MESH -k 6 -o OUT --primitives plane,cone", "cone"},
       {"approximate MESH -k 6 -o OUT --color-by mood", "mood"},
       {"approximate MESH -k 6 -o OUT --seed -1", "non-negative"},
+      {"approximate MESH -k 6 -o OUT --tol inf", "finite"},
+      {"approximate MESH -k 6 -o OUT --hybrid-tol nan", "--hybrid-tol"},
+      {"approximate MESH -k 6 -o ''", "empty"},
       {"approximate MESH -k 6 -o OUT --seed 99999999999999999999", "larger"},
       {"transmogrify", "subcommand"},
   };

@@ -660,3 +660,15 @@ TEST(IoRegression, BinarySTLWithMoreDataThanAnnouncedIsRejected) {
   }
   std::filesystem::remove_all(dir);
 }
+
+// Regression: a UTF-8 byte-order mark made the OFF header unreadable.
+TEST(IoRegression, Utf8ByteOrderMarkIsIgnored) {
+  const auto dir = std::filesystem::temp_directory_path() / ("hvsa_io_bom_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "bom.off").string();
+  std::ofstream(path, std::ios::binary) << "\xEF\xBB\xBFOFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  const hvsa::Mesh m = hvsa::read_mesh(path);
+  EXPECT_EQ(m.num_faces(), 1u);
+  EXPECT_EQ(m.num_vertices(), 3u);
+  std::filesystem::remove_all(dir);
+}

@@ -6,7 +6,9 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "hvsa/approximate.h"
 #include "hvsa/errors.h"
@@ -35,6 +37,41 @@ struct ApproximateArgs {
   std::string color_by = "region";
   bool quiet = false;
 };
+
+// Validators whose messages say what is wrong in plain words (CLI11's own
+// print ranges up to the largest double).
+CLI::Validator at_least(long long min) {
+  return CLI::Validator(
+      [min](std::string& value) -> std::string {
+        long long v = 0;
+        try {
+          std::size_t used = 0;
+          v = std::stoll(value, &used);
+          if (used != value.size()) throw std::invalid_argument(value);
+        } catch (const std::exception&) {
+          return "expected an integer, got '" + value + "'";
+        }
+        if (v < min) return "must be at least " + std::to_string(min) + ", got " + value;
+        return {};
+      },
+      "INT>=" + std::to_string(min));
+}
+CLI::Validator finite_non_negative() {
+  return CLI::Validator(
+      [](std::string& value) -> std::string {
+        double v = 0;
+        try {
+          std::size_t used = 0;
+          v = std::stod(value, &used);
+          if (used != value.size()) throw std::invalid_argument(value);
+        } catch (const std::exception&) {
+          return "expected a number, got '" + value + "'";
+        }
+        if (!std::isfinite(v) || v < 0) return "must be a finite number >= 0, got " + value;
+        return {};
+      },
+      "NUMBER>=0");
+}
 
 double since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
@@ -81,6 +118,7 @@ int run_approximate(const ApproximateArgs& a) {
   }
   if (opt.proxies < 1) throw hvsa::UsageError("-k must be at least 1 (got " + std::to_string(a.k) + ")");
   if (opt.max_iterations < 1) throw hvsa::UsageError("--max-iters must be at least 1");
+  if (a.outdir.empty()) throw hvsa::UsageError("-o: the output directory name is empty");
   if (fs::exists(a.outdir) && !fs::is_directory(a.outdir))
     throw hvsa::InputError(a.outdir + ": output path exists and is not a directory");
 
@@ -223,40 +261,40 @@ int main(int argc, char** argv) {
           },
           "UINT64"))
       ->capture_default_str();
-  approx->add_option("--max-iters", a.max_iters, "Maximum Lloyd iterations after seeding")
-      ->check(CLI::PositiveNumber)
+  approx->add_option("--max-iters", a.max_iters, "Maximum Lloyd iterations per phase")
+      ->check(at_least(1))
       ->capture_default_str();
   approx->add_option("--tol", a.tol,
                      "Stop when the relative energy change between two iterations is at most "
                      "this")
-      ->check(CLI::NonNegativeNumber)
+      ->check(finite_non_negative())
       ->capture_default_str();
   approx->add_option("--teleports", a.teleports,
                      "Teleport attempts after convergence (-1: up to k; 0: none)")
-      ->check(CLI::Range(-1, 1 << 30))
+      ->check(at_least(-1))
       ->capture_default_str();
   approx->add_option("--relaxations", a.relaxations,
                      "Lloyd iterations after each seeding round")
-      ->check(CLI::NonNegativeNumber)
+      ->check(at_least(0))
       ->capture_default_str();
   approx->add_option("--teleport-iters", a.teleport_iterations,
                      "Lloyd iterations run after a teleport before it is judged")
-      ->check(CLI::PositiveNumber)
+      ->check(at_least(1))
       ->capture_default_str();
   approx->add_option("--patience", a.patience,
                      "Lloyd steps without a new lowest energy tried before stopping (flooding is "
                      "greedy; the best partition is kept)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(at_least(0))
       ->capture_default_str();
   approx->add_option("--hybrid-tol", a.hybrid_tol, "--tol for the phases with spheres, cylinders, blends")
-      ->check(CLI::NonNegativeNumber)
+      ->check(finite_non_negative())
       ->capture_default_str();
   approx->add_option("--hybrid-patience", a.hybrid_patience, "--patience for those phases")
-      ->check(CLI::NonNegativeNumber)
+      ->check(at_least(0))
       ->capture_default_str();
   approx->add_option("--hybrid-teleport-iters", a.hybrid_teleport_iterations,
                      "--teleport-iters for those phases")
-      ->check(CLI::PositiveNumber)
+      ->check(at_least(1))
       ->capture_default_str();
   approx->add_option("--primitives", a.primitives,
                      "Comma-separated proxy types a region may take after the planar phase: "
