@@ -21,6 +21,7 @@ endif()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CGAL REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(TBB REQUIRED)
 
 set(HVSA_WARNINGS -Wall -Wextra -Wshadow -pedantic)
 if(HVSA_SANITIZE)
@@ -53,7 +54,7 @@ add_library(hvsa
 target_include_directories(hvsa PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(hvsa PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL)
+target_link_libraries(hvsa PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL TBB::tbb)
 target_compile_options(hvsa PRIVATE ${HVSA_WARNINGS})
 
 if(HVSA_BUILD_CLI)

@@ -4,6 +4,8 @@
 #include <Eigen/Eigenvalues>
 #include <limits>
 
+#include <tbb/parallel_for.h>
+
 #include "detail/vsa_state.h"
 #include "hvsa/metric.h"
 
@@ -119,12 +121,24 @@ void fit_proxies(VsaState& s) {
     z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
     print[s.label[f]] += z ^ (z >> 31);
   }
+  std::vector<int> todo;
+  std::vector<std::uint64_t> fps(k);
   for (int i = 0; i < k; ++i) {
-    const std::uint64_t fp = print[i] ^ (static_cast<std::uint64_t>(offsets[i + 1] - offsets[i]) << 40) ^ 1u;
-    if (s.proxies[i].fitted_to == fp) continue;
+    fps[i] = print[i] ^ (static_cast<std::uint64_t>(offsets[i + 1] - offsets[i]) << 40) ^ 1u;
+    if (s.proxies[i].fitted_to != fps[i]) todo.push_back(i);
+  }
+  // Regions are fitted independently (each reads only shared constant data
+  // and writes its own proxy), so the result is the same for any number of
+  // threads.
+  std::vector<RegionProxy> fitted(todo.size());
+  tbb::parallel_for(std::size_t(0), todo.size(), [&](std::size_t j) {
+    const int i = todo[j];
     const std::span<const int> region(faces.data() + offsets[i], offsets[i + 1] - offsets[i]);
-    s.proxies[i] = fit_region(s, region, s.moments[i], true).proxy;
-    s.proxies[i].fitted_to = fp;
+    fitted[j] = fit_region(s, region, s.moments[i], true).proxy;
+  });
+  for (std::size_t j = 0; j < todo.size(); ++j) {
+    s.proxies[todo[j]] = std::move(fitted[j]);
+    s.proxies[todo[j]].fitted_to = fps[todo[j]];
   }
 }
 

@@ -32,6 +32,8 @@ hvsa_test(partition_test support/shapes.cpp support/meshes.cpp)
 hvsa_test(primitive_fit_test support/shapes.cpp)
 hvsa_test(blend_fit_test support/shapes.cpp)
 hvsa_test(hybrid_test support/shapes.cpp support/meshes.cpp LABELS slow)
+hvsa_test(determinism_test support/shapes.cpp)
+target_link_libraries(determinism_test PRIVATE TBB::tbb)
 hvsa_test(io_test)
 hvsa_test(cli_test support/shapes.cpp)
 # Known failure, kept visible: under L2 the fillet ring of filleted_boss ends
