@@ -8,7 +8,9 @@ jobs=$(nproc 2>/dev/null || echo 2)
 echo "== Release tests" >&2
 ctest --test-dir build/release --output-on-failure -j "$jobs"
 echo "== Debug tests under AddressSanitizer + UBSan" >&2
-cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=Debug -DHVSA_SANITIZE=ON >/dev/null
+# -O1 keeps the sanitizer run's Eigen code from crawling (asserts stay on).
+cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-g -O1" \
+  -DCGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE=TRUE -DHVSA_SANITIZE=ON >/dev/null
 cmake --build build/asan -j "$jobs"
 # The real-mesh hybrid runs (label "slow") take minutes under the sanitizers
 # and reach no code the other tests do not; the Release run has them.
