@@ -28,12 +28,7 @@ Mesh parabola_fillet(double a, double r, int along, int around) {
       m.positions.push_back(c + r * (std::cos(ph) * N + std::sin(ph) * B));
     }
   }
-  auto id = [&](int i, int j) { return j * (around + 1) + i; };
-  for (int j = 0; j < along; ++j)
-    for (int i = 0; i < around; ++i) {
-      m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
-      m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
-    }
+  test::add_grid_triangles(m, 0, around, along);
   return m;
 }
 std::vector<int> all(const Mesh& m) {

@@ -51,6 +51,26 @@ class Cli : public ::testing::Test {
     return p;
   }
   static int lines(const std::string& s) { return int(std::count(s.begin(), s.end(), '\n')); }
+  // Runs each case (placeholders replaced) and checks exit code, one-line
+  // error with the phrase, and that `out` was not created.
+  struct Case {
+    const char* args;
+    const char* phrase;
+  };
+  void expect_errors(const std::vector<Case>& cases, int code,
+                     const std::vector<std::pair<std::string, std::string>>& placeholders,
+                     const std::string& out) {
+    for (const auto& c : cases) {
+      std::string args = c.args;
+      for (const auto& [key, value] : placeholders)
+        if (auto p = args.find(key); p != std::string::npos) args.replace(p, key.size(), value);
+      const RunResult r = run(args);
+      EXPECT_EQ(r.code, code) << args << "\n" << r.err;
+      EXPECT_EQ(lines(r.err), 1) << args << "\n" << r.err;
+      EXPECT_NE(r.err.find(c.phrase), std::string::npos) << args << "\n" << r.err;
+      EXPECT_FALSE(fs::exists(out)) << args;
+    }
+  }
 
   fs::path dir_;
 };
@@ -109,14 +129,10 @@ TEST_F(Cli, HelpExplainsEveryOption) {
     EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
 }
 
-struct UsageCase {
-  const char* args;
-  const char* phrase;
-};
 
 TEST_F(Cli, UsageErrorsExitTwoWithOneLine) {
   const std::string mesh = cube_off(), out = (dir_ / "out").string();
-  const UsageCase cases[] = {
+  const std::vector<Case> cases = {
       {"", "subcommand"},
       {"approximate MESH -k 0 -o OUT", "at least 1"},
       {"approximate MESH -k -3 -o OUT", "at least 1"},
@@ -137,16 +153,7 @@ TEST_F(Cli, UsageErrorsExitTwoWithOneLine) {
       {"approximate MESH -k 6 -o OUT --seed 99999999999999999999", "larger"},
       {"transmogrify", "subcommand"},
   };
-  for (const auto& c : cases) {
-    std::string args = c.args;
-    if (auto p = args.find("MESH"); p != std::string::npos) args.replace(p, 4, mesh);
-    if (auto p = args.find("OUT"); p != std::string::npos) args.replace(p, 3, out);
-    const RunResult r = run(args);
-    EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
-    EXPECT_EQ(lines(r.err), 1) << args << "\n" << r.err;
-    EXPECT_NE(r.err.find(c.phrase), std::string::npos) << args << "\n" << r.err;
-    EXPECT_FALSE(fs::exists(out)) << args;
-  }
+  expect_errors(cases, 2, {{"MESH", mesh}, {"OUT", out}}, out);
 }
 
 TEST_F(Cli, DataErrorsExitOneWithOneLineNamingTheFile) {
@@ -156,23 +163,12 @@ TEST_F(Cli, DataErrorsExitOneWithOneLineNamingTheFile) {
   hvsa::test::write_off(two, hvsa::test::concatenate(
                                  hvsa::test::cube(1),
                                  hvsa::test::translated(hvsa::test::cube(1), Eigen::Vector3d(3, 0, 0))));
-  const UsageCase cases[] = {
+  const std::vector<Case> cases = {
       {"approximate MESH -k 49 -o OUT", "exceeds the number of faces (48)"},
       {"approximate TWO -k 1 -o OUT", "connected components (2): use -k 2 or more"},
       {"approximate DIR/none.off -k 3 -o OUT", "none.off"},
   };
-  for (const auto& c : cases) {
-    std::string args = c.args;
-    if (auto p = args.find("MESH"); p != std::string::npos) args.replace(p, 4, mesh);
-    if (auto p = args.find("TWO"); p != std::string::npos) args.replace(p, 3, two);
-    if (auto p = args.find("DIR"); p != std::string::npos) args.replace(p, 3, dir_.string());
-    if (auto p = args.find("OUT"); p != std::string::npos) args.replace(p, 3, out);
-    const RunResult r = run(args);
-    EXPECT_EQ(r.code, 1) << args << "\n" << r.err;
-    EXPECT_EQ(lines(r.err), 1) << args << "\n" << r.err;
-    EXPECT_NE(r.err.find(c.phrase), std::string::npos) << args << "\n" << r.err;
-    EXPECT_FALSE(fs::exists(out)) << args;
-  }
+  expect_errors(cases, 1, {{"MESH", mesh}, {"TWO", two}, {"DIR", dir_.string()}, {"OUT", out}}, out);
   // An output path that is a file.
   std::ofstream(dir_ / "file").put('x');
   const RunResult r = run("approximate " + mesh + " -k 6 -o " + (dir_ / "file").string());

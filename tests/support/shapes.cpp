@@ -7,18 +7,22 @@
 
 namespace hvsa::test {
 
+void add_grid_triangles(Mesh& m, int first, int columns, int rows) {
+  auto id = [&](int i, int j) { return first + j * (columns + 1) + i; };
+  for (int j = 0; j < rows; ++j)
+    for (int i = 0; i < columns; ++i) {
+      m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+}
+
 Mesh plane_grid(int n, const Eigen::Vector3d& origin, const Eigen::Vector3d& u,
                 const Eigen::Vector3d& v) {
   Mesh m;
   for (int j = 0; j <= n; ++j)
     for (int i = 0; i <= n; ++i)
       m.positions.push_back(origin + u * (double(i) / n) + v * (double(j) / n));
-  auto id = [n](int i, int j) { return j * (n + 1) + i; };
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
-      m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
-    }
+  add_grid_triangles(m, 0, n, n);
   return m;
 }
 
@@ -106,12 +110,7 @@ Mesh cylinder_strip(double radius, double angle, double length, int around, int 
       m.positions.push_back(Eigen::Vector3d(radius * std::cos(ph), radius * std::sin(ph),
                                             length * j / along));
     }
-  auto id = [&](int i, int j) { return j * (around + 1) + i; };
-  for (int j = 0; j < along; ++j)
-    for (int i = 0; i < around; ++i) {
-      m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
-      m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
-    }
+  add_grid_triangles(m, 0, around, along);
   return m;
 }
 

@@ -15,6 +15,10 @@ Mesh cube(int n = 1, bool open_top = false);
 Mesh plane_grid(int n, const Eigen::Vector3d& origin, const Eigen::Vector3d& u,
                 const Eigen::Vector3d& v);
 
+/// Two triangles per cell of a (columns+1) × (rows+1) vertex grid stored
+/// row by row from vertex `first`, oriented like (i,j) → (i+1,j) → (i+1,j+1).
+void add_grid_triangles(Mesh& m, int first, int columns, int rows);
+
 /// Sphere cap of polar angle theta_max around +z (rings × sectors quads,
 /// a fan at the pole), vertices exactly on the sphere.
 Mesh sphere_cap(const Eigen::Vector3d& center, double radius, double theta_max, int rings,
