@@ -59,7 +59,12 @@ target_compile_options(hvsa PRIVATE ${HVSA_WARNINGS})
 
 if(HVSA_BUILD_CLI)
   find_package(CLI11 REQUIRED)
-  add_executable(hvsa_cli apps/hvsa/main.cpp apps/hvsa/outputs.cpp)
+  add_executable(hvsa_cli
+    apps/hvsa/main.cpp
+    apps/hvsa/validators.cpp
+    apps/hvsa/outputs.cpp
+    apps/hvsa/cmd_approximate.cpp
+  )
   set_target_properties(hvsa_cli PROPERTIES OUTPUT_NAME hvsa)
   target_link_libraries(hvsa_cli PRIVATE hvsa CLI11::CLI11 nlohmann_json::nlohmann_json)
   target_compile_options(hvsa_cli PRIVATE ${HVSA_WARNINGS})

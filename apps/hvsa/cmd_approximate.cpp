@@ -1,0 +1,277 @@
+// `hvsa approximate`: partition a mesh, fit proxies, write the outputs.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "hvsa/approximate.h"
+#include "hvsa/errors.h"
+#include "hvsa/io.h"
+#include "commands.h"
+#include "outputs.h"
+
+namespace hvsa::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+struct ApproximateArgs {
+  std::string mesh, outdir;
+  int k = 0;
+  std::string metric = "l21", seeding = "hierarchical";
+  std::uint64_t seed = 0;
+  int max_iters = 200;
+  double tol = 1e-4;
+  int teleports = -1;
+  int relaxations = hvsa::Options{}.relaxations, teleport_iterations = hvsa::Options{}.teleport_iterations;
+  int patience = hvsa::Options{}.patience;
+  double hybrid_tol = hvsa::Options{}.hybrid_tolerance;
+  int hybrid_patience = hvsa::Options{}.hybrid_patience;
+  int hybrid_teleport_iterations = hvsa::Options{}.hybrid_teleport_iterations;
+  std::string primitives = "plane,sphere,cylinder,blend";
+  std::string color_by = "region";
+  bool quiet = false;
+};
+
+double since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+void write_outputs(const ApproximateArgs& a, const hvsa::Options& opt, const hvsa::Mesh& mesh,
+                   const hvsa::Result& result, double read_seconds, Clock::time_point start,
+                   Clock::time_point write_start);
+
+int run_approximate(const ApproximateArgs& a) {
+  const auto start = Clock::now();
+  hvsa::Options opt;
+  opt.proxies = a.k;
+  opt.metric = a.metric == "l2" ? hvsa::Metric::L2 : hvsa::Metric::L21;
+  opt.seeding = a.seeding == "farthest" ? hvsa::Seeding::Farthest
+                : a.seeding == "random" ? hvsa::Seeding::Random
+                                        : hvsa::Seeding::Hierarchical;
+  opt.seed = a.seed;
+  opt.max_iterations = a.max_iters;
+  opt.tolerance = a.tol;
+  opt.max_teleports = a.teleports;
+  opt.relaxations = a.relaxations;
+  opt.teleport_iterations = a.teleport_iterations;
+  opt.patience = a.patience;
+  opt.hybrid_tolerance = a.hybrid_tol;
+  opt.hybrid_patience = a.hybrid_patience;
+  opt.hybrid_teleport_iterations = a.hybrid_teleport_iterations;
+  opt.primitives = {false, false, false, false};
+  {
+    std::stringstream list(a.primitives);
+    std::string name;
+    int count = 0;
+    while (std::getline(list, name, ',')) {
+      if (name == "plane") opt.primitives.plane = true;
+      else if (name == "sphere") opt.primitives.sphere = true;
+      else if (name == "cylinder") opt.primitives.cylinder = true;
+      else if (name == "blend") opt.primitives.blend = true;
+      else
+        throw hvsa::UsageError("--primitives: unknown type '" + name +
+                               "' (expected plane, sphere, cylinder or blend)");
+      ++count;
+    }
+    if (count == 0) throw hvsa::UsageError("--primitives: empty list");
+  }
+  if (opt.proxies < 1) throw hvsa::UsageError("-k must be at least 1 (got " + std::to_string(a.k) + ")");
+  if (opt.max_iterations < 1) throw hvsa::UsageError("--max-iters must be at least 1");
+  if (a.outdir.empty()) throw hvsa::UsageError("-o: the output directory name is empty");
+  if (fs::exists(a.outdir) && !fs::is_directory(a.outdir))
+    throw hvsa::InputError(a.outdir + ": output path exists and is not a directory");
+
+  auto last = Clock::now();
+  bool progress_shown = false;
+  if (!a.quiet) {
+    opt.progress = [&](const hvsa::Progress& p) {
+      if (since(last) < 0.5) return;  // long runs only, twice a second at most
+      last = Clock::now();
+      progress_shown = true;
+      std::fprintf(stderr, "\r[%s] proxies %d  iteration %d  energy %.6g   ", p.phase.c_str(),
+                   p.proxies, p.iteration, p.energy);
+    };
+  }
+
+  const hvsa::Mesh mesh = hvsa::read_mesh(a.mesh);
+  const double read_seconds = since(start);
+  hvsa::Result result;
+  try {
+    result = hvsa::approximate(mesh, opt);
+  } catch (const hvsa::InputError& e) {
+    throw hvsa::InputError(a.mesh + ": " + e.what());
+  }
+  if (progress_shown) std::fprintf(stderr, "\r%79s\r", "");
+
+  const auto write_start = Clock::now();
+  const char* names[] = {"labels.txt", "proxies.json", "segmentation.ply", "report.json"};
+  for (const char* name : names) {
+    const fs::path p = fs::path(a.outdir) / name;
+    if (fs::exists(p) && !fs::is_regular_file(p))
+      throw hvsa::InputError(p.string() + ": exists and is not a regular file");
+  }
+  std::error_code ec;
+  fs::create_directories(a.outdir, ec);
+  if (ec) throw hvsa::InputError(a.outdir + ": cannot create directory (" + ec.message() + ")");
+  try {
+    write_outputs(a, opt, mesh, result, read_seconds, start, write_start);
+  } catch (...) {
+    // All or nothing: what this run wrote before the failure goes.
+    for (const char* name : names) fs::remove(fs::path(a.outdir) / name, ec);
+    throw;
+  }
+  if (!a.quiet)
+    std::fprintf(stderr, "hvsa: %zu regions, energy %.6g, %d iterations, %.3f s -> %s\n",
+                 result.regions.size(), result.energy, result.iterations, since(start),
+                 a.outdir.c_str());
+  return 0;
+}
+
+void write_outputs(const ApproximateArgs& a, const hvsa::Options& opt, const hvsa::Mesh& mesh,
+                   const hvsa::Result& result, double read_seconds, Clock::time_point start,
+                   Clock::time_point write_start) {
+  const std::vector<int> labels = hvsa::cli::input_face_labels(mesh, result);
+  hvsa::cli::write_labels((fs::path(a.outdir) / "labels.txt").string(), labels);
+  hvsa::cli::write_json((fs::path(a.outdir) / "proxies.json").string(),
+                        hvsa::cli::proxies_json(result, labels, opt));
+  hvsa::cli::write_segmentation((fs::path(a.outdir) / "segmentation.ply").string(), mesh, result,
+                                a.color_by == "type");
+
+  nlohmann::json phases = nlohmann::json::array();
+  for (const auto& ph : result.phases)
+    phases.push_back({{"name", ph.name}, {"iterations", ph.iterations}, {"teleports", ph.teleports},
+                      {"energy", ph.energy}, {"seconds", ph.seconds}});
+  std::map<std::string, int> types;
+  for (const auto& r : result.regions) ++types[std::string(hvsa::type_name(r.proxy))];
+  nlohmann::json report = {
+      {"command", "approximate"},
+      {"mesh", {{"path", a.mesh},
+                {"vertices", mesh.num_vertices()},
+                {"triangles", mesh.num_faces()},
+                {"input_faces", mesh.num_input_faces()},
+                {"components", result.components}}},
+      {"options", {{"k", opt.proxies},
+                   {"metric", hvsa::cli::metric_name(opt.metric)},
+                   {"seeding", hvsa::cli::seeding_name(opt.seeding)},
+                   {"seed", opt.seed},
+                   {"max_iters", opt.max_iterations},
+                   {"tol", opt.tolerance},
+                   {"relaxations", opt.relaxations},
+                   {"max_teleports", opt.max_teleports},
+                   {"teleport_iterations", opt.teleport_iterations},
+                   {"patience", opt.patience},
+                   {"hybrid_tol", opt.hybrid_tolerance},
+                   {"hybrid_patience", opt.hybrid_patience},
+                   {"hybrid_teleport_iterations", opt.hybrid_teleport_iterations},
+                   {"primitives", a.primitives}}},
+      {"regions", result.regions.size()},
+      {"phases", phases},
+      {"regions_by_type", types},
+      {"energy", result.energy},
+      {"energy_per_iteration", result.energy_history},
+      {"iterations", result.iterations},
+      {"converged", result.converged},
+      {"teleports", {{"kept", result.teleports}, {"tried", result.teleports_tried}}},
+      {"seconds", {{"read", read_seconds},
+                   {"setup", result.seconds_setup},
+                   {"seeding", result.seconds_seeding},
+                   {"lloyd", result.seconds_lloyd},
+                   {"teleport", result.seconds_teleport}}}};
+  report["seconds"]["write"] = since(write_start);
+  report["seconds"]["total"] = since(start);
+  hvsa::cli::write_json((fs::path(a.outdir) / "report.json").string(), report);
+}
+
+}  // namespace
+
+Command add_approximate_command(CLI::App& parent) {
+  auto args = std::make_shared<ApproximateArgs>();
+  ApproximateArgs& a = *args;
+  auto* approx = parent.add_subcommand(
+      "approximate", "Partition MESH into k regions, each fitted by a proxy, and write "
+                     "labels.txt, proxies.json, segmentation.ply and report.json to OUTDIR");
+  approx->add_option("MESH", a.mesh, "Input mesh: .off, .obj, .ply or .stl (ASCII or binary)")
+      ->required();
+  approx->add_option("-k,--proxies", a.k, "Number of regions (proxies), 1 <= k <= #faces and "
+                                          "at least the number of connected components")
+      ->required();
+  approx->add_option("-o,--output", a.outdir, "Output directory (created if needed)")->required();
+  approx->add_option("--metric", a.metric,
+                     "Error metric: l21 (normal deviation, CSAD04 L2,1; default) or l2 "
+                     "(squared distance)")
+      ->check(CLI::IsMember({"l21", "l2"}))
+      ->capture_default_str();
+  approx->add_option("--seeding", a.seeding,
+                     "Initial seeds: hierarchical (proxies doubled each round where the error "
+                     "is; default, fast), farthest (one at a time at the worst face; slower) "
+                     "or random")
+      ->check(CLI::IsMember({"hierarchical", "farthest", "random"}))
+      ->capture_default_str();
+  approx->add_option("--seed", a.seed, "Seed of every random choice (same seed, same output)")
+      ->check(CLI::Validator(
+          [](std::string& value) -> std::string {
+            if (value.empty() || value.find_first_not_of("0123456789") != std::string::npos)
+              return "--seed must be a non-negative integer, got '" + value + "'";
+            if (value.size() > 20 || (value.size() == 20 && value > "18446744073709551615"))
+              return "--seed is larger than 18446744073709551615";
+            return {};
+          },
+          "UINT64"))
+      ->capture_default_str();
+  approx->add_option("--max-iters", a.max_iters, "Maximum Lloyd iterations per phase")
+      ->check(at_least(1))
+      ->capture_default_str();
+  approx->add_option("--tol", a.tol,
+                     "Stop when the relative energy change between two iterations is at most "
+                     "this")
+      ->check(finite_non_negative())
+      ->capture_default_str();
+  approx->add_option("--teleports", a.teleports,
+                     "Teleport attempts after convergence (-1: up to k; 0: none)")
+      ->check(at_least(-1))
+      ->capture_default_str();
+  approx->add_option("--relaxations", a.relaxations,
+                     "Lloyd iterations after each seeding round")
+      ->check(at_least(0))
+      ->capture_default_str();
+  approx->add_option("--teleport-iters", a.teleport_iterations,
+                     "Lloyd iterations run after a teleport before it is judged")
+      ->check(at_least(1))
+      ->capture_default_str();
+  approx->add_option("--patience", a.patience,
+                     "Lloyd steps without a new lowest energy tried before stopping (flooding is "
+                     "greedy; the best partition is kept)")
+      ->check(at_least(0))
+      ->capture_default_str();
+  approx->add_option("--hybrid-tol", a.hybrid_tol, "--tol for the phases with spheres, cylinders, blends")
+      ->check(finite_non_negative())
+      ->capture_default_str();
+  approx->add_option("--hybrid-patience", a.hybrid_patience, "--patience for those phases")
+      ->check(at_least(0))
+      ->capture_default_str();
+  approx->add_option("--hybrid-teleport-iters", a.hybrid_teleport_iterations,
+                     "--teleport-iters for those phases")
+      ->check(at_least(1))
+      ->capture_default_str();
+  approx->add_option("--primitives", a.primitives,
+                     "Comma-separated proxy types a region may take after the planar phase: "
+                     "plane, sphere, cylinder, blend (progressive: planes, then spheres and "
+                     "cylinders, then blends)")
+      ->capture_default_str();
+  approx->add_option("--color-by", a.color_by,
+                     "Face colours of segmentation.ply: region (one colour per region) or type "
+                     "(gray plane, red sphere, green cylinder, blue blend)")
+      ->check(CLI::IsMember({"region", "type"}))
+      ->capture_default_str();
+  approx->add_flag("-q,--quiet", a.quiet, "No progress or summary on stderr");
+
+  return {approx, [args] { return run_approximate(*args); }};
+}
+
+}  // namespace hvsa::cli

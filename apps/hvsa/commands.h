@@ -1,0 +1,22 @@
+// The subcommands of the hvsa command line. Each registers its options on the
+// parent app and returns what to run when it is chosen; main() parses and
+// maps errors to exit codes (0 ok, 1 bad data, 2 bad usage).
+#pragma once
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace hvsa::cli {
+
+struct Command {
+  CLI::App* app = nullptr;
+  std::function<int()> run;  ///< returns the exit code; throws InputError / UsageError
+};
+
+Command add_approximate_command(CLI::App& parent);
+
+/// Integer option >= min, with a plain message otherwise.
+CLI::Validator at_least(long long min);
+/// Finite number >= 0.
+CLI::Validator finite_non_negative();
+
+}  // namespace hvsa::cli

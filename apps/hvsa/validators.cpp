@@ -1,0 +1,44 @@
+// Command-line validators whose messages say what is wrong in plain words
+// (CLI11's own print ranges up to the largest double).
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "commands.h"
+
+namespace hvsa::cli {
+
+CLI::Validator at_least(long long min) {
+  return CLI::Validator(
+      [min](std::string& value) -> std::string {
+        long long v = 0;
+        try {
+          std::size_t used = 0;
+          v = std::stoll(value, &used);
+          if (used != value.size()) throw std::invalid_argument(value);
+        } catch (const std::exception&) {
+          return "expected an integer, got '" + value + "'";
+        }
+        if (v < min) return "must be at least " + std::to_string(min) + ", got " + value;
+        return {};
+      },
+      "INT>=" + std::to_string(min));
+}
+CLI::Validator finite_non_negative() {
+  return CLI::Validator(
+      [](std::string& value) -> std::string {
+        double v = 0;
+        try {
+          std::size_t used = 0;
+          v = std::stod(value, &used);
+          if (used != value.size()) throw std::invalid_argument(value);
+        } catch (const std::exception&) {
+          return "expected a number, got '" + value + "'";
+        }
+        if (!std::isfinite(v) || v < 0) return "must be a finite number >= 0, got " + value;
+        return {};
+      },
+      "NUMBER>=0");
+}
+
+}  // namespace hvsa::cli
