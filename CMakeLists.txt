@@ -50,6 +50,8 @@ add_library(hvsa
   src/approximate.cpp
   src/io_read.cpp
   src/io_write.cpp
+  src/projection.cpp
+  src/remesh.cpp
 )
 target_include_directories(hvsa PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
@@ -64,6 +66,7 @@ if(HVSA_BUILD_CLI)
     apps/hvsa/validators.cpp
     apps/hvsa/outputs.cpp
     apps/hvsa/cmd_approximate.cpp
+    apps/hvsa/cmd_simplify.cpp
   )
   set_target_properties(hvsa_cli PROPERTIES OUTPUT_NAME hvsa)
   target_link_libraries(hvsa_cli PRIVATE hvsa CLI11::CLI11 nlohmann_json::nlohmann_json)

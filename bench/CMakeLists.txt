@@ -17,8 +17,9 @@ target_compile_definitions(vsa_compare PRIVATE
   HVSA_BENCH_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
   HVSA_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 
-# Hybrid vs planar at the same k (no CGAL), and the ABC ground-truth report.
-foreach(tool hybrid_compare abc_report)
+# Hybrid vs planar at the same k (no CGAL), the ABC ground-truth report, and
+# the remeshing comparisons of the paper (§4).
+foreach(tool hybrid_compare abc_report remesh_compare)
   add_executable(${tool} ${tool}.cpp)
   target_link_libraries(${tool} PRIVATE hvsa)
   target_compile_options(${tool} PRIVATE ${HVSA_WARNINGS})

@@ -2,6 +2,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <iostream>
 #include <map>
 #include <cmath>
@@ -9,6 +10,9 @@
 #include <stdexcept>
 
 #include "hvsa/approximate.h"
+#include "hvsa/distance.h"
+#include "hvsa/projection.h"
+#include "hvsa/remesh.h"
 #include "hvsa/errors.h"
 #include "hvsa/io.h"
 #include "commands.h"
@@ -35,6 +39,9 @@ struct ApproximateArgs {
   int hybrid_teleport_iterations = hvsa::Options{}.hybrid_teleport_iterations;
   std::string primitives = "plane,sphere,cylinder,blend";
   std::string color_by = "region";
+  long long faces = 0;  // 0: 16 per proxy
+  std::string remesh_from = "projected", remesh_placement = "quadric";
+  long long error_samples = static_cast<long long>(hvsa::DistanceOptions{}.samples);
   bool quiet = false;
 };
 
@@ -42,9 +49,58 @@ double since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
+// What approximate() yields beyond the partition (paper §4), with its errors.
+struct Derived {
+  hvsa::Mesh projected;
+  hvsa::RemeshOptions remesh_options;
+  hvsa::RemeshResult remeshed;
+  std::optional<hvsa::DistanceReport> projected_error, remeshed_error;
+  double seconds_project = 0, seconds_remesh = 0, seconds_errors = 0;
+};
+
+Derived derive(const ApproximateArgs& a, const hvsa::Mesh& mesh, const hvsa::Result& result) {
+  Derived d;
+  auto t = Clock::now();
+  d.projected = hvsa::project_vertices(mesh, result);
+  d.seconds_project = since(t);
+  t = Clock::now();
+  d.remesh_options.target_faces =
+      a.faces > 0 ? static_cast<std::size_t>(a.faces) : 16 * result.regions.size();
+  d.remesh_options.source =
+      a.remesh_from == "input" ? hvsa::RemeshSource::Input : hvsa::RemeshSource::Projected;
+  d.remesh_options.placement = a.remesh_placement == "proxies" ? hvsa::RemeshPlacement::OnProxies
+                                                               : hvsa::RemeshPlacement::Quadric;
+  d.remeshed = hvsa::remesh(mesh, result, d.remesh_options);
+  d.seconds_remesh = since(t);
+  if (a.error_samples > 0) {
+    t = Clock::now();
+    hvsa::DistanceOptions dopt;
+    dopt.samples = static_cast<std::size_t>(a.error_samples);
+    d.projected_error = hvsa::measure_distance(mesh, d.projected, dopt);
+    if (d.remeshed.mesh.num_faces() > 0)
+      d.remeshed_error = hvsa::measure_distance(mesh, d.remeshed.mesh, dopt);
+    d.seconds_errors = since(t);
+  }
+  return d;
+}
+
+nlohmann::json error_json(const std::optional<hvsa::DistanceReport>& e) {
+  if (!e) return nullptr;
+  const double diag = e->diagonal > 0 ? e->diagonal : 1.0;
+  return {{"hausdorff", e->hausdorff},
+          {"hausdorff_relative", e->hausdorff / diag},
+          {"rms", e->rms},
+          {"rms_relative", e->rms / diag},
+          {"input_to_output_max", e->a_to_b.max},
+          {"output_to_input_max", e->b_to_a.max},
+          {"diagonal", e->diagonal},
+          {"samples", {e->a_to_b.samples, e->b_to_a.samples}}};
+}
+
+
 void write_outputs(const ApproximateArgs& a, const hvsa::Options& opt, const hvsa::Mesh& mesh,
-                   const hvsa::Result& result, double read_seconds, Clock::time_point start,
-                   Clock::time_point write_start);
+                   const hvsa::Result& result, const Derived& derived, double read_seconds,
+                   Clock::time_point start, Clock::time_point write_start);
 
 int run_approximate(const ApproximateArgs& a) {
   const auto start = Clock::now();
@@ -108,9 +164,11 @@ int run_approximate(const ApproximateArgs& a) {
     throw hvsa::InputError(a.mesh + ": " + e.what());
   }
   if (progress_shown) std::fprintf(stderr, "\r%79s\r", "");
+  const Derived derived = derive(a, mesh, result);
 
   const auto write_start = Clock::now();
-  const char* names[] = {"labels.txt", "proxies.json", "segmentation.ply", "report.json"};
+  const char* names[] = {"labels.txt",    "proxies.json", "segmentation.ply",
+                         "projected.ply", "remeshed.ply", "report.json"};
   for (const char* name : names) {
     const fs::path p = fs::path(a.outdir) / name;
     if (fs::exists(p) && !fs::is_regular_file(p))
@@ -120,7 +178,7 @@ int run_approximate(const ApproximateArgs& a) {
   fs::create_directories(a.outdir, ec);
   if (ec) throw hvsa::InputError(a.outdir + ": cannot create directory (" + ec.message() + ")");
   try {
-    write_outputs(a, opt, mesh, result, read_seconds, start, write_start);
+    write_outputs(a, opt, mesh, result, derived, read_seconds, start, write_start);
   } catch (...) {
     // All or nothing: what this run wrote before the failure goes.
     for (const char* name : names) fs::remove(fs::path(a.outdir) / name, ec);
@@ -134,14 +192,24 @@ int run_approximate(const ApproximateArgs& a) {
 }
 
 void write_outputs(const ApproximateArgs& a, const hvsa::Options& opt, const hvsa::Mesh& mesh,
-                   const hvsa::Result& result, double read_seconds, Clock::time_point start,
-                   Clock::time_point write_start) {
+                   const hvsa::Result& result, const Derived& derived, double read_seconds,
+                   Clock::time_point start, Clock::time_point write_start) {
   const std::vector<int> labels = hvsa::cli::input_face_labels(mesh, result);
   hvsa::cli::write_labels((fs::path(a.outdir) / "labels.txt").string(), labels);
   hvsa::cli::write_json((fs::path(a.outdir) / "proxies.json").string(),
                         hvsa::cli::proxies_json(result, labels, opt));
   hvsa::cli::write_segmentation((fs::path(a.outdir) / "segmentation.ply").string(), mesh, result,
                                 a.color_by == "type");
+  hvsa::cli::write_segmentation((fs::path(a.outdir) / "projected.ply").string(), derived.projected,
+                                result, a.color_by == "type");
+  {
+    std::vector<std::array<std::uint8_t, 3>> colors;
+    for (int r : derived.remeshed.face_region)
+      colors.push_back(a.color_by == "type" ? hvsa::cli::type_color(type_of(result.regions[r].proxy))
+                                            : hvsa::cli::region_color(r));
+    hvsa::write_colored_ply((fs::path(a.outdir) / "remeshed.ply").string(), derived.remeshed.mesh,
+                            colors);
+  }
 
   nlohmann::json phases = nlohmann::json::array();
   for (const auto& ph : result.phases)
@@ -178,11 +246,25 @@ void write_outputs(const ApproximateArgs& a, const hvsa::Options& opt, const hvs
       {"iterations", result.iterations},
       {"converged", result.converged},
       {"teleports", {{"kept", result.teleports}, {"tried", result.teleports_tried}}},
+      {"projected", {{"vertices", derived.projected.num_vertices()},
+                     {"triangles", derived.projected.num_faces()},
+                     {"error", error_json(derived.projected_error)}}},
+      {"remeshed", {{"target_faces", derived.remesh_options.target_faces},
+                    {"triangles", derived.remeshed.mesh.num_faces()},
+                    {"vertices", derived.remeshed.mesh.num_vertices()},
+                    {"target_reached", derived.remeshed.target_reached},
+                    {"anchors", derived.remeshed.anchors},
+                    {"source", a.remesh_from},
+                    {"placement", a.remesh_placement},
+                    {"error", error_json(derived.remeshed_error)}}},
       {"seconds", {{"read", read_seconds},
                    {"setup", result.seconds_setup},
                    {"seeding", result.seconds_seeding},
                    {"lloyd", result.seconds_lloyd},
-                   {"teleport", result.seconds_teleport}}}};
+                   {"teleport", result.seconds_teleport},
+                   {"project", derived.seconds_project},
+                   {"remesh", derived.seconds_remesh},
+                   {"errors", derived.seconds_errors}}}};
   report["seconds"]["write"] = since(write_start);
   report["seconds"]["total"] = since(start);
   hvsa::cli::write_json((fs::path(a.outdir) / "report.json").string(), report);
@@ -194,8 +276,10 @@ Command add_approximate_command(CLI::App& parent) {
   auto args = std::make_shared<ApproximateArgs>();
   ApproximateArgs& a = *args;
   auto* approx = parent.add_subcommand(
-      "approximate", "Partition MESH into k regions, each fitted by a proxy, and write "
-                     "labels.txt, proxies.json, segmentation.ply and report.json to OUTDIR");
+      "approximate", "Partition MESH into k regions, each fitted by a proxy, and write to OUTDIR "
+                     "labels.txt, proxies.json, segmentation.ply, projected.ply (vertices on "
+                     "their proxies), remeshed.ply (structure-weighted QEM) and report.json "
+                     "(energies, timings, Hausdorff and RMS errors)");
   approx->add_option("MESH", a.mesh, "Input mesh: .off, .obj, .ply or .stl (ASCII or binary)")
       ->required();
   approx->add_option("-k,--proxies", a.k, "Number of regions (proxies), 1 <= k <= #faces and "
@@ -268,6 +352,25 @@ Command add_approximate_command(CLI::App& parent) {
                      "Face colours of segmentation.ply: region (one colour per region) or type "
                      "(gray plane, red sphere, green cylinder, blue blend)")
       ->check(CLI::IsMember({"region", "type"}))
+      ->capture_default_str();
+  approx->add_option("--faces", a.faces,
+                     "Triangles of remeshed.ply, the structure-weighted QEM remeshing (0: 16 "
+                     "per proxy)")
+      ->check(at_least(0))
+      ->capture_default_str();
+  approx->add_option("--remesh-from", a.remesh_from,
+                     "Decimate the projected mesh (vertices on their proxies) or the input")
+      ->check(CLI::IsMember({"projected", "input"}))
+      ->capture_default_str();
+  approx->add_option("--remesh-placement", a.remesh_placement,
+                     "Where a collapse puts its vertex: quadric (the QEM optimum) or proxies (the "
+                     "optimum moved onto the region's proxy, or onto both proxies of a boundary)")
+      ->check(CLI::IsMember({"quadric", "proxies"}))
+      ->capture_default_str();
+  approx->add_option("--error-samples", a.error_samples,
+                     "Points sampled per surface to measure the Hausdorff and RMS errors of "
+                     "projected.ply and remeshed.ply against the input in report.json (0: skip)")
+      ->check(at_least(0))
       ->capture_default_str();
   approx->add_flag("-q,--quiet", a.quiet, "No progress or summary on stderr");
 

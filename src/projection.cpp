@@ -1,0 +1,50 @@
+#include "hvsa/projection.h"
+
+#include <string>
+
+#include "hvsa/errors.h"
+
+namespace hvsa {
+
+Mesh project_vertices(const Mesh& mesh, const Result& result) {
+  if (result.labels.size() != mesh.num_faces())
+    throw InputError("labels: " + std::to_string(result.labels.size()) + " labels for " +
+                     std::to_string(mesh.num_faces()) + " triangles");
+  const std::size_t nv = mesh.num_vertices();
+  const int k = static_cast<int>(result.regions.size());
+
+  // Distinct regions per vertex, as a flat CSR list: count, fill, deduplicate.
+  std::vector<std::size_t> start(nv + 1, 0);
+  for (const auto& t : mesh.triangles)
+    for (int v : t) ++start[v + 1];
+  for (std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
+  std::vector<int> region_of(start[nv]);
+  std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+  for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
+    const int r = result.labels[f];
+    if (r < 0 || r >= k)
+      throw InputError("labels: triangle " + std::to_string(f) + " has region " +
+                       std::to_string(r) + ", outside 0.." + std::to_string(k - 1));
+    for (int v : mesh.triangles[f]) region_of[fill[v]++] = r;
+  }
+
+  Mesh out = mesh;
+  for (std::size_t v = 0; v < nv; ++v) {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    int count = 0;
+    for (std::size_t i = start[v]; i < start[v + 1]; ++i) {
+      const int r = region_of[i];
+      bool seen = false;
+      for (std::size_t j = start[v]; j < i && !seen; ++j) seen = region_of[j] == r;
+      if (seen) continue;
+      const Eigen::Vector3d p = project(result.regions[r].proxy, mesh.positions[v]);
+      if (!p.allFinite()) continue;  // a proxy that cannot project this point: skip it
+      sum += p;
+      ++count;
+    }
+    if (count > 0) out.positions[v] = sum / count;
+  }
+  return out;
+}
+
+}  // namespace hvsa
