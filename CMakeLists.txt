@@ -50,6 +50,7 @@ add_library(hvsa
   src/approximate.cpp
   src/io_read.cpp
   src/io_write.cpp
+  src/distance.cpp
 )
 target_include_directories(hvsa PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>

@@ -1,0 +1,218 @@
+// measure_distance: sample each surface, find the closest point of the other
+// surface for every sample with a CGAL AABB tree, and reduce.
+//
+// Samples of a surface (only its faces of positive area count):
+//   - every vertex of such a face and the midpoint of every such edge: they
+//     catch what a few random points miss (the far corner of a thin sliver, the
+//     tip of a spike) and make max exact where it is reached at a vertex, which
+//     is always the case from a piecewise-linear surface to a convex region;
+//   - `samples` points spread over the faces by area, by systematic sampling:
+//     face f gets floor or ceil of samples * area_f / total_area (one seeded
+//     offset for the whole surface decides which), each point uniform in its
+//     triangle from a generator seeded by (seed, surface, face). Same seed,
+//     same points, whatever the thread count.
+// max is over all samples; mean and rms are over the area samples only,
+// weighted equally, so that they estimate the area-weighted mean of the
+// distance whatever the tessellation (vertices crowd where faces are small).
+// With `samples` = 0, mean and rms fall back to the vertices and midpoints.
+//
+// Precision: each surface lives in a frame centred on its bounding box (see
+// FaceData), and the points of A are moved into B's frame by the difference of
+// the two centres, which is exact or nearly so when they are close: meshes far
+// from the coordinate origin lose no digits, and a vertex of B queried against
+// B is found at distance ~1e-16 of the diagonal.
+#include "hvsa/distance.h"
+
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
+#include <CGAL/Simple_cartesian.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "hvsa/errors.h"
+#include "hvsa/face_data.h"
+
+namespace hvsa {
+namespace {
+
+using Kernel = CGAL::Simple_cartesian<double>;
+using Triangle = Kernel::Triangle_3;
+using Primitive = CGAL::AABB_triangle_primitive<Kernel, std::vector<Triangle>::const_iterator>;
+using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
+
+/// SplitMix64: a tiny generator whose output is the same everywhere, cheap to
+/// seed once per face.
+class SplitMix {
+ public:
+  explicit SplitMix(std::uint64_t seed) : state_(seed) {}
+  std::uint64_t next() {
+    std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  }
+  /// Uniform in [0, 1) with 53 random bits.
+  double uniform() { return double(next() >> 11) * 0x1.0p-53; }
+
+ private:
+  std::uint64_t state_;
+};
+
+std::uint64_t mix(std::uint64_t a, std::uint64_t b) { return SplitMix(a ^ SplitMix(b).next()).next(); }
+
+/// The points measured on one surface, in its own local frame.
+struct Samples {
+  std::vector<Eigen::Vector3d> points;
+  std::size_t first_area_sample = 0;  ///< points before it are vertices and edge midpoints
+};
+
+/// One surface: its face data (local frame) and its faces of positive area.
+struct Surface {
+  FaceData data;
+  std::vector<int> faces;  ///< indices of the faces of positive area
+
+  explicit Surface(const Mesh& mesh) : data(compute_face_data(mesh)) {
+    for (std::size_t f = 0; f < data.size(); ++f)
+      if (data.area[f] > 0) faces.push_back(static_cast<int>(f));
+    if (faces.empty()) throw InputError("mesh has no face of positive area");
+  }
+  const Eigen::Vector3d& corner(int f, int k) const { return data.positions[data.triangles[f][k]]; }
+};
+
+Samples sample(const Surface& s, std::size_t count, std::uint64_t seed, std::uint64_t which) {
+  Samples out;
+  std::vector<char> used(s.data.positions.size(), 0);
+  std::vector<std::pair<int, int>> edges;
+  edges.reserve(3 * s.faces.size());
+  for (int f : s.faces) {
+    const auto& t = s.data.triangles[f];
+    for (int k = 0; k < 3; ++k) {
+      used[t[k]] = 1;
+      edges.emplace_back(std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3]));
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  out.points.reserve(s.data.positions.size() + edges.size() + count);
+  for (std::size_t v = 0; v < used.size(); ++v)
+    if (used[v]) out.points.push_back(s.data.positions[v]);
+  for (const auto& [u, v] : edges)
+    out.points.push_back(0.5 * (s.data.positions[u] + s.data.positions[v]));
+  out.first_area_sample = out.points.size();
+  if (count == 0) return out;
+
+  double total = 0;
+  for (int f : s.faces) total += s.data.area[f];
+  const double per_area = double(count) / total;
+  const std::uint64_t surface_seed = mix(seed, which);
+  const double offset = SplitMix(surface_seed).uniform();
+  double before = 0;  // area of the faces already visited
+  std::size_t placed = 0;
+  for (std::size_t i = 0; i < s.faces.size(); ++i) {
+    const int f = s.faces[i];
+    before += s.data.area[f];
+    // The last face takes what rounding left, so that exactly `count` are placed.
+    const std::size_t upto = i + 1 == s.faces.size()
+                                 ? count
+                                 : std::min(count, std::size_t(std::floor(before * per_area + offset)));
+    if (upto <= placed) continue;
+    SplitMix rng(mix(surface_seed, std::uint64_t(f) + 1));
+    const Eigen::Vector3d &a = s.corner(f, 0), &b = s.corner(f, 1), &c = s.corner(f, 2);
+    for (; placed < upto; ++placed) {
+      // Uniform in the triangle: fold the unit square onto it.
+      double u = rng.uniform(), v = rng.uniform();
+      if (u + v > 1) {
+        u = 1 - u;
+        v = 1 - v;
+      }
+      out.points.push_back(a + u * (b - a) + v * (c - a));
+    }
+  }
+  return out;
+}
+
+/// Closest-point queries on a surface, in its local frame.
+class ClosestPoint {
+ public:
+  explicit ClosestPoint(const Surface& s) {
+    triangles_.reserve(s.faces.size());
+    auto point = [](const Eigen::Vector3d& p) { return Kernel::Point_3(p.x(), p.y(), p.z()); };
+    for (int f : s.faces)
+      triangles_.emplace_back(point(s.corner(f, 0)), point(s.corner(f, 1)), point(s.corner(f, 2)));
+    tree_.insert(triangles_.cbegin(), triangles_.cend());
+    // Both built now: queries from several threads then only read the tree.
+    tree_.build();
+    tree_.accelerate_distance_queries();
+  }
+  double distance(const Eigen::Vector3d& p) const {
+    return std::sqrt(tree_.squared_distance(Kernel::Point_3(p.x(), p.y(), p.z())));
+  }
+
+ private:
+  std::vector<Triangle> triangles_;
+  Tree tree_;
+};
+
+/// Distances from `samples` (in their frame, whose origin is `shift` from the
+/// target's) to the target surface. Also returns Σd² of the samples that
+/// count towards mean and rms, and how many they are.
+struct Measured {
+  OneSidedDistance result;
+  double sum_squares = 0;
+  std::size_t averaged = 0;
+};
+
+Measured measure(const Samples& samples, const Eigen::Vector3d& shift, const ClosestPoint& target) {
+  std::vector<double> d(samples.points.size());
+  // Each query starts from the tree's own hint (its nearest reference point).
+  // The previous answer as hint was tried: 4x slower, as consecutive samples
+  // (vertex order, face order) are often far apart.
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, d.size(), 1024),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t i = r.begin(); i != r.end(); ++i)
+                        d[i] = target.distance(samples.points[i] + shift);
+                    });
+  Measured m;
+  m.result.samples = d.size();
+  for (double x : d) m.result.max = std::max(m.result.max, x);
+  // Sequential sums: the same result for any thread count.
+  const std::size_t first = samples.first_area_sample < d.size() ? samples.first_area_sample : 0;
+  double sum = 0;
+  for (std::size_t i = first; i < d.size(); ++i) {
+    sum += d[i];
+    m.sum_squares += d[i] * d[i];
+  }
+  m.averaged = d.size() - first;
+  m.result.mean = sum / double(m.averaged);
+  m.result.rms = std::sqrt(m.sum_squares / double(m.averaged));
+  return m;
+}
+
+}  // namespace
+
+DistanceReport measure_distance(const Mesh& a, const Mesh& b, const DistanceOptions& options) {
+  validate(a, "first mesh");
+  validate(b, "second mesh");
+  const Surface sa(a), sb(b);
+  const ClosestPoint ta(sa), tb(sb);
+  const Eigen::Vector3d a_in_b = sa.data.origin - sb.data.origin;
+  const Measured ab = measure(sample(sa, options.samples, options.seed, 1), a_in_b, tb);
+  const Measured ba = measure(sample(sb, options.samples, options.seed, 2), -a_in_b, ta);
+
+  DistanceReport r;
+  r.a_to_b = ab.result;
+  r.b_to_a = ba.result;
+  r.hausdorff = std::max(ab.result.max, ba.result.max);
+  r.rms = std::sqrt((ab.sum_squares + ba.sum_squares) / double(ab.averaged + ba.averaged));
+  r.diagonal = bounding_box_diagonal(a);
+  return r;
+}
+
+}  // namespace hvsa
