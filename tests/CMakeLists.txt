@@ -35,6 +35,8 @@ hvsa_test(hybrid_test support/shapes.cpp support/meshes.cpp LABELS slow)
 hvsa_test(determinism_test support/shapes.cpp)
 target_link_libraries(determinism_test PRIVATE TBB::tbb)
 hvsa_test(io_test)
+hvsa_test(distance_test support/shapes.cpp)
+target_link_libraries(distance_test PRIVATE TBB::tbb)
 hvsa_test(cli_test support/shapes.cpp)
 # Known failure, kept visible: under L2 the fillet ring of filleted_boss ends
 # up a sphere band (94.3 % of the area right, the bar is 95 %). It runs as
