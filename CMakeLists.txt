@@ -65,6 +65,7 @@ if(HVSA_BUILD_CLI)
     apps/hvsa/validators.cpp
     apps/hvsa/outputs.cpp
     apps/hvsa/cmd_approximate.cpp
+    apps/hvsa/cmd_distance.cpp
   )
   set_target_properties(hvsa_cli PROPERTIES OUTPUT_NAME hvsa)
   target_link_libraries(hvsa_cli PRIVATE hvsa CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -230,4 +230,77 @@ TEST_F(Cli, EveryBadInputFileGivesItsError) {
   }
 }
 
+TEST_F(Cli, DistanceOfAMeshToItselfIsZero) {
+  const std::string mesh = cube_off();
+  const RunResult r = run("distance " + mesh + " " + mesh + " --samples 5000 -q");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err, "") << "-q";
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["a"], mesh);
+  EXPECT_EQ(j["b"], mesh);
+  EXPECT_NEAR(j["diagonal"].get<double>(), std::sqrt(3.0), 1e-15);
+  EXPECT_LE(j["hausdorff"]["absolute"].get<double>(), 1e-15);
+  EXPECT_LE(j["rms"]["absolute"].get<double>(), 1e-15);
+  // 26 vertices, 72 edges and the area samples.
+  EXPECT_EQ(j["samples"]["a"], 5000 + 26 + 72);
+  for (const char* side : {"a_to_b", "b_to_a"})
+    for (const char* key : {"max", "mean", "rms", "max_relative", "rms_relative"})
+      EXPECT_TRUE(j[side][key].is_number()) << side << "." << key;
+  EXPECT_TRUE(j["seconds"].is_number());
+}
+
+TEST_F(Cli, DistanceWritesTheSameJsonToAFile) {
+  const std::string a = cube_off(), b = (dir_ / "moved.off").string(), out = (dir_ / "d.json").string();
+  hvsa::test::write_off(b, hvsa::test::translated(hvsa::test::cube(2), Eigen::Vector3d(0, 0, 0.5)));
+  const RunResult r = run("distance " + a + " " + b + " --samples 2000 --seed 3 -o " + out);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(lines(r.err), 1) << "the summary";
+  const auto j = nlohmann::json::parse(read_all(out));
+  // The top of the moved cube is 0.5 above the unit cube, the bottom of the
+  // unit cube 0.5 below the moved one.
+  EXPECT_NEAR(j["hausdorff"]["absolute"].get<double>(), 0.5, 1e-12);
+  EXPECT_NEAR(j["hausdorff"]["relative"].get<double>(), 0.5 / std::sqrt(3.0), 1e-12);
+  EXPECT_NEAR(j["a_to_b"]["max"].get<double>(), 0.5, 1e-12);
+  EXPECT_NEAR(j["b_to_a"]["max"].get<double>(), 0.5, 1e-12);
+  EXPECT_GT(j["rms"]["absolute"].get<double>(), 0.05);
+  for (const auto& e : fs::directory_iterator(dir_))
+    EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << "no temporary file left";
+  // Same seed, same numbers (seconds aside).
+  ASSERT_EQ(run("distance " + a + " " + b + " --samples 2000 --seed 3 -q").code, 0);
+  auto again = nlohmann::json::parse(read_all(dir_ / "stdout"));
+  auto first = j;
+  again.erase("seconds");
+  first.erase("seconds");
+  EXPECT_EQ(again, first);
+}
+
+TEST_F(Cli, DistanceErrorsExitOneOrTwoWithOneLine) {
+  const std::string mesh = cube_off(), out = (dir_ / "d.json").string();
+  const std::string flat = (dir_ / "flat.off").string();
+  {
+    hvsa::Mesh m;
+    m.positions = {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(2, 0, 0)};
+    m.triangles = {{0, 1, 2}};
+    hvsa::test::write_off(flat, m);
+  }
+  // Placeholders are replaced once each: M1, M2, M3 all stand for the cube.
+  const std::vector<std::pair<std::string, std::string>> names = {
+      {"M1", mesh}, {"M2", mesh}, {"M3", mesh}, {"FLAT", flat}, {"DIR", dir_.string()}, {"OUT", out}};
+  expect_errors({{"distance DIR/none.off M1 -o OUT", "none.off"},
+                 {"distance M1 DIR/none.off -o OUT", "none.off"},
+                 {"distance M1 FLAT -o OUT", "flat.off: mesh has no face of positive area"},
+                 {"distance M1 M2 -o DIR", "is a directory"}},
+                1, names, out);
+  expect_errors({{"distance M1 -o OUT", "B"},
+                 {"distance M1 M2 --samples -1 -o OUT", "at least 0"},
+                 {"distance M1 M2 --samples many -o OUT", "many"},
+                 {"distance M1 M2 --seed -1 -o OUT", "non-negative"},
+                 {"distance M1 M2 --frobnicate -o OUT", "frobnicate"},
+                 {"distance M1 M2 -o ''", "empty"},
+                 {"distance M1 M2 -o M3", "first mesh"}},
+                2, names, out);
+  EXPECT_TRUE(fs::exists(mesh)) << "-o A leaves A alone";
+}
+
 }  // namespace

@@ -1,0 +1,130 @@
+// `hvsa distance`: how far two surfaces are from each other (Hausdorff, mean,
+// RMS, both ways), as JSON on stdout or in a file.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "commands.h"
+#include "hvsa/distance.h"
+#include "hvsa/errors.h"
+#include "hvsa/face_data.h"
+#include "hvsa/io.h"
+
+namespace hvsa::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+struct DistanceArgs {
+  std::string a, b, output;
+  bool to_file = false;  ///< -o given (an empty name is then an error, not stdout)
+  long long samples = static_cast<long long>(DistanceOptions{}.samples);
+  std::uint64_t seed = 0;
+  bool quiet = false;
+};
+
+/// Reads a mesh and checks here what measure_distance would reject, so that
+/// the message names the file.
+Mesh read_surface(const std::string& path) {
+  Mesh mesh = read_mesh(path);
+  const FaceData data = compute_face_data(mesh);
+  for (double area : data.area)
+    if (area > 0) return mesh;
+  throw InputError(path + ": mesh has no face of positive area");
+}
+
+nlohmann::ordered_json one_sided(const OneSidedDistance& d, double diagonal) {
+  return {{"max", d.max},
+          {"mean", d.mean},
+          {"rms", d.rms},
+          {"max_relative", d.max / diagonal},
+          {"rms_relative", d.rms / diagonal}};
+}
+
+int run_distance(const DistanceArgs& args) {
+  const auto start = Clock::now();
+  if (args.to_file && args.output.empty()) throw UsageError("-o: the output file name is empty");
+  if (args.to_file) {
+    // Checked before the work, which may be long.
+    std::error_code ec;
+    if (fs::equivalent(args.output, args.a, ec))
+      throw UsageError("-o: the output file is the first mesh");
+    if (fs::equivalent(args.output, args.b, ec))
+      throw UsageError("-o: the output file is the second mesh");
+    if (fs::is_directory(args.output, ec)) throw InputError(args.output + ": is a directory");
+  }
+  const Mesh a = read_surface(args.a);
+  const Mesh b = read_surface(args.b);
+  DistanceOptions options;
+  options.samples = static_cast<std::size_t>(args.samples);
+  options.seed = args.seed;
+  const DistanceReport r = measure_distance(a, b, options);
+  const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+
+  const double d = r.diagonal;
+  // ordered: the keys read top-down from inputs to results.
+  const nlohmann::ordered_json report = {
+      {"a", args.a},
+      {"b", args.b},
+      {"diagonal", d},
+      {"samples", {{"a", r.a_to_b.samples}, {"b", r.b_to_a.samples}}},
+      {"hausdorff", {{"absolute", r.hausdorff}, {"relative", r.hausdorff / d}}},
+      {"a_to_b", one_sided(r.a_to_b, d)},
+      {"b_to_a", one_sided(r.b_to_a, d)},
+      {"rms", {{"absolute", r.rms}, {"relative", r.rms / d}}},
+      {"seconds", seconds}};
+  const std::string text = report.dump(2) + "\n";
+  if (args.output.empty())
+    std::cout << text << std::flush;
+  else
+    write_file_atomically(args.output, text);
+  if (!args.quiet)
+    std::fprintf(stderr, "hvsa: hausdorff %.6g (%.4g %% of the diagonal), rms %.6g, %.3f s%s%s\n",
+                 r.hausdorff, 100 * r.hausdorff / d, r.rms, seconds,
+                 args.output.empty() ? "" : " -> ", args.output.c_str());
+  return 0;
+}
+
+}  // namespace
+
+Command add_distance_command(CLI::App& parent) {
+  auto args = std::make_shared<DistanceArgs>();
+  DistanceArgs& a = *args;
+  auto* cmd = parent.add_subcommand(
+      "distance", "Distances between the surfaces A and B (Hausdorff, mean and RMS, each way), "
+                  "from dense samples, as JSON; relative values are divided by the "
+                  "bounding-box diagonal of A");
+  cmd->add_option("A", a.a, "First mesh: .off, .obj, .ply or .stl")->required();
+  cmd->add_option("B", a.b, "Second mesh")->required();
+  cmd->add_option("--samples", a.samples,
+                  "Points spread over each surface by area, on top of its vertices and edge "
+                  "midpoints")
+      ->check(at_least(0))
+      ->capture_default_str();
+  cmd->add_option("--seed", a.seed, "Seed of the sample positions (same seed, same output)")
+      ->check(CLI::Validator(
+          [](std::string& value) -> std::string {
+            // CLI11 reads "-1" into an unsigned integer as 2^64 - 1.
+            if (value.empty() || value.find_first_not_of("0123456789") != std::string::npos)
+              return "--seed must be a non-negative integer, got '" + value + "'";
+            if (value.size() > 20 || (value.size() == 20 && value > "18446744073709551615"))
+              return "--seed is larger than 18446744073709551615";
+            return {};
+          },
+          "UINT64"))
+      ->capture_default_str();
+  auto* output = cmd->add_option("-o,--output", a.output,
+                                 "Write the JSON to this file (atomically) instead of stdout");
+  cmd->add_flag("-q,--quiet", a.quiet, "No summary on stderr");
+  return {cmd, [args, output] {
+            args->to_file = output->count() > 0;
+            return run_distance(*args);
+          }};
+}
+
+}  // namespace hvsa::cli
