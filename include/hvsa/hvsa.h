@@ -1,6 +1,7 @@
 // Everything of hvsa's public API.
 #pragma once
 #include "hvsa/approximate.h"
+#include "hvsa/distance.h"
 #include "hvsa/errors.h"
 #include "hvsa/face_data.h"
 #include "hvsa/fit.h"
