@@ -52,6 +52,7 @@ add_library(hvsa
   src/io_write.cpp
   src/projection.cpp
   src/remesh.cpp
+  src/distance.cpp
 )
 target_include_directories(hvsa PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
@@ -67,6 +68,7 @@ if(HVSA_BUILD_CLI)
     apps/hvsa/outputs.cpp
     apps/hvsa/cmd_approximate.cpp
     apps/hvsa/cmd_simplify.cpp
+    apps/hvsa/cmd_distance.cpp
   )
   set_target_properties(hvsa_cli PROPERTIES OUTPUT_NAME hvsa)
   target_link_libraries(hvsa_cli PRIVATE hvsa CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   const std::vector<hvsa::cli::Command> commands = {
       hvsa::cli::add_approximate_command(app),
       hvsa::cli::add_simplify_command(app),
+      hvsa::cli::add_distance_command(app),
   };
 
   try {
