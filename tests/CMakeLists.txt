@@ -36,6 +36,7 @@ hvsa_test(determinism_test support/shapes.cpp)
 target_link_libraries(determinism_test PRIVATE TBB::tbb)
 hvsa_test(io_test)
 hvsa_test(distance_test support/shapes.cpp)
+hvsa_test(remesh_test support/shapes.cpp support/cad_shapes.cpp)
 target_link_libraries(distance_test PRIVATE TBB::tbb)
 hvsa_test(cli_test support/shapes.cpp)
 # Known failure, kept visible: under L2 the fillet ring of filleted_boss ends

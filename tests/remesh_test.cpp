@@ -1,0 +1,255 @@
+// Vertex projection, structure-weighted remeshing and plain QEM (paper §4).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+#include "hvsa/approximate.h"
+#include "hvsa/distance.h"
+#include "hvsa/errors.h"
+#include "hvsa/projection.h"
+#include "hvsa/remesh.h"
+#include "support/cad_shapes.h"
+#include "support/shapes.h"
+
+namespace hvsa {
+namespace {
+
+using Eigen::Vector3d;
+
+/// A Result with every face in one region whose proxy is `proxy`.
+Result single_region(const Mesh& m, Proxy proxy) {
+  Result r;
+  r.labels.assign(m.num_faces(), 0);
+  Region region;
+  region.proxy = std::move(proxy);
+  for (std::size_t f = 0; f < m.num_faces(); ++f) region.faces.push_back(int(f));
+  r.regions.push_back(region);
+  return r;
+}
+
+/// Every undirected edge in exactly two triangles, each directed edge in one
+/// (closed, manifold, consistently oriented), no triangle with a repeated
+/// vertex, Euler characteristic `euler`.
+void expect_closed_manifold(const Mesh& m, int euler) {
+  std::map<std::pair<int, int>, int> directed;
+  for (const auto& t : m.triangles) {
+    ASSERT_TRUE(t[0] != t[1] && t[1] != t[2] && t[0] != t[2]);
+    for (int i = 0; i < 3; ++i) ++directed[{t[i], t[(i + 1) % 3]}];
+  }
+  for (const auto& [e, n] : directed) {
+    EXPECT_EQ(n, 1) << "directed edge " << e.first << "->" << e.second << " used " << n << " times";
+    EXPECT_EQ(directed.count({e.second, e.first}), 1u) << "border edge " << e.first << "-" << e.second;
+  }
+  std::set<int> used;
+  for (const auto& t : m.triangles) used.insert(t.begin(), t.end());
+  const long long v = static_cast<long long>(used.size()), f = static_cast<long long>(m.num_faces());
+  const long long e = static_cast<long long>(directed.size()) / 2;
+  EXPECT_EQ(v - e + f, euler);
+}
+
+void expect_finite(const Mesh& m) {
+  for (const auto& p : m.positions) ASSERT_TRUE(p.allFinite());
+}
+
+TEST(Projection, VerticesOnTheirProxyDoNotMove) {
+  const Vector3d c(0.3, -1.2, 2.0);
+  const Mesh cap = test::sphere_cap(c, 0.7, 1.2, 12, 24);
+  const Mesh p = project_vertices(cap, single_region(cap, Sphere{c, 0.7}));
+  for (std::size_t v = 0; v < cap.num_vertices(); ++v)
+    EXPECT_LT((p.positions[v] - cap.positions[v]).norm(), 1e-12) << v;
+
+  const Mesh strip = test::cylinder_strip(0.5, 2.0, 1.5, 20, 8);
+  const Mesh q = project_vertices(strip, single_region(strip, Cylinder{Vector3d::Zero(), Vector3d::UnitZ(), 0.5}));
+  for (std::size_t v = 0; v < strip.num_vertices(); ++v)
+    EXPECT_LT((q.positions[v] - strip.positions[v]).norm(), 1e-12) << v;
+}
+
+TEST(Projection, CubeSegmentedByItsSixPlanesIsUnchanged) {
+  const Mesh cube = test::cube(6);
+  Options o;
+  o.proxies = 6;
+  const Result r = approximate(cube, o);
+  const Mesh p = project_vertices(cube, r);
+  for (std::size_t v = 0; v < cube.num_vertices(); ++v)
+    EXPECT_LT((p.positions[v] - cube.positions[v]).norm(), 1e-12) << v;
+}
+
+TEST(Projection, BoundaryVertexIsTheMeanOfItsProjections) {
+  // Two triangles sharing the edge (0,1); region 0 on z = 0, region 1 on z = 1.
+  Mesh m;
+  m.positions = {Vector3d(0, 0, 0.25), Vector3d(1, 0, 0.25), Vector3d(0.5, 1, 0.25), Vector3d(0.5, -1, 0.25)};
+  m.triangles = {{0, 1, 2}, {1, 0, 3}};
+  Result r;
+  r.labels = {0, 1};
+  r.regions.resize(2);
+  r.regions[0].proxy = Plane{Vector3d::Zero(), Vector3d::UnitZ()};
+  r.regions[1].proxy = Plane{Vector3d(0, 0, 1), Vector3d::UnitZ()};
+  const Mesh p = project_vertices(m, r);
+  EXPECT_NEAR(p.positions[0].z(), 0.5, 1e-15);  // on both: (0 + 1) / 2
+  EXPECT_NEAR(p.positions[1].z(), 0.5, 1e-15);
+  EXPECT_NEAR(p.positions[2].z(), 0.0, 1e-15);  // region 0 only
+  EXPECT_NEAR(p.positions[3].z(), 1.0, 1e-15);  // region 1 only
+  EXPECT_NEAR(p.positions[2].x(), 0.5, 1e-15);  // moved along the normal only
+}
+
+TEST(Projection, MismatchedLabelsAreAnError) {
+  const Mesh cube = test::cube(2);
+  Result r = single_region(cube, Plane{Vector3d::Zero(), Vector3d::UnitZ()});
+  r.labels.pop_back();
+  EXPECT_THROW(project_vertices(cube, r), InputError);
+  r.labels.push_back(3);  // no region 3
+  EXPECT_THROW(project_vertices(cube, r), InputError);
+}
+
+/// Positions of the vertices on three or more regions.
+std::vector<Vector3d> anchors_of(const Mesh& m, const std::vector<int>& labels) {
+  std::vector<std::set<int>> around(m.num_vertices());
+  for (std::size_t f = 0; f < m.num_faces(); ++f)
+    for (int v : m.triangles[f]) around[v].insert(labels[f]);
+  std::vector<Vector3d> out;
+  for (std::size_t v = 0; v < m.num_vertices(); ++v)
+    if (around[v].size() >= 3) out.push_back(m.positions[v]);
+  return out;
+}
+
+bool has_vertex_at(const Mesh& m, const Vector3d& p, double tol) {
+  return std::any_of(m.positions.begin(), m.positions.end(),
+                     [&](const Vector3d& q) { return (q - p).norm() <= tol; });
+}
+
+TEST(Remesh, CubeGoesDownToItsTwelveTrianglesKeepingTheCorners) {
+  const Mesh cube = test::cube(8);
+  Options o;
+  o.proxies = 6;
+  const Result r = approximate(cube, o);
+  for (auto cost : {RemeshCost::Quadric, RemeshCost::ProxyDeviation}) {
+    RemeshOptions ro;
+    ro.target_faces = 12;
+    ro.cost = cost;
+    const RemeshResult rm = remesh(cube, r, ro);
+    EXPECT_EQ(rm.anchors, 8u);
+    EXPECT_EQ(rm.mesh.num_faces(), 12u);
+    EXPECT_TRUE(rm.target_reached);
+    expect_closed_manifold(rm.mesh, 2);
+    for (const Vector3d& a : anchors_of(cube, r.labels)) EXPECT_TRUE(has_vertex_at(rm.mesh, a, 1e-12)) << a.transpose();
+    // Every coarse triangle is on one side of the cube and keeps its region.
+    ASSERT_EQ(rm.face_region.size(), rm.mesh.num_faces());
+    for (std::size_t f = 0; f < rm.mesh.num_faces(); ++f) {
+      const auto& pl = std::get<Plane>(r.regions[rm.face_region[f]].proxy);
+      for (int v : rm.mesh.triangles[f])
+        EXPECT_NEAR(signed_distance(Proxy(pl), rm.mesh.positions[v]), 0.0, 1e-9);
+    }
+    EXPECT_LT(measure_distance(cube, rm.mesh).hausdorff, 1e-9);
+  }
+}
+
+TEST(Remesh, NoCollapseCutsAcrossTheStructure) {
+  // Below the structure's minimum the remesher stops rather than destroy it.
+  const Mesh cube = test::cube(4);
+  Options o;
+  o.proxies = 6;
+  const Result r = approximate(cube, o);
+  RemeshOptions ro;
+  ro.target_faces = 4;
+  const RemeshResult rm = remesh(cube, r, ro);
+  EXPECT_FALSE(rm.target_reached);
+  EXPECT_EQ(rm.mesh.num_faces(), 12u);
+  expect_closed_manifold(rm.mesh, 2);
+}
+
+TEST(Remesh, RoundedBoxMeetsTargetAndStaysClosedWithEveryAnchor) {
+  const auto shape = test::rounded_box(1.0, 0.8, 0.6, 0.15, 14);
+  Options o;
+  o.proxies = shape.num_patches();
+  const Result r = approximate(shape.mesh, o);
+  const auto anchors = anchors_of(shape.mesh, r.labels);
+  ASSERT_GE(anchors.size(), 8u);
+  for (auto source : {RemeshSource::Input, RemeshSource::Projected})
+    for (auto placement : {RemeshPlacement::Quadric, RemeshPlacement::OnProxies})
+      for (auto cost : {RemeshCost::Quadric, RemeshCost::ProxyDeviation}) {
+        RemeshOptions ro;
+        ro.target_faces = 400;
+        ro.source = source;
+        ro.placement = placement;
+        ro.cost = cost;
+        const RemeshResult rm = remesh(shape.mesh, r, ro);
+        SCOPED_TRACE(testing::Message() << "source " << int(source) << " placement " << int(placement)
+                                        << " cost " << int(cost));
+        EXPECT_TRUE(rm.target_reached);
+        // Interior edges go two triangles at a time.
+        EXPECT_LE(rm.mesh.num_faces(), 400u);
+        EXPECT_GE(rm.mesh.num_faces(), 398u);
+        expect_closed_manifold(rm.mesh, 2);
+        expect_finite(rm.mesh);
+        // Anchors never move (in the projected source they sit on the
+        // projection of the input anchor).
+        const Mesh src = source == RemeshSource::Projected ? project_vertices(shape.mesh, r) : shape.mesh;
+        for (const Vector3d& a : anchors_of(src, r.labels)) EXPECT_TRUE(has_vertex_at(rm.mesh, a, 1e-12));
+        // 400 triangles for a box with rounded edges of radius 0.15: the
+        // coarse mesh stays within a few % of the 1.44 diagonal.
+        EXPECT_LT(measure_distance(shape.mesh, rm.mesh).hausdorff, 0.05);
+      }
+}
+
+TEST(Remesh, NonManifoldAndDegenerateInputIsHandled) {
+  // Two cubes sharing one edge (a non-manifold edge with four triangles),
+  // plus a zero-area triangle and a triangle with a repeated vertex.
+  Mesh a = test::cube(3);
+  Mesh b = test::translated(test::cube(3), Vector3d(1, 1, 0));
+  Mesh m = test::concatenate(a, b);
+  // Weld b's edge x = 1, y = 1 onto a's.
+  std::map<std::tuple<double, double, double>, int> at;
+  for (std::size_t v = 0; v < a.num_vertices(); ++v) at[{a.positions[v].x(), a.positions[v].y(), a.positions[v].z()}] = int(v);
+  for (auto& t : m.triangles)
+    for (int& v : t)
+      if (v >= int(a.num_vertices())) {
+        const auto& p = m.positions[v];
+        if (auto it = at.find({p.x(), p.y(), p.z()}); it != at.end()) v = it->second;
+      }
+  m.positions.push_back(Vector3d(0.5, 0.5, 0.5));
+  m.triangles.push_back({0, 1, int(m.positions.size()) - 1});
+  m.triangles.back() = {0, 0, 1};  // repeated vertex
+  const int n = int(m.positions.size());
+  m.positions.push_back(Vector3d(2, 2, 2));
+  m.positions.push_back(Vector3d(3, 3, 3));
+  m.positions.push_back(Vector3d(4, 4, 4));
+  m.triangles.push_back({n, n + 1, n + 2});  // zero area, collinear
+  Options o;
+  o.proxies = 14;
+  const Result r = approximate(m, o);
+  RemeshOptions ro;
+  ro.target_faces = 24;
+  const RemeshResult rm = remesh(m, r, ro);
+  expect_finite(rm.mesh);
+  EXPECT_GE(rm.mesh.num_faces(), 24u);
+  EXPECT_EQ(rm.face_region.size(), rm.mesh.num_faces());
+  const Mesh q = simplify_qem(m, 24);
+  expect_finite(q);
+  EXPECT_LE(q.num_faces(), 26u);
+}
+
+TEST(SimplifyQem, ClosedMeshReachesTargetAndStaysClosed) {
+  const auto shape = test::capped_cylinder(0.5, 1.0, 20);
+  const Mesh q = simplify_qem(shape.mesh, 300);
+  EXPECT_LE(q.num_faces(), 300u);
+  EXPECT_GE(q.num_faces(), 298u);
+  expect_finite(q);
+  expect_closed_manifold(q, 2);
+  // 300 triangles on a cylinder of radius 0.5: about 50 segments around,
+  // a sagitta of 0.5 (1 - cos(pi / 50)) = 1e-3; QEM stays below 1 % of r.
+  EXPECT_LT(measure_distance(shape.mesh, q).hausdorff, 0.005);
+}
+
+TEST(SimplifyQem, OpenGridKeepsItsBorderAndReachesTarget) {
+  const Mesh grid = test::height_field(30, 1.0, [](double x, double y) { return 0.1 * x * y; });
+  const Mesh q = simplify_qem(grid, 50);
+  EXPECT_LE(q.num_faces(), 50u);
+  EXPECT_GE(q.num_faces(), 47u);
+  // A saddle z = 0.1xy is ruled: 50 triangles hold it within 1 % of its size.
+  EXPECT_LT(measure_distance(grid, q).hausdorff, 0.03);
+}
+
+}  // namespace
+}  // namespace hvsa
