@@ -3,11 +3,13 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "hvsa/io.h"
 #include "support/bad_inputs.h"
 #include "support/shapes.h"
 
@@ -304,3 +306,47 @@ TEST_F(Cli, DistanceErrorsExitOneOrTwoWithOneLine) {
 }
 
 }  // namespace
+
+TEST_F(Cli, ApproximateWritesProjectionAndRemeshWithTheirErrors) {
+  const std::string mesh = cube_off(), out = (dir_ / "out").string();
+  const RunResult r =
+      run("approximate " + mesh + " -k 6 -o " + out + " --quiet --faces 12 --error-samples 2000");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const hvsa::Mesh projected = hvsa::read_mesh((fs::path(out) / "projected.ply").string());
+  const hvsa::Mesh remeshed = hvsa::read_mesh((fs::path(out) / "remeshed.ply").string());
+  EXPECT_EQ(projected.num_faces(), 48u);
+  EXPECT_EQ(remeshed.num_faces(), 12u);  // a cube by its six planes: two triangles a side
+  const auto report = nlohmann::json::parse(read_all(fs::path(out) / "report.json"));
+  EXPECT_EQ(report["remeshed"]["triangles"], 12);
+  EXPECT_EQ(report["remeshed"]["anchors"], 8);
+  EXPECT_EQ(report["remeshed"]["target_reached"], true);
+  for (const char* what : {"projected", "remeshed"}) {
+    const auto& e = report[what]["error"];
+    ASSERT_TRUE(e.is_object()) << what;
+    EXPECT_LT(e["hausdorff"].get<double>(), 1e-9) << what << ": the cube is exact";
+    EXPECT_LE(e["rms"].get<double>(), e["hausdorff"].get<double>() + 1e-15) << what;
+    EXPECT_NEAR(e["diagonal"].get<double>(), std::sqrt(3.0), 1e-12);
+  }
+}
+
+TEST_F(Cli, SimplifyReachesItsTarget) {
+  const std::string mesh = (dir_ / "strip.off").string(), out = (dir_ / "coarse.ply").string();
+  hvsa::test::write_off(mesh, hvsa::test::cylinder_strip(1.0, 3.0, 2.0, 40, 20));
+  const RunResult r = run("simplify " + mesh + " --faces 100 -o " + out + " -q");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const hvsa::Mesh coarse = hvsa::read_mesh(out);
+  EXPECT_LE(coarse.num_faces(), 100u);
+  EXPECT_GE(coarse.num_faces(), 97u);
+}
+
+TEST_F(Cli, SimplifyErrorsExitOneOrTwoWithOneLine) {
+  const std::string mesh = cube_off(), out = (dir_ / "coarse.ply").string();
+  const std::string obj = (dir_ / "coarse.obj").string(), missing = (dir_ / "missing.off").string();
+  expect_errors({{"simplify MESH --faces 0 -o OUT", "--faces"},
+                 {"simplify MESH -o OUT", "--faces"},
+                 {"simplify MESH --faces 10 -o OBJ", "PLY"}},
+                2, {{"MESH", mesh}, {"OUT", out}, {"OBJ", obj}}, out);
+  EXPECT_FALSE(fs::exists(obj));
+  expect_errors({{"simplify MISSING --faces 10 -o OUT", "missing.off"}}, 1,
+                {{"MISSING", missing}, {"OUT", out}}, out);
+}
