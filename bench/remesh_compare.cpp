@@ -37,13 +37,14 @@ std::string find(const std::string& name) {
 struct Case {
   std::string file;
   std::size_t faces;  // remeshing target
-  std::vector<std::pair<bool, int>> runs;  // (hybrid, k)
+  std::vector<std::pair<bool, int>> runs;  // (hybrid, k), each under L2,1 and L2
 };
 
-hvsa::Result segment(const hvsa::Mesh& mesh, bool hybrid, int k, double& seconds) {
+hvsa::Result segment(const hvsa::Mesh& mesh, bool hybrid, int k, hvsa::Metric metric,
+                     double& seconds) {
   hvsa::Options o;
   o.proxies = k;
-  o.metric = hvsa::Metric::L21;  // the paper's default for its figures
+  o.metric = metric;
   if (!hybrid) o.primitives = {true, false, false, false};
   const auto t = Clock::now();
   hvsa::Result r = hvsa::approximate(mesh, o);
@@ -64,10 +65,9 @@ const char* placement_name(hvsa::RemeshPlacement p) {
   return p == hvsa::RemeshPlacement::Quadric ? "quadric" : "proxies";
 }
 const char* cost_name(hvsa::RemeshCost c) {
-  return c == hvsa::RemeshCost::Quadric ? "quadric" : "proxy deviation";
-}
-const char* weighting_name(hvsa::RemeshWeighting w) {
-  return w == hvsa::RemeshWeighting::MovedVertex ? "moved" : "either";
+  return c == hvsa::RemeshCost::Quadric          ? "quadric"
+         : c == hvsa::RemeshCost::ProxyDeviation ? "proxy deviation"
+                                                 : "combined";
 }
 
 }  // namespace
@@ -94,10 +94,10 @@ int main(int argc, char** argv) {
   std::ostringstream md;
   md << "Errors against the input, in % of its bounding-box diagonal: Hausdorff (H) and RMS, "
         "from `hvsa::measure_distance` (200k area samples per side plus vertices and edge "
-        "midpoints). Segmentations under L2,1. Remeshing with the defaults (decimate the "
+        "midpoints). Segmentations under L2,1 (the paper's default) and L2. Remeshing with the defaults (decimate the "
         << source_name(defaults.source) << " mesh, " << placement_name(defaults.placement)
-        << " placement, F of the " << weighting_name(defaults.weighting)
-        << " vertex); QEM is plain Garland–Heckbert (`hvsa simplify`).\n\n"
+        << " placement, " << cost_name(defaults.cost) << " cost, F = " << defaults.boundary_factor
+        << " on boundaries); QEM is plain Garland–Heckbert (`hvsa simplify`).\n\n"
         << "| mesh | method | k | triangles | H % | RMS % | H (abs) | projection H % | "
            "projection RMS % | segment s | remesh s |\n"
         << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
@@ -113,9 +113,11 @@ int main(int argc, char** argv) {
     }
     const hvsa::Mesh mesh = hvsa::read_mesh(path);
     const double diag = hvsa::bounding_box_diagonal(mesh);
+    for (const auto metric : {hvsa::Metric::L21, hvsa::Metric::L2})
     for (const auto& [hybrid, k] : c.runs) {
+      const char* metric_name = metric == hvsa::Metric::L21 ? "L2,1" : "L2";
       double seg_s = 0;
-      const hvsa::Result r = segment(mesh, hybrid, k, seg_s);
+      const hvsa::Result r = segment(mesh, hybrid, k, metric, seg_s);
       const hvsa::Mesh projected = hvsa::project_vertices(mesh, r);
       const hvsa::DistanceReport pe = hvsa::measure_distance(mesh, projected);
       auto t = Clock::now();
@@ -124,17 +126,21 @@ int main(int argc, char** argv) {
       const hvsa::RemeshResult rm = hvsa::remesh(mesh, r, ro);
       const double rm_s = since(t);
       const hvsa::DistanceReport e = hvsa::measure_distance(mesh, rm.mesh);
-      md << "| " << c.file << " | " << (hybrid ? "hybrid" : "planar") << " | " << k << " | "
+      md << "| " << c.file << " | " << (hybrid ? "hybrid " : "planar ") << metric_name << " | "
+         << k << " | "
          << rm.mesh.num_faces() << " | " << rel(e.hausdorff, diag) << " | " << rel(e.rms, diag)
          << " | " << fmt(e.hausdorff) << " | " << rel(pe.hausdorff, diag) << " | "
          << rel(pe.rms, diag) << " | " << fmt(seg_s, "%.2f") << " | " << fmt(rm_s, "%.2f")
          << " |\n";
-      std::fprintf(stderr, "%s %s k=%d: %zu tris, H %.4g%%\n", c.file.c_str(),
-                   hybrid ? "hybrid" : "planar", k, rm.mesh.num_faces(), 100 * e.hausdorff / diag);
+      std::fprintf(stderr, "%s %s %s k=%d: %zu tris, H %.4g%%\n", c.file.c_str(),
+                   hybrid ? "hybrid" : "planar", metric_name, k, rm.mesh.num_faces(), 100 * e.hausdorff / diag);
       if (!variants) continue;
+      // The variants matter where the proxies fit; L2,1 as in the paper.
+      if ((!hybrid && k != 150) || metric != hvsa::Metric::L21) continue;
       for (auto src : {hvsa::RemeshSource::Input, hvsa::RemeshSource::Projected})
         for (auto pl : {hvsa::RemeshPlacement::Quadric, hvsa::RemeshPlacement::OnProxies})
-          for (auto cost : {hvsa::RemeshCost::Quadric, hvsa::RemeshCost::ProxyDeviation})
+          for (auto cost : {hvsa::RemeshCost::Quadric, hvsa::RemeshCost::ProxyDeviation,
+                            hvsa::RemeshCost::Combined})
           for (double bf : {100.0, 1.0}) {
             hvsa::RemeshOptions vo;
             vo.target_faces = c.faces;

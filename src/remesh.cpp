@@ -174,14 +174,16 @@ class StructurePolicy {
     if (!placement) return {};
     const Decision d = decide(profile);
     if (!d.allowed) return {};
-    if (result_ && options_->cost == RemeshCost::ProxyDeviation) {
-      const double dev = proxy_deviation(profile, to_eigen(*placement));
-      return dev * dev * d.factor;
-    }
     const Eigen::Matrix4d q = quadric(profile);
     const Eigen::Vector4d p(placement->x(), placement->y(), placement->z(), 1.0);
     const double error = std::max(0.0, p.dot(q * p));
-    return error * d.factor;
+    if (!result_ || options_->cost == RemeshCost::Quadric) return error * d.factor;
+    const double dev = proxy_deviation(profile, to_eigen(*placement));
+    if (options_->cost == RemeshCost::ProxyDeviation) return dev * dev * d.factor;
+    // Triangle quadrics weigh each face by 4·area², the trace of their 3×3 block.
+    const double weight = q.topLeftCorner<3, 3>().trace();
+    const double mean_squared = weight > 0 ? error / weight : 0.0;
+    return std::max(dev * dev, mean_squared) * d.factor;
   }
 
  private:

@@ -40,7 +40,8 @@ struct ApproximateArgs {
   std::string primitives = "plane,sphere,cylinder,blend";
   std::string color_by = "region";
   long long faces = 0;  // 0: 16 per proxy
-  std::string remesh_from = "projected", remesh_placement = "quadric";
+  std::string remesh_from = "projected", remesh_placement = "proxies", remesh_cost = "combined";
+  double boundary_factor = hvsa::RemeshOptions{}.boundary_factor;
   long long error_samples = static_cast<long long>(hvsa::DistanceOptions{}.samples);
   bool quiet = false;
 };
@@ -70,6 +71,10 @@ Derived derive(const ApproximateArgs& a, const hvsa::Mesh& mesh, const hvsa::Res
       a.remesh_from == "input" ? hvsa::RemeshSource::Input : hvsa::RemeshSource::Projected;
   d.remesh_options.placement = a.remesh_placement == "proxies" ? hvsa::RemeshPlacement::OnProxies
                                                                : hvsa::RemeshPlacement::Quadric;
+  d.remesh_options.cost = a.remesh_cost == "quadric" ? hvsa::RemeshCost::Quadric
+                          : a.remesh_cost == "proxy" ? hvsa::RemeshCost::ProxyDeviation
+                                                     : hvsa::RemeshCost::Combined;
+  d.remesh_options.boundary_factor = a.boundary_factor;
   d.remeshed = hvsa::remesh(mesh, result, d.remesh_options);
   d.seconds_remesh = since(t);
   if (a.error_samples > 0) {
@@ -256,6 +261,8 @@ void write_outputs(const ApproximateArgs& a, const hvsa::Options& opt, const hvs
                     {"anchors", derived.remeshed.anchors},
                     {"source", a.remesh_from},
                     {"placement", a.remesh_placement},
+                    {"cost", a.remesh_cost},
+                    {"boundary_factor", a.boundary_factor},
                     {"error", error_json(derived.remeshed_error)}}},
       {"seconds", {{"read", read_seconds},
                    {"setup", result.seconds_setup},
@@ -366,6 +373,16 @@ Command add_approximate_command(CLI::App& parent) {
                      "Where a collapse puts its vertex: quadric (the QEM optimum) or proxies (the "
                      "optimum moved onto the region's proxy, or onto both proxies of a boundary)")
       ->check(CLI::IsMember({"quadric", "proxies"}))
+      ->capture_default_str();
+  approx->add_option("--remesh-cost", a.remesh_cost,
+                     "Collapse cost: quadric (Garland-Heckbert), proxy (largest distance of the "
+                     "new triangles from their proxies) or combined (the larger of proxy and the "
+                     "quadric's mean squared distance)")
+      ->check(CLI::IsMember({"quadric", "proxy", "combined"}))
+      ->capture_default_str();
+  approx->add_option("--boundary-factor", a.boundary_factor,
+                     "Cost factor F of moving a region-boundary vertex (the paper: 100)")
+      ->check(finite_non_negative())
       ->capture_default_str();
   approx->add_option("--error-samples", a.error_samples,
                      "Points sampled per surface to measure the Hausdorff and RMS errors of "

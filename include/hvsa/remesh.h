@@ -28,18 +28,26 @@ enum class RemeshWeighting { MovedVertex, EitherVertex };
 /// distance of the triangles around the new vertex (vertices, edge midpoints,
 /// centroids) from the proxies of their regions, squared: the proxies are
 /// exact surfaces, so this is the error the collapse makes where they fit.
-enum class RemeshCost { Quadric, ProxyDeviation };
+/// Combined: the larger of ProxyDeviation and the quadric error turned into
+/// a mean squared distance (divided by the quadric's weight), so that a
+/// region its proxy fits poorly is still measured against the input.
+enum class RemeshCost { Quadric, ProxyDeviation, Combined };
 
 struct RemeshOptions {
   std::size_t target_faces = 0;  ///< stop at or below this many triangles (0: as far as allowed)
   RemeshSource source = RemeshSource::Projected;
-  RemeshPlacement placement = RemeshPlacement::Quadric;
-  /// Priority factors F of the vertex a collapse moves (paper: 1 inside a
-  /// region, 100 on a region boundary, 1000 at an anchor).
-  double boundary_factor = 100;
+  RemeshPlacement placement = RemeshPlacement::OnProxies;
+  /// Priority factor F of a collapse that moves a boundary vertex (along its
+  /// boundary); 1 inside a region. The paper uses 100 to keep boundaries
+  /// until the end; here the collapse rules keep them anyway, and 100 made
+  /// the coarse meshes worse (bench/RESULTS.md, remesher variants), since it
+  /// strips curved regions of their inner vertices first.
+  double boundary_factor = 1;
+  /// F of a collapse into an anchor under EitherVertex weighting (paper:
+  /// 1000); anchors themselves never move.
   double anchor_factor = 1000;
   RemeshWeighting weighting = RemeshWeighting::MovedVertex;
-  RemeshCost cost = RemeshCost::Quadric;
+  RemeshCost cost = RemeshCost::Combined;
 };
 
 struct RemeshResult {
