@@ -124,19 +124,25 @@ Eigen::Vector4d segment_minimum(const Eigen::Matrix4d& q, const Eigen::Vector4d&
   return a + t * d;
 }
 
-/// Nearest point to x on both proxies: averaged projections (converges for
-/// transversal surfaces; for nearly tangent ones both proxies are close to x
-/// anyway). Returns x when it does not settle near x.
-Eigen::Vector3d onto_both(const Proxy& a, const Proxy& b, const Eigen::Vector3d& x, double scale) {
-  Eigen::Vector3d y = x;
+/// A point near x on both proxies: averaged projections, which converge to
+/// the nearest point of their intersection when the proxies cross at a
+/// clear angle. Where they are nearly tangent (two planes of a smooth part)
+/// their intersection may lie far away although both pass close to x; then
+/// the move is capped by one averaged projection, which stays within the
+/// larger of x's two distances.
+Eigen::Vector3d onto_both(const Proxy& a, const Proxy& b, const Eigen::Vector3d& x) {
+  const Eigen::Vector3d once = 0.5 * (project(a, x) + project(b, x));
+  const double reach = std::max(std::abs(signed_distance(a, x)), std::abs(signed_distance(b, x)));
+  Eigen::Vector3d y = once;
   for (int it = 0; it < 50; ++it) {
     const Eigen::Vector3d next = 0.5 * (project(a, y) + project(b, y));
     const double step = (next - y).norm();
     y = next;
-    if (step <= 1e-12 * scale) break;
+    if (step <= 1e-12 * (1.0 + y.norm())) break;
   }
-  if (!y.allFinite() || (y - x).norm() > 2 * scale) return x;
-  return y;
+  // Within 3 times the distances (crossing at more than about 20 degrees).
+  if (y.allFinite() && (y - x).norm() <= 3 * reach) return y;
+  return once.allFinite() ? once : x;
 }
 
 /// Cost and placement of a collapse under the structure rules (remesh.h),
@@ -288,7 +294,7 @@ class StructurePolicy {
       if (options_->placement == RemeshPlacement::OnProxies) {
         const Proxy* a = proxy(l0.id[0]);
         const Proxy* b = proxy(l0.id[1]);
-        if (a && b) x = onto_both(*a, *b, x, length);
+        if (a && b) x = onto_both(*a, *b, x);
         else if (a || b) {
           const Eigen::Vector3d z = project(a ? *a : *b, x);
           if (z.allFinite() && (z - x).norm() <= 2 * length) x = z;

@@ -49,6 +49,14 @@ void expect_closed_manifold(const Mesh& m, int euler) {
   EXPECT_EQ(v - e + f, euler);
 }
 
+/// Hausdorff distance from 20k samples a side (plus vertices and midpoints):
+/// plenty for these sizes, and quick under the sanitizers.
+double hausdorff(const Mesh& a, const Mesh& b) {
+  DistanceOptions o;
+  o.samples = 20000;
+  return measure_distance(a, b, o).hausdorff;
+}
+
 void expect_finite(const Mesh& m) {
   for (const auto& p : m.positions) ASSERT_TRUE(p.allFinite());
 }
@@ -124,7 +132,7 @@ TEST(Remesh, CubeGoesDownToItsTwelveTrianglesKeepingTheCorners) {
   Options o;
   o.proxies = 6;
   const Result r = approximate(cube, o);
-  for (auto cost : {RemeshCost::Quadric, RemeshCost::ProxyDeviation}) {
+  for (auto cost : {RemeshCost::Quadric, RemeshCost::ProxyDeviation, RemeshCost::Combined}) {
     RemeshOptions ro;
     ro.target_faces = 12;
     ro.cost = cost;
@@ -141,7 +149,7 @@ TEST(Remesh, CubeGoesDownToItsTwelveTrianglesKeepingTheCorners) {
       for (int v : rm.mesh.triangles[f])
         EXPECT_NEAR(signed_distance(Proxy(pl), rm.mesh.positions[v]), 0.0, 1e-9);
     }
-    EXPECT_LT(measure_distance(cube, rm.mesh).hausdorff, 1e-9);
+    EXPECT_LT(hausdorff(cube, rm.mesh), 1e-9);
   }
 }
 
@@ -168,7 +176,7 @@ TEST(Remesh, RoundedBoxMeetsTargetAndStaysClosedWithEveryAnchor) {
   ASSERT_GE(anchors.size(), 8u);
   for (auto source : {RemeshSource::Input, RemeshSource::Projected})
     for (auto placement : {RemeshPlacement::Quadric, RemeshPlacement::OnProxies})
-      for (auto cost : {RemeshCost::Quadric, RemeshCost::ProxyDeviation}) {
+      for (auto cost : {RemeshCost::Quadric, RemeshCost::ProxyDeviation, RemeshCost::Combined}) {
         RemeshOptions ro;
         ro.target_faces = 400;
         ro.source = source;
@@ -189,7 +197,7 @@ TEST(Remesh, RoundedBoxMeetsTargetAndStaysClosedWithEveryAnchor) {
         for (const Vector3d& a : anchors_of(src, r.labels)) EXPECT_TRUE(has_vertex_at(rm.mesh, a, 1e-12));
         // 400 triangles for a box with rounded edges of radius 0.15: the
         // coarse mesh stays within a few % of the 1.44 diagonal.
-        EXPECT_LT(measure_distance(shape.mesh, rm.mesh).hausdorff, 0.05);
+        EXPECT_LT(hausdorff(shape.mesh, rm.mesh), 0.05);
       }
 }
 
@@ -239,7 +247,7 @@ TEST(SimplifyQem, ClosedMeshReachesTargetAndStaysClosed) {
   expect_closed_manifold(q, 2);
   // 300 triangles on a cylinder of radius 0.5: about 50 segments around,
   // a sagitta of 0.5 (1 - cos(pi / 50)) = 1e-3; QEM stays below 1 % of r.
-  EXPECT_LT(measure_distance(shape.mesh, q).hausdorff, 0.005);
+  EXPECT_LT(hausdorff(shape.mesh, q), 0.005);
 }
 
 TEST(SimplifyQem, OpenGridKeepsItsBorderAndReachesTarget) {
@@ -248,7 +256,7 @@ TEST(SimplifyQem, OpenGridKeepsItsBorderAndReachesTarget) {
   EXPECT_LE(q.num_faces(), 50u);
   EXPECT_GE(q.num_faces(), 47u);
   // A saddle z = 0.1xy is ruled: 50 triangles hold it within 1 % of its size.
-  EXPECT_LT(measure_distance(grid, q).hausdorff, 0.03);
+  EXPECT_LT(hausdorff(grid, q), 0.03);
 }
 
 }  // namespace
