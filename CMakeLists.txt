@@ -64,9 +64,20 @@ if(HVSA_BUILD_CLI)
     apps/hvsa/validators.cpp
     apps/hvsa/outputs.cpp
     apps/hvsa/cmd_approximate.cpp
+    apps/hvsa/render.cpp
+    apps/hvsa/png_image.cpp
   )
   set_target_properties(hvsa_cli PROPERTIES OUTPUT_NAME hvsa)
   target_link_libraries(hvsa_cli PRIVATE hvsa CLI11::CLI11 nlohmann_json::nlohmann_json)
+  # `hvsa render`: offscreen OpenGL (Mesa's OSMesa) and libpng, CLI only.
+  find_package(PNG REQUIRED)
+  find_path(OSMESA_INCLUDE_DIR GL/osmesa.h)
+  find_library(OSMESA_LIBRARY OSMesa)
+  if(NOT OSMESA_INCLUDE_DIR OR NOT OSMESA_LIBRARY)
+    message(FATAL_ERROR "OSMesa not found: apt-get install libosmesa6-dev (scripts/setup.sh)")
+  endif()
+  target_include_directories(hvsa_cli PRIVATE ${OSMESA_INCLUDE_DIR})
+  target_link_libraries(hvsa_cli PRIVATE ${OSMESA_LIBRARY} PNG::PNG)
   target_compile_options(hvsa_cli PRIVATE ${HVSA_WARNINGS})
 endif()
 

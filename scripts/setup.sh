@@ -6,7 +6,7 @@ cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake libcgal-dev libcgal-demo libeigen3-dev libcli11-dev
           nlohmann-json3-dev libgtest-dev libbenchmark-dev libtbb-dev libgmp-dev libmpfr-dev
-          libboost-dev)
+          libboost-dev libosmesa6-dev libpng-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "ok installed" || missing+=("$p")
