@@ -64,6 +64,8 @@ if(HVSA_BUILD_CLI)
     apps/hvsa/validators.cpp
     apps/hvsa/outputs.cpp
     apps/hvsa/cmd_approximate.cpp
+    apps/hvsa/cmd_render.cpp
+    apps/hvsa/approximation_files.cpp
     apps/hvsa/render.cpp
     apps/hvsa/png_image.cpp
   )

@@ -13,6 +13,7 @@ struct Command {
 };
 
 Command add_approximate_command(CLI::App& parent);
+Command add_render_command(CLI::App& parent);
 
 /// Integer option >= min, with a plain message otherwise.
 CLI::Validator at_least(long long min);

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   const std::vector<hvsa::cli::Command> commands = {
       hvsa::cli::add_approximate_command(app),
+      hvsa::cli::add_render_command(app),
   };
 
   try {

@@ -56,7 +56,7 @@ class Renderer {
  public:
   /// \throw InputError when the size is out of range (1 to 8192 per side) or
   /// no OpenGL context can be made.
-  Renderer(int width, int height, int supersample = 3);
+  Renderer(int width, int height, int supersample = 2);
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
