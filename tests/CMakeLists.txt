@@ -47,3 +47,10 @@ add_test(NAME known_failure.structure_filleted_boss_L2
 set_tests_properties(known_failure.structure_filleted_boss_L2 PROPERTIES WILL_FAIL TRUE LABELS known_failure)
 target_link_libraries(cli_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(cli_test hvsa_cli)
+# The renderer is part of the CLI, not of the library: its sources are
+# compiled in here.
+hvsa_test(render_test support/shapes.cpp ${PROJECT_SOURCE_DIR}/apps/hvsa/render.cpp
+          ${PROJECT_SOURCE_DIR}/apps/hvsa/png_image.cpp)
+target_include_directories(render_test PRIVATE ${PROJECT_SOURCE_DIR}/apps/hvsa ${OSMESA_INCLUDE_DIR})
+target_link_libraries(render_test PRIVATE ${OSMESA_LIBRARY} PNG::PNG)
+add_dependencies(render_test hvsa_cli)
