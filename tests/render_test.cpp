@@ -60,11 +60,13 @@ double coverage(const Image& im, const Rgb& background) {
   return double(n) / (double(im.width) * im.height);
 }
 
-TEST(Render, CubeShowsThreeSidesOnTheBackground) {
+class RenderCube : public ::testing::TestWithParam<bool> {};
+
+TEST_P(RenderCube, ShowsThreeSidesOnTheBackground) {
   const hvsa::Mesh cube = hvsa::test::cube(2);
   hvsa::cli::RenderStyle style;
   style.background = {230, 235, 240};
-  const auto view = hvsa::cli::fit_view(cube);
+  const auto view = hvsa::cli::fit_view(cube, hvsa::cli::default_view_direction(), GetParam());
   const Image im = hvsa::cli::decode_png(
       hvsa::cli::encode_png(hvsa::cli::render(cube, cube_side_colors(cube, 2), view, 160, 120, style)));
   ASSERT_EQ(im.width, 160);
@@ -92,6 +94,9 @@ TEST(Render, CubeShowsThreeSidesOnTheBackground) {
   EXPECT_GT(covered, 0.10);
   EXPECT_LT(covered, 0.90);
 }
+
+INSTANTIATE_TEST_SUITE_P(Render, RenderCube, ::testing::Bool(),
+                         [](const auto& p) { return p.param ? "perspective" : "orthographic"; });
 
 TEST(Render, ShadingTellsSidesOfOneColourApart) {
   const hvsa::Mesh cube = hvsa::test::cube(1);

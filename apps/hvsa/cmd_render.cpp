@@ -98,9 +98,8 @@ void write_pictures(const std::vector<Picture>& pictures, const fs::path& outdir
 }
 
 View camera(const Mesh& mesh, const RenderArgs& a) {
-  View view = fit_view(mesh, a.view.empty() ? default_view_direction() : parse_view(a.view));
-  view.perspective = a.perspective;
-  return view;
+  return fit_view(mesh, a.view.empty() ? default_view_direction() : parse_view(a.view),
+                  a.perspective);
 }
 
 int render_directory(const RenderArgs& a) {

@@ -17,8 +17,9 @@ namespace {
 // Mesa's largest viewport; the supersampling factor shrinks to stay inside.
 constexpr int kMaxBufferSide = 16384;
 constexpr int kMaxImageSide = 8192;
-// Perspective: half the vertical field of view of the smaller image side.
-constexpr double kHalfFov = 15.0 * 3.14159265358979323846 / 180.0;
+// Perspective: the eye's distance from the centre, in radii; the bounding
+// sphere spans 30 degrees.
+constexpr double kEyeDistance = 3.8637033051562732;  // 1 / sin(15°)
 
 // The eye-space frame of a view: right, up, and back towards the eye.
 struct Frame {
@@ -77,19 +78,19 @@ void set_camera(const View& view, double aspect) {
   // sphere is the unit sphere, and the depth range brackets it in double.
   glMatrixMode(GL_PROJECTION);
   glLoadIdentity();
-  double distance;
+  // Half the visible frame at the centre's depth, in radii, fitted to the
+  // aspect ratio.
+  const double scale = view.radius > 0 ? 1.0 / view.radius : 1.0;
+  double hx = view.half_extent.x() * scale, hy = view.half_extent.y() * scale;
+  if (!(hx > 0) && !(hy > 0)) hx = hy = 1.0;  // nothing to fit: the sphere
+  const double top = std::max(hx / aspect, hy);
+  const double distance = view.perspective ? kEyeDistance : 2.0;
+  const double near_plane = distance - 1.05, far_plane = distance + 1.05;
   if (view.perspective) {
-    distance = 1.0 / std::sin(kHalfFov);
-    const double near_plane = distance - 1.05, far_plane = distance + 1.05;
-    const double top = near_plane * std::tan(kHalfFov) * std::max(1.0, 1.0 / aspect);
-    glFrustum(-top * aspect, top * aspect, -top, top, near_plane, far_plane);
+    const double t = top * near_plane / distance;
+    glFrustum(-t * aspect, t * aspect, -t, t, near_plane, far_plane);
   } else {
-    distance = 2.0;
-    const double scale = view.radius > 0 ? 1.0 / view.radius : 1.0;
-    double hx = view.half_extent.x() * scale, hy = view.half_extent.y() * scale;
-    if (!(hx > 0) && !(hy > 0)) hx = hy = 1.0;  // nothing to fit: the sphere
-    const double top = std::max(hx / aspect, hy);
-    glOrtho(-top * aspect, top * aspect, -top, top, distance - 1.05, distance + 1.05);
+    glOrtho(-top * aspect, top * aspect, -top, top, near_plane, far_plane);
   }
   // World (relative, scaled) to eye: rows right, up, back; the eye sits at
   // `distance` along back.
@@ -191,7 +192,7 @@ Image downsample(const std::vector<std::uint8_t>& rgba, int width, int height, i
 
 Eigen::Vector3d default_view_direction() { return -Eigen::Vector3d(1.0, 0.75, 1.6); }
 
-View fit_view(const Mesh& mesh, const Eigen::Vector3d& direction) {
+View fit_view(const Mesh& mesh, const Eigen::Vector3d& direction, bool perspective) {
   if (!direction.allFinite() || !(direction.squaredNorm() > 0))
     throw UsageError("the view direction must be a finite, non-zero vector");
   View view;
@@ -230,6 +231,20 @@ View fit_view(const Mesh& mesh, const Eigen::Vector3d& direction) {
   for (std::size_t v = 0; v < mesh.num_vertices(); ++v)
     if (used[v]) radius = std::max(radius, (mesh.positions[v] - view.center).norm());
   view.radius = radius > 0 ? radius : 1.0;
+  if (perspective) {
+    // What the frame must hold at the centre's depth: each point's extent
+    // scaled by how much nearer (or farther) than the centre it is.
+    view.perspective = true;
+    Eigen::Vector2d extent = Eigen::Vector2d::Zero();
+    for (std::size_t v = 0; v < mesh.num_vertices(); ++v) {
+      if (!used[v]) continue;
+      const Eigen::Vector3d d = (mesh.positions[v] - view.center) / view.radius;
+      const double depth = kEyeDistance - d.dot(fr.back);  // >= kEyeDistance - 1 > 0
+      extent = extent.cwiseMax(Eigen::Vector2d(std::abs(d.dot(fr.right)), std::abs(d.dot(fr.up))) *
+                               (kEyeDistance / depth));
+    }
+    view.half_extent = kMargin * view.radius * extent;
+  }
   return view;
 }
 

@@ -24,7 +24,7 @@ struct View {
   /// Half width and height of what must be visible, in the view plane through
   /// `center` (0: the bounding sphere). Fitted into the image's aspect ratio.
   Eigen::Vector2d half_extent = Eigen::Vector2d::Zero();
-  bool perspective = false;  ///< else orthographic
+  bool perspective = false;  ///< else orthographic; the eye is 3.9 radii away
 };
 
 /// The default three-quarter view: from the front right, a little above (+y up).
@@ -33,7 +33,8 @@ Eigen::Vector3d default_view_direction();
 /// A view of the whole mesh along `direction` (eye to centre; need not be
 /// unit), +y up unless that is the viewing direction (then +z), with a small
 /// margin around the mesh. \throw UsageError for a zero or non-finite direction.
-View fit_view(const Mesh& mesh, const Eigen::Vector3d& direction = default_view_direction());
+View fit_view(const Mesh& mesh, const Eigen::Vector3d& direction = default_view_direction(),
+              bool perspective = false);
 
 struct RenderStyle {
   bool edges = false;         ///< thin dark mesh edges over the faces
