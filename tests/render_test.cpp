@@ -345,6 +345,17 @@ TEST_F(RenderCli, AFailedWriteLeavesNoPicture) {
   EXPECT_FALSE(fs::exists(out / "segmentation_region.png"));
 }
 
+TEST_F(RenderCli, NoOpenGLContextIsAnErrorNotACrash) {
+  const fs::path out = approximated();
+  ::setenv("GALLIUM_DRIVER", "no-such-driver", 1);  // for the child; unset before this process draws
+  const RunResult r = run("render " + out.string() + " --width 40 --height 30");
+  ::unsetenv("GALLIUM_DRIVER");
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find("cannot create an offscreen OpenGL context"), std::string::npos) << r.err;
+  EXPECT_TRUE(pngs_and_temporaries(out).empty());
+}
+
 TEST_F(RenderCli, UsageErrorsExitTwo) {
   const fs::path out = approximated();
   for (const char* args : {"--view 0,0,0", "--view 1,2", "--view 1,2,x", "--view 1,2,3,4",

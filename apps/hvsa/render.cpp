@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <limits>
 
 #include "hvsa/errors.h"
@@ -268,6 +270,12 @@ Renderer::Renderer(int width, int height, int supersample) : width_(width), heig
     throw InputError("image size " + std::to_string(width) + "x" + std::to_string(height) +
                      " is out of range (1 to " + std::to_string(kMaxImageSide) + " per side)");
   supersample_ = std::clamp(std::min(supersample, kMaxBufferSide / std::max(width, height)), 1, 8);
+  // Mesa 22's OSMesa crashes instead of failing when GALLIUM_DRIVER names a
+  // driver it cannot use offscreen.
+  if (const char* driver = std::getenv("GALLIUM_DRIVER");
+      driver && *driver && std::strcmp(driver, "llvmpipe") != 0 && std::strcmp(driver, "softpipe") != 0)
+    throw InputError(std::string("cannot create an offscreen OpenGL context: GALLIUM_DRIVER=") +
+                     driver + " (OSMesa draws with llvmpipe or softpipe)");
   context_ = std::make_unique<Context>();
   context_->pixels.resize(std::size_t(width) * supersample_ * height * supersample_ * 4);
   context_->context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
