@@ -178,6 +178,10 @@ TEST(Render, BadArgumentsThrow) {
   EXPECT_THROW(hvsa::cli::render(cube, {}, view, 0, 10), hvsa::InputError);
   EXPECT_THROW(hvsa::cli::fit_view(cube, Eigen::Vector3d::Zero()), hvsa::UsageError);
   EXPECT_THROW(hvsa::cli::decode_png("not a png"), hvsa::InputError);
+  hvsa::Mesh bad = cube;
+  bad.triangles[3][1] = 8;
+  EXPECT_THROW(hvsa::cli::render(bad, {}, view, 10, 10), hvsa::InputError);
+  EXPECT_THROW(hvsa::cli::fit_view(bad), hvsa::InputError);
 }
 
 TEST(Render, SixtyThousandFacesInASecond) {

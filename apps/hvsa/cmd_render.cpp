@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <sstream>
 
 #include "approximation_files.h"
@@ -142,7 +143,7 @@ int render_directory(const RenderArgs& a) {
 int render_mesh(const RenderArgs& a) {
   const Mesh mesh = read_mesh(a.path);
   fs::path out = a.output.empty() ? fs::path(fs::path(a.path).stem().string() + ".png") : fs::path(a.output);
-  if (fs::is_directory(out)) out /= fs::path(a.path).stem().string() + ".png";
+  if (fs::is_directory(out) || !out.has_filename()) out /= fs::path(a.path).stem().string() + ".png";
   write_pictures({{out.filename().string(), &mesh, {}, a.edges}},
                  out.has_parent_path() ? out.parent_path() : fs::path("."), camera(mesh, a), a);
   return 0;

@@ -37,6 +37,17 @@ Frame frame_of(const Eigen::Vector3d& direction, const Eigen::Vector3d& up_hint)
   return {right, back.cross(right), back};
 }
 
+// Meshes come from anywhere (tests, other tools): a bad index is an error,
+// not a read out of bounds. Empty meshes are fine here (a blank picture).
+void check_indices(const Mesh& mesh) {
+  const auto n = static_cast<long long>(mesh.num_vertices());
+  for (std::size_t f = 0; f < mesh.num_faces(); ++f)
+    for (int v : mesh.triangles[f])
+      if (v < 0 || v >= n)
+        throw InputError("face " + std::to_string(f) + " has vertex index " + std::to_string(v) +
+                         " out of range (" + std::to_string(n) + " vertices)");
+}
+
 // Per-corner arrays for glDrawArrays; flat shading takes one corner's values.
 struct Geometry {
   std::vector<float> positions, normals;
@@ -86,8 +97,10 @@ void set_camera(const View& view, double aspect) {
   double hx = view.half_extent.x() * scale, hy = view.half_extent.y() * scale;
   if (!(hx > 0) && !(hy > 0)) hx = hy = 1.0;  // nothing to fit: the sphere
   const double top = std::max(hx / aspect, hy);
+  // Depth: the sphere and half a radius more, for meshes drawn with another
+  // mesh's view (projected, remeshed) that stick out a little.
   const double distance = view.perspective ? kEyeDistance : 2.0;
-  const double near_plane = distance - 1.05, far_plane = distance + 1.05;
+  const double near_plane = distance - 1.5, far_plane = distance + 1.5;
   if (view.perspective) {
     const double t = top * near_plane / distance;
     glFrustum(-t * aspect, t * aspect, -t, t, near_plane, far_plane);
@@ -197,6 +210,7 @@ Eigen::Vector3d default_view_direction() { return -Eigen::Vector3d(1.0, 0.75, 1.
 View fit_view(const Mesh& mesh, const Eigen::Vector3d& direction, bool perspective) {
   if (!direction.allFinite() || !(direction.squaredNorm() > 0))
     throw UsageError("the view direction must be a finite, non-zero vector");
+  check_indices(mesh);
   View view;
   view.direction = direction.normalized();
   const Frame fr = frame_of(view.direction, Eigen::Vector3d::UnitY());
@@ -293,6 +307,7 @@ Image Renderer::render(const Mesh& mesh, const std::vector<Rgb>& face_colors, co
   if (!view.center.allFinite() || !std::isfinite(view.radius) || !view.direction.allFinite() ||
       !(view.direction.squaredNorm() > 0))
     throw InputError("invalid view (non-finite centre, radius or direction)");
+  check_indices(mesh);
   const int s = supersample_, big_width = width_ * s, big_height = height_ * s;
 
   const Geometry geometry = build_geometry(mesh, face_colors, view, style.face_color);
