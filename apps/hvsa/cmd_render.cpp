@@ -69,7 +69,7 @@ std::vector<Rgb> per_triangle(const Mesh& mesh, const std::function<Rgb(int)>& c
 void write_pictures(const std::vector<Picture>& pictures, const fs::path& outdir, const View& view,
                     const RenderArgs& a) {
   std::error_code ec;
-  fs::create_directories(outdir, ec);
+  if (!outdir.empty()) fs::create_directories(outdir, ec);
   if (ec) throw InputError(outdir.string() + ": cannot create directory (" + ec.message() + ")");
   for (const auto& p : pictures) {
     const fs::path file = outdir / p.name;
@@ -145,7 +145,7 @@ int render_mesh(const RenderArgs& a) {
   fs::path out = a.output.empty() ? fs::path(fs::path(a.path).stem().string() + ".png") : fs::path(a.output);
   if (fs::is_directory(out) || !out.has_filename()) out /= fs::path(a.path).stem().string() + ".png";
   write_pictures({{out.filename().string(), &mesh, {}, a.edges}},
-                 out.has_parent_path() ? out.parent_path() : fs::path("."), camera(mesh, a), a);
+                 out.parent_path(), camera(mesh, a), a);
   return 0;
 }
 
