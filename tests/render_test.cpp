@@ -109,6 +109,35 @@ TEST(Render, ShadingTellsSidesOfOneColourApart) {
   EXPECT_EQ(large, 4);
 }
 
+TEST(Render, NotMirroredNorUpsideDown) {
+  // Seen from +z with +y up: +x is right, +y is up.
+  hvsa::Mesh m;
+  const Rgb red{255, 0, 0}, green{0, 255, 0};
+  for (const Eigen::Vector3d& at : {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 1, 0),
+                                    Eigen::Vector3d(-1, -1, 0)}) {
+    const int first = int(m.positions.size());
+    for (const Eigen::Vector3d& corner : {Eigen::Vector3d(-0.1, -0.1, 0), Eigen::Vector3d(0.1, -0.1, 0),
+                                          Eigen::Vector3d(0, 0.1, 0)})
+      m.positions.push_back(at + corner);
+    m.triangles.push_back({first, first + 1, first + 2});
+  }
+  const std::vector<Rgb> colors = {red, green, {0, 0, 255}};
+  const Image im = hvsa::cli::render(m, colors, hvsa::cli::fit_view(m, Eigen::Vector3d(0, 0, -1)), 100, 100);
+  // Centroids of the red and green pixels.
+  Eigen::Vector2d sum_red = Eigen::Vector2d::Zero(), sum_green = Eigen::Vector2d::Zero();
+  int n_red = 0, n_green = 0;
+  for (int y = 0; y < im.height; ++y)
+    for (int x = 0; x < im.width; ++x) {
+      const int mask = strong_channels(pixel(im, x, y));
+      if (mask == 1) sum_red += Eigen::Vector2d(x, y), ++n_red;
+      if (mask == 2) sum_green += Eigen::Vector2d(x, y), ++n_green;
+    }
+  ASSERT_GT(n_red, 0);
+  ASSERT_GT(n_green, 0);
+  EXPECT_GT(sum_red.x() / n_red, 0.8 * im.width) << "+x on the right";
+  EXPECT_LT(sum_green.y() / n_green, 0.2 * im.height) << "+y at the top (rows from the top)";
+}
+
 TEST(Render, SameInputSameBytes) {
   const hvsa::Mesh cube = hvsa::test::cube(3);
   const auto colors = cube_side_colors(cube, 3);
