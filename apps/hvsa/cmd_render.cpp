@@ -56,6 +56,7 @@ struct Picture {
   const Mesh* mesh;
   std::vector<Rgb> colors;
   bool edges;
+  double edge_width = RenderStyle{}.edge_width;
 };
 
 std::vector<Rgb> per_triangle(const Mesh& mesh, const std::function<Rgb(int)>& color_of_face) {
@@ -83,6 +84,7 @@ void write_pictures(const std::vector<Picture>& pictures, const fs::path& outdir
     for (const auto& p : pictures) {
       RenderStyle style;
       style.edges = p.edges;
+      style.edge_width = p.edge_width;
       const fs::path file = outdir / p.name;
       write_file_atomically(file.string(), encode_png(renderer.render(*p.mesh, p.colors, view, style)));
       written.push_back(file);
@@ -125,7 +127,7 @@ int render_directory(const RenderArgs& a) {
   pictures.push_back({"segmentation_type.png", &mesh,
                       per_triangle(mesh, [&](int f) { return type_color(types[f]); }), a.edges});
   // Written by approximate when it has them; gray, the remeshed one with its
-  // (few, large) faces outlined.
+  // (few, large) faces outlined a full pixel wide.
   Mesh projected, remeshed;
   if (fs::exists(dir / "projected.ply")) {
     projected = read_mesh((dir / "projected.ply").string());
@@ -133,7 +135,7 @@ int render_directory(const RenderArgs& a) {
   }
   if (fs::exists(dir / "remeshed.ply")) {
     remeshed = read_mesh((dir / "remeshed.ply").string());
-    pictures.push_back({"remeshed.png", &remeshed, {}, true});
+    pictures.push_back({"remeshed.png", &remeshed, {}, true, 1.0});
   }
   // One camera, fitted to the input, for every picture.
   write_pictures(pictures, a.output.empty() ? dir : fs::path(a.output), camera(mesh, a), a);

@@ -175,8 +175,7 @@ void draw(const Geometry& g, const RenderStyle& style, int supersample) {
     glDisableClientState(GL_COLOR_ARRAY);
     glDisableClientState(GL_NORMAL_ARRAY);
     glColor3ub(style.edge_color[0], style.edge_color[1], style.edge_color[2]);
-    // About half an output pixel wide once filtered down.
-    glLineWidth(static_cast<GLfloat>(std::max(1, supersample / 2)));
+    glLineWidth(static_cast<GLfloat>(std::max(1.0, std::round(style.edge_width * supersample))));
     glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
     glDrawArrays(GL_TRIANGLES, 0, g.corners());
   }

@@ -40,6 +40,7 @@ struct RenderStyle {
   bool edges = false;         ///< thin dark mesh edges over the faces
   Rgb background{255, 255, 255};
   Rgb edge_color{35, 35, 35};
+  double edge_width = 0.5;    ///< in output pixels (at least one supersampled pixel)
   Rgb face_color{200, 200, 200};  ///< when no face colours are given
 };
 
