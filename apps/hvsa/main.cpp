@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
       hvsa::cli::add_approximate_command(app),
       hvsa::cli::add_simplify_command(app),
       hvsa::cli::add_distance_command(app),
+      hvsa::cli::add_render_command(app),
   };
 
   try {
