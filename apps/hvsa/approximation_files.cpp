@@ -1,6 +1,7 @@
 #include "approximation_files.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <charconv>
 #include <fstream>
 #include <sstream>
@@ -70,6 +71,12 @@ std::string mesh_path_of_report(const nlohmann::json& report, const std::string&
   if (!report.is_object() || !report.contains("mesh") || !report["mesh"].is_object() ||
       !report["mesh"].contains("path") || !report["mesh"]["path"].is_string())
     throw InputError(path + ": no \"mesh\": {\"path\": ...} (not written by hvsa approximate?)");
+  // The path as typed is relative to where approximate ran; the absolute one
+  // works from anywhere while the mesh stays where it was.
+  if (report["mesh"].contains("absolute_path") && report["mesh"]["absolute_path"].is_string()) {
+    const std::string absolute = report["mesh"]["absolute_path"].get<std::string>();
+    if (std::filesystem::exists(absolute)) return absolute;
+  }
   return report["mesh"]["path"].get<std::string>();
 }
 

@@ -225,6 +225,7 @@ void write_outputs(const ApproximateArgs& a, const hvsa::Options& opt, const hvs
   nlohmann::json report = {
       {"command", "approximate"},
       {"mesh", {{"path", a.mesh},
+                {"absolute_path", fs::absolute(a.mesh).lexically_normal().string()},
                 {"vertices", mesh.num_vertices()},
                 {"triangles", mesh.num_faces()},
                 {"input_faces", mesh.num_input_faces()},
