@@ -28,6 +28,10 @@ foreach(tool hybrid_compare abc_report remesh_compare)
     HVSA_BENCH_SHARED_MESHES="${HVSA_BENCH_SHARED_MESHES}")
 endforeach()
 
+# The remeshing comparison also runs CGAL's VSA for its anchor mesh.
+target_sources(remesh_compare PRIVATE cgal_vsa_mesh.cpp)
+target_link_libraries(remesh_compare PRIVATE CGAL::CGAL)
+
 # Google Benchmark micro-benchmarks of one Lloyd step.
 find_package(benchmark REQUIRED)
 add_executable(micro_bench micro_bench.cpp)

@@ -18,6 +18,7 @@
 #include "hvsa/io.h"
 #include "hvsa/projection.h"
 #include "hvsa/remesh.h"
+#include "cgal_vsa_mesh.h"
 
 namespace {
 
@@ -94,7 +95,9 @@ int main(int argc, char** argv) {
   std::ostringstream md;
   md << "Errors against the input, in % of its bounding-box diagonal: Hausdorff (H) and RMS, "
         "from `hvsa::measure_distance` (200k area samples per side plus vertices and edge "
-        "midpoints). Segmentations under L2,1 (the paper's default) and L2. Remeshing with the defaults (decimate the "
+        "midpoints). Segmentations under L2,1 (the paper's default) and L2. CGAL VSA mesh: CGAL "
+        "5.5's Variational_shape_approximation (incremental seeding, run_to_convergence(0.1)) "
+        "with its own extract_mesh() defaults, its time including the segmentation. Remeshing with the defaults (decimate the "
         << source_name(defaults.source) << " mesh, " << placement_name(defaults.placement)
         << " placement, " << cost_name(defaults.cost) << " cost, F = " << defaults.boundary_factor
         << " on boundaries); QEM is plain Garland–Heckbert (`hvsa simplify`).\n\n"
@@ -113,11 +116,16 @@ int main(int argc, char** argv) {
     }
     const hvsa::Mesh mesh = hvsa::read_mesh(path);
     const double diag = hvsa::bounding_box_diagonal(mesh);
+    // The L2,1 segmentations at the case's smallest k, remeshed again below
+    // to the triangle count of CGAL's VSA mesh.
+    std::vector<std::pair<std::string, hvsa::Result>> smallest;
     for (const auto metric : {hvsa::Metric::L21, hvsa::Metric::L2})
     for (const auto& [hybrid, k] : c.runs) {
       const char* metric_name = metric == hvsa::Metric::L21 ? "L2,1" : "L2";
       double seg_s = 0;
       const hvsa::Result r = segment(mesh, hybrid, k, metric, seg_s);
+      if (metric == hvsa::Metric::L21 && k == c.runs.back().second)
+        smallest.emplace_back(hybrid ? "hybrid L2,1" : "planar L2,1", r);
       const hvsa::Mesh projected = hvsa::project_vertices(mesh, r);
       const hvsa::DistanceReport pe = hvsa::measure_distance(mesh, projected);
       auto t = Clock::now();
@@ -156,6 +164,35 @@ int main(int argc, char** argv) {
                 << " | " << v.mesh.num_faces() << " | " << rel(ve.hausdorff, diag) << " | "
                 << rel(ve.rms, diag) << " |\n";
           }
+    }
+    // CGAL's planar VSA mesh at the smallest k of the case, and QEM at its count.
+    {
+      const int k = c.runs.back().second;
+      const auto tc = Clock::now();
+      const hvsa::Mesh cg = bench::cgal_vsa_mesh(path, k);
+      const double cg_s = since(tc);
+      if (cg.num_faces() > 0) {
+        const hvsa::DistanceReport ce = hvsa::measure_distance(mesh, cg);
+        const hvsa::Mesh cq = hvsa::simplify_qem(mesh, cg.num_faces());
+        const hvsa::DistanceReport cqe = hvsa::measure_distance(mesh, cq);
+        md << "| " << c.file << " | CGAL VSA L2,1 mesh | " << k << " | " << cg.num_faces() << " | "
+           << rel(ce.hausdorff, diag) << " | " << rel(ce.rms, diag) << " | " << fmt(ce.hausdorff)
+           << " | | | | " << fmt(cg_s, "%.2f") << " |\n";
+        md << "| " << c.file << " | QEM at CGAL's count | | " << cq.num_faces() << " | "
+           << rel(cqe.hausdorff, diag) << " | " << rel(cqe.rms, diag) << " | " << fmt(cqe.hausdorff)
+           << " | | | | |\n";
+        for (const auto& [name, r] : smallest) {
+          hvsa::RemeshOptions ro;
+          ro.target_faces = cg.num_faces();
+          const hvsa::RemeshResult rm = hvsa::remesh(mesh, r, ro);
+          const hvsa::DistanceReport e = hvsa::measure_distance(mesh, rm.mesh);
+          md << "| " << c.file << " | " << name << " at CGAL's count | " << k << " | "
+             << rm.mesh.num_faces() << " | " << rel(e.hausdorff, diag) << " | " << rel(e.rms, diag)
+             << " | " << fmt(e.hausdorff) << " | | | | |\n";
+        }
+      } else {
+        md << "| " << c.file << " | CGAL VSA L2,1 mesh | " << k << " | failed | | | | | | | |\n";
+      }
     }
     const auto t = Clock::now();
     const hvsa::Mesh q = hvsa::simplify_qem(mesh, c.faces);

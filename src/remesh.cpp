@@ -259,7 +259,21 @@ class StructurePolicy {
         quadric(profile), Eigen::Vector4d(p0.x(), p0.y(), p0.z(), 1),
         Eigen::Vector4d(p1.x(), p1.y(), p1.z(), 1));
     const Eigen::Vector3d x = opt.head<3>() / opt(3);
-    return x.allFinite() ? x : Eigen::Vector3d(0.5 * (p0 + p1));
+    // A nearly singular quadric (a flat or cylindrical neighbourhood) puts
+    // its "optimum" anywhere along a line or plane, possibly far away; such
+    // a vertex would tear the mesh. Keep it within the edge's reach, else
+    // take the best of the ends and the midpoint.
+    const Eigen::Vector3d mid = 0.5 * (p0 + p1);
+    if (x.allFinite() && (x - mid).norm() <= (p1 - p0).norm()) return x;
+    const Eigen::Matrix4d q = quadric(profile);
+    auto error = [&](const Eigen::Vector3d& y) {
+      const Eigen::Vector4d h(y.x(), y.y(), y.z(), 1.0);
+      return h.dot(q * h);
+    };
+    Eigen::Vector3d best = mid;
+    for (const Eigen::Vector3d& y : {p0, p1})
+      if (error(y) < error(best)) best = y;
+    return best;
   }
 
   template <typename Profile>
