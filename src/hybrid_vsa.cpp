@@ -3,6 +3,9 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <unordered_map>
+
+#include <tbb/parallel_for.h>
 
 #include "detail/vsa_state.h"
 #include "hvsa/approximate.h"
@@ -17,6 +20,17 @@ struct HybridVsa::Impl {
   VsaState s;
   int teleports = 0, teleports_tried = 0;
   std::vector<std::pair<int, int>> rejected;  // merge pairs whose teleport failed
+  // Merge costs beyond the planar phase fit the union of two regions; the
+  // fit depends only on the two face sets (in this order) and the phase, so
+  // it is kept by the regions' fingerprints (RegionProxy::fitted_to): a
+  // rejected teleport restores the partition, and most pairs survive a kept
+  // one unchanged.
+  struct PairHash {
+    std::size_t operator()(const std::pair<std::uint64_t, std::uint64_t>& p) const {
+      return std::hash<std::uint64_t>()(p.first * 0x9e3779b97f4a7c15ull ^ p.second);
+    }
+  };
+  std::unordered_map<std::pair<std::uint64_t, std::uint64_t>, double, PairHash> merged_fit;
 
   // What a step or a teleport may have to undo.
   struct Snapshot {
@@ -169,6 +183,7 @@ double HybridVsa::set_phase(int phase) {
       s.least_curvature.push_back(c.valid ? c.dir_least : Eigen::Vector3d::Zero());
   }
   impl_->rejected.clear();
+  impl_->merged_fit.clear();
   for (auto& proxy : s.proxies) proxy.fitted_to = 0;  // new types: every region is refitted
   const double before = s.energy;
   Impl::Snapshot snap = impl_->snapshot();
@@ -210,23 +225,53 @@ bool HybridVsa::teleport() {
   // Beyond planes the merge cost needs a fit of the union (Pratt only, no
   // refinement: it ranks pairs, the teleport itself is then measured).
   const bool hybrid = s.allowed.sphere || s.allowed.cylinder || s.allowed.blend;
-  std::vector<int> offsets, region_faces, both;
+  std::vector<int> offsets, region_faces;
   if (hybrid) detail::faces_by_region(s, offsets, region_faces);
-  int bi = -1, bj = -1;
-  double best_cost = std::numeric_limits<double>::infinity();
+  std::vector<std::pair<int, int>> candidates;
   for (auto [a, b] : pairs) {
     if (a == worst || b == worst) continue;
     if (std::find(im.rejected.begin(), im.rejected.end(), std::make_pair(a, b)) != im.rejected.end())
       continue;
+    candidates.emplace_back(a, b);
+  }
+  std::vector<double> merged(candidates.size());
+  for (std::size_t j = 0; j < candidates.size(); ++j) {
+    const auto [a, b] = candidates[j];
     PlaneMoments m = s.moments[a];
     m += s.moments[b];
-    double merged = detail::fitted_energy(s, m);
-    if (hybrid) {
-      both.assign(region_faces.begin() + offsets[a], region_faces.begin() + offsets[a + 1]);
-      both.insert(both.end(), region_faces.begin() + offsets[b], region_faces.begin() + offsets[b + 1]);
-      merged = std::min(merged, detail::fit_region(s, both, m, false).energy);
+    merged[j] = detail::fitted_energy(s, m);
+  }
+  if (hybrid) {
+    // Fits of the unions not known yet, in parallel (each is independent).
+    if (im.merged_fit.size() > (std::size_t(1) << 16)) im.merged_fit.clear();
+    std::vector<std::size_t> todo;
+    for (std::size_t j = 0; j < candidates.size(); ++j) {
+      const auto [a, b] = candidates[j];
+      const auto it = im.merged_fit.find({s.proxies[a].fitted_to, s.proxies[b].fitted_to});
+      if (it != im.merged_fit.end()) merged[j] = std::min(merged[j], it->second);
+      else todo.push_back(j);
     }
-    const double cost = merged - s.region_energy[a] - s.region_energy[b];
+    std::vector<double> fitted(todo.size());
+    tbb::parallel_for(std::size_t(0), todo.size(), [&](std::size_t t) {
+      const auto [a, b] = candidates[todo[t]];
+      std::vector<int> both(region_faces.begin() + offsets[a], region_faces.begin() + offsets[a + 1]);
+      both.insert(both.end(), region_faces.begin() + offsets[b], region_faces.begin() + offsets[b + 1]);
+      PlaneMoments m = s.moments[a];
+      m += s.moments[b];
+      fitted[t] = detail::fit_region(s, both, m, false).energy;
+    });
+    for (std::size_t t = 0; t < todo.size(); ++t) {
+      const auto [a, b] = candidates[todo[t]];
+      const std::uint64_t fa = s.proxies[a].fitted_to, fb = s.proxies[b].fitted_to;
+      if (fa != 0 && fb != 0) im.merged_fit.emplace(std::make_pair(fa, fb), fitted[t]);
+      merged[todo[t]] = std::min(merged[todo[t]], fitted[t]);
+    }
+  }
+  int bi = -1, bj = -1;
+  double best_cost = std::numeric_limits<double>::infinity();
+  for (std::size_t j = 0; j < candidates.size(); ++j) {
+    const auto [a, b] = candidates[j];
+    const double cost = merged[j] - s.region_energy[a] - s.region_energy[b];
     if (cost < best_cost) best_cost = cost, bi = a, bj = b;
   }
   if (bi < 0) return false;
