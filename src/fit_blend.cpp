@@ -7,6 +7,7 @@
 
 #include "detail/bspline.h"
 #include "detail/pratt.h"
+#include "detail/refine.h"
 #include "hvsa/fit.h"
 
 namespace hvsa {
@@ -356,19 +357,26 @@ std::optional<Blend> fit_blend(const FaceData& d, std::span<const int> face_ids,
       !((blend.control.back() - blend.control[blend.control.size() - 2]).norm() > 0))
     return std::nullopt;
   if (!admissible_path(blend)) return std::nullopt;
-  if (options.refine) {
-    std::vector<Eigen::Vector3d> corners;
-    std::vector<double> cw;
-    for (int f : face_ids)
-      if (d.area[f] > 0)
-        for (int v : d.triangles[f]) corners.push_back(d.positions[v]), cw.push_back(d.area[f] / 3);
-    Blend start = blend;
-    refine_blend(blend, corners, cw, options.blend_end_weight, options.blend_refine_iterations);
-    for (const auto& c : blend.control)
-      if (!c.allFinite()) return std::nullopt;
-    if (!admissible_path(blend)) blend = std::move(start);
-  }
+  if (options.refine) return detail::refine_blend(d, face_ids, blend, options);
   return blend;
 }
 
+namespace detail {
+
+std::optional<Blend> refine_blend(const FaceData& d, std::span<const int> face_ids, const Blend& start,
+                                  const FitOptions& options) {
+  std::vector<Eigen::Vector3d> corners;
+  std::vector<double> cw;
+  for (int f : face_ids)
+    if (d.area[f] > 0)
+      for (int v : d.triangles[f]) corners.push_back(d.positions[v]), cw.push_back(d.area[f] / 3);
+  Blend blend = start;
+  hvsa::refine_blend(blend, corners, cw, options.blend_end_weight, options.blend_refine_iterations);
+  for (const auto& c : blend.control)
+    if (!c.allFinite()) return std::nullopt;
+  if (!admissible_path(blend)) return start;
+  return blend;
+}
+
+}  // namespace detail
 }  // namespace hvsa

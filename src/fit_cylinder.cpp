@@ -5,6 +5,7 @@
 #include "detail/l2_residuals.h"
 #include "detail/levenberg_marquardt.h"
 #include "detail/pratt.h"
+#include "detail/refine.h"
 #include "hvsa/fit.h"
 
 namespace hvsa {
@@ -36,10 +37,22 @@ bool mean_direction(const std::vector<Eigen::Vector3d>& dirs, const std::vector<
 
 Cylinder refine_cylinder(Cylinder c, const detail::L2Residuals& l2);
 
-// Circle fit in the plane ⟂ axis, then geometric refinement.
+// RMS distance of the region's barycentres (faces with area) to their
+// area-weighted centroid: the scale of the radius bound.
+double region_size(const std::vector<Eigen::Vector3d>& g, const std::vector<double>& w) {
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  double wsum = 0;
+  for (std::size_t i = 0; i < g.size(); ++i) centroid += w[i] * g[i], wsum += w[i];
+  centroid /= wsum;
+  double spread2 = 0;
+  for (std::size_t i = 0; i < g.size(); ++i) spread2 += w[i] * (g[i] - centroid).squaredNorm();
+  return std::sqrt(spread2 / wsum);
+}
+
+// Circle fit in the plane ⟂ axis (no refinement).
 std::optional<Cylinder> cylinder_for_axis(const std::vector<Eigen::Vector3d>& g,
                                           const std::vector<double>& w, const Eigen::Vector3d& axis,
-                                          const detail::L2Residuals& l2, const FitOptions& options) {
+                                          const FitOptions& options) {
   const Eigen::Vector3d u = axis.unitOrthogonal(), v = axis.cross(u);
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   double wsum = 0;
@@ -56,9 +69,7 @@ std::optional<Cylinder> cylinder_for_axis(const std::vector<Eigen::Vector3d>& g,
   if (!circle) return std::nullopt;
   // The bound is relative to the full 3D size of the region, not only its
   // cross-section: a long thin strip of a big cylinder is still a cylinder.
-  Cylinder c{centroid + circle->center.x() * u + circle->center.y() * v, axis, circle->radius};
-  if (!options.refine) return c;
-  return refine_cylinder(c, l2);
+  return Cylinder{centroid + circle->center.x() * u + circle->center.y() * v, axis, circle->radius};
 }
 
 // Levenberg–Marquardt on eq. (1) from a starting cylinder.
@@ -67,20 +78,38 @@ Cylinder refine_cylinder(Cylinder c, const detail::L2Residuals& l2) {
   const double r0 = c.radius;
   const Eigen::Vector3d p0 = c.point;
   // x = (axis tilt along u, v; point shift along u, v in units of r0; log radius ratio).
-  auto unpack = [&](const Eigen::VectorXd& x) {
+  auto unpack = [&](const Eigen::Matrix<double, 5, 1>& x) {
     const Eigen::Vector3d a = (axis + x(0) * u + x(1) * v).normalized();
     return Cylinder{p0 + r0 * (x(2) * u + x(3) * v), a, r0 * std::exp(x(4))};
   };
-  auto residuals = [&](const Eigen::VectorXd& x, Eigen::VectorXd& r) {
-    const Cylinder k = unpack(x);
-    l2.evaluate(
-        [&](const Eigen::Vector3d& p) {
-          const Eigen::Vector3d y = p - k.point;
-          return (y - k.axis * k.axis.dot(y)).norm() - k.radius;
+  using Vec = Eigen::Matrix<double, 5, 1>;
+  auto problem = [&](const Vec& x, Eigen::Matrix<double, 5, 5>* JtJ, Vec* Jtr) {
+    const Eigen::Vector3d b = axis + x(0) * u + x(1) * v;
+    const double blen = b.norm();
+    const Eigen::Vector3d a = b / blen, point = p0 + r0 * (x(2) * u + x(3) * v);
+    const double rad = r0 * std::exp(x(4));
+    return l2.evaluate<5>(
+        [&](const Eigen::Vector3d& p, Eigen::Matrix<double, 1, 5>* grad) {
+          const Eigen::Vector3d y = p - point;
+          const double along = a.dot(y);
+          const Eigen::Vector3d w = y - a * along;
+          const double n = w.norm();
+          if (grad) {
+            if (n > 0) {
+              // d = |w| − r, w = y − a(a·y): ∂d/∂a = −(a·y) ŵ (ŵ ⟂ a),
+              // ∂a/∂x₀ = (I − aaᵀ)u/|b|, ∂d/∂point = −ŵ.
+              const Eigen::Vector3d wh = w / n;
+              const double wu = wh.dot(u), wv = wh.dot(v);
+              *grad << -along * wu / blen, -along * wv / blen, -r0 * wu, -r0 * wv, -rad;
+            } else {
+              *grad << 0, 0, 0, 0, -rad;
+            }
+          }
+          return n - rad;
         },
-        r);
+        JtJ, Jtr);
   };
-  const Eigen::VectorXd x = detail::levenberg_marquardt(residuals, Eigen::VectorXd::Zero(5), l2.count());
+  const Vec x = detail::levenberg_marquardt<5>(problem, Vec::Zero());
   const Cylinder refined = unpack(x);
   if (refined.point.allFinite() && refined.axis.allFinite() && std::isfinite(refined.radius) &&
       refined.radius > 0)
@@ -104,13 +133,7 @@ std::optional<Cylinder> fit_cylinder(const FaceData& d, std::span<const int> fac
   }
   if (g.size() < 5) return std::nullopt;
   // RMS size of the region, for the radius bound.
-  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-  double wsum = 0;
-  for (std::size_t i = 0; i < g.size(); ++i) centroid += w[i] * g[i], wsum += w[i];
-  centroid /= wsum;
-  double spread2 = 0;
-  for (std::size_t i = 0; i < g.size(); ++i) spread2 += w[i] * (g[i] - centroid).squaredNorm();
-  const double size = std::sqrt(spread2 / wsum);
+  const double size = region_size(g, w);
   if (!(size > 0)) return std::nullopt;
 
   std::vector<Eigen::Vector3d> axes;
@@ -133,23 +156,33 @@ std::optional<Cylinder> fit_cylinder(const FaceData& d, std::span<const int> fac
   const double tr = normal_cov.trace();
   if (tr > 0 && es.eigenvalues()(1) > 1e-8 * tr) axes.push_back(es.eigenvectors().col(0));
 
-  const detail::L2Residuals l2(d, face_ids);
   // Candidates compared before refinement; only the best is refined.
-  FitOptions quick = options;
-  quick.refine = false;
   std::optional<Cylinder> best;
   double best_energy = std::numeric_limits<double>::infinity();
   for (const auto& axis : axes) {
-    auto c = cylinder_for_axis(g, w, axis.normalized(), l2, quick);
+    auto c = cylinder_for_axis(g, w, axis.normalized(), options);
     if (!c || c->radius > options.max_radius_ratio * size) continue;
     const double e = l2_energy(d, face_ids, *c);
     if (e < best_energy) best_energy = e, best = c;
   }
-  if (best && options.refine) {
-    const Cylinder refined = refine_cylinder(*best, l2);
-    if (refined.radius <= options.max_radius_ratio * size) best = refined;
-  }
+  if (best && options.refine) best = detail::refine_cylinder(d, face_ids, *best, options);
   return best;
 }
 
+namespace detail {
+
+Cylinder refine_cylinder(const FaceData& d, std::span<const int> face_ids, const Cylinder& start,
+                         const FitOptions& options) {
+  std::vector<Eigen::Vector3d> g;
+  std::vector<double> w;
+  for (int f : face_ids)
+    if (d.area[f] > 0) g.push_back(d.barycenter[f]), w.push_back(d.area[f]);
+  if (g.empty()) return start;
+  const double size = region_size(g, w);
+  const L2Residuals l2(d, face_ids);
+  const Cylinder refined = hvsa::refine_cylinder(start, l2);
+  return refined.radius <= options.max_radius_ratio * size ? refined : start;
+}
+
+}  // namespace detail
 }  // namespace hvsa

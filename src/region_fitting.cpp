@@ -6,6 +6,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include "detail/refine.h"
 #include "detail/vsa_state.h"
 #include "hvsa/metric.h"
 
@@ -81,17 +82,17 @@ RegionFit fit_region(const VsaState& s, std::span<const int> faces, const PlaneM
       RegionFit c = candidate(s, faces, std::move(*blend));
       if (c.energy < best.energy) best = std::move(c);
     }
-  // Refine only the winner: Levenberg–Marquardt is the expensive part.
+  // Refine only the winner, from its unrefined fit (the same as fitting it
+  // again with refinement): Levenberg–Marquardt is the expensive part.
   if (refine && s.options.fit.refine) {
     std::optional<RegionFit> refined;
-    if (type_of(best.proxy.shape) == ProxyType::Sphere) {
-      if (auto sphere = fit_sphere(s.faces, faces, s.options.fit)) refined = candidate(s, faces, *sphere);
-    } else if (type_of(best.proxy.shape) == ProxyType::Cylinder) {
-      if (auto cyl = fit_cylinder(s.faces, faces, s.least_curvature, s.options.fit))
-        refined = candidate(s, faces, *cyl);
-    } else if (type_of(best.proxy.shape) == ProxyType::Blend) {
-      if (auto blend = fit_blend(s.faces, faces, s.options.fit))
-        refined = candidate(s, faces, std::move(*blend));
+    if (const auto* sphere = std::get_if<Sphere>(&best.proxy.shape)) {
+      refined = candidate(s, faces, refine_sphere(s.faces, faces, *sphere));
+    } else if (const auto* cyl = std::get_if<Cylinder>(&best.proxy.shape)) {
+      refined = candidate(s, faces, refine_cylinder(s.faces, faces, *cyl, s.options.fit));
+    } else if (const auto* blend = std::get_if<Blend>(&best.proxy.shape)) {
+      if (auto b = refine_blend(s.faces, faces, *blend, s.options.fit))
+        refined = candidate(s, faces, std::move(*b));
     }
     if (refined && refined->energy <= best.energy) best = *refined;
   }

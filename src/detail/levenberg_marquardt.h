@@ -1,6 +1,7 @@
 // A small Levenberg–Marquardt loop for the geometric refinement of fits
-// (a handful of parameters, many residuals). Jacobians by forward
-// differences; the normal equations are solved with Eigen's LDLT.
+// (a handful of parameters, many residuals). The problem hands over the cost
+// Σ r² and, when asked, the normal equations JᵀJ and Jᵀr from its analytic
+// Jacobian, accumulated without storing J; they are solved with Eigen's LDLT.
 #pragma once
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
@@ -8,41 +9,33 @@
 
 namespace hvsa::detail {
 
-/// `residuals(x, r)` fills r (size m) for parameters x (size n). Returns the
-/// refined x; never worse than the start (in Σ r²).
-template <class Residuals>
-Eigen::VectorXd levenberg_marquardt(Residuals&& residuals, Eigen::VectorXd x, int m,
-                                    int max_iterations = 30) {
-  const int n = static_cast<int>(x.size());
-  Eigen::VectorXd r(m), r_try(m), r_h(m);
-  residuals(x, r);
-  double cost = r.squaredNorm();
+/// `problem(x, JtJ, Jtr)` returns Σ r² at the parameters x and, when JtJ and
+/// Jtr are not null, sets them to JᵀJ and Jᵀr there. Returns the refined x;
+/// never worse than the start (in Σ r²).
+template <int N, class Problem>
+Eigen::Matrix<double, N, 1> levenberg_marquardt(Problem&& problem, Eigen::Matrix<double, N, 1> x,
+                                                int max_iterations = 30) {
+  using Vec = Eigen::Matrix<double, N, 1>;
+  using Mat = Eigen::Matrix<double, N, N>;
+  Mat JtJ;
+  Vec g;
+  double cost = problem(x, &JtJ, &g);
   if (!std::isfinite(cost)) return x;
   double mu = 1e-3;
-  Eigen::MatrixXd J(m, n);
   for (int it = 0; it < max_iterations; ++it) {
-    for (int j = 0; j < n; ++j) {
-      const double h = 1e-7 * (1.0 + std::abs(x(j)));
-      Eigen::VectorXd xh = x;
-      xh(j) += h;
-      residuals(xh, r_h);
-      J.col(j) = (r_h - r) / h;
-    }
-    const Eigen::MatrixXd JtJ = J.transpose() * J;
-    const Eigen::VectorXd g = J.transpose() * r;
+    if (it > 0) problem(x, &JtJ, &g);
     if (!(g.squaredNorm() > 0)) break;  // at a stationary point (scale-free test)
     bool improved = false;
     for (int tries = 0; tries < 10 && !improved; ++tries) {
-      Eigen::MatrixXd A = JtJ;
+      Mat A = JtJ;
       A.diagonal() += mu * (JtJ.diagonal().array() + 1e-12).matrix();
-      const Eigen::VectorXd step = A.ldlt().solve(-g);
+      const Vec step = A.ldlt().solve(-g);
       if (!step.allFinite()) break;
-      const Eigen::VectorXd x_try = x + step;
-      residuals(x_try, r_try);
-      const double c = r_try.squaredNorm();
+      const Vec x_try = x + step;
+      const double c = problem(x_try, nullptr, nullptr);
       if (std::isfinite(c) && c < cost) {
         const bool tiny = cost - c <= 1e-14 * cost;
-        x = x_try, r = r_try, cost = c, mu = std::max(mu / 3, 1e-12), improved = true;
+        x = x_try, cost = c, mu = std::max(mu / 3, 1e-12), improved = true;
         if (tiny) return x;
       } else {
         mu *= 4;
