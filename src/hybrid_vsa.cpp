@@ -184,6 +184,7 @@ double HybridVsa::set_phase(int phase) {
   }
   impl_->rejected.clear();
   impl_->merged_fit.clear();
+  s.clear_error_cache();  // the same face sets get new proxies
   for (auto& proxy : s.proxies) proxy.fitted_to = 0;  // new types: every region is refitted
   const double before = s.energy;
   Impl::Snapshot snap = impl_->snapshot();

@@ -17,6 +17,21 @@ double VsaState::error(int f, const RegionProxy& proxy) const {
                   faces.area[f]);
 }
 
+double VsaState::cached_error(int f, int i) {
+  const RegionProxy& proxy = proxies[i];
+  const std::uint64_t key = proxy.fitted_to;
+  if (key == 0) return error(f, proxy);
+  if (error_key.size() != std::size_t(kErrorSlots) * faces.size()) clear_error_cache();
+  std::uint64_t* k = error_key.data() + std::size_t(kErrorSlots) * f;
+  double* v = error_value.data() + std::size_t(kErrorSlots) * f;
+  for (int j = 0; j < kErrorSlots; ++j)
+    if (k[j] == key) return v[j];
+  const double e = error(f, proxy);
+  for (int j = kErrorSlots - 1; j > 0; --j) k[j] = k[j - 1], v[j] = v[j - 1];
+  k[0] = key, v[0] = e;
+  return e;
+}
+
 void choose_seeds(VsaState& s, const std::vector<int>& forced) {
   const int k = s.num_proxies(), nf = s.num_faces();
   s.seeds.assign(k, -1);
@@ -123,7 +138,7 @@ void flood(VsaState& s) {
   bool planes = true;
   for (const auto& p : s.proxies) planes = planes && type_of(p.shape) == ProxyType::Plane;
   if (!planes) {
-    flood_with(s, [&](int f, int i) { return s.error(f, s.proxies[i]); });
+    flood_with(s, [&](int f, int i) { return s.cached_error(f, i); });
     return;
   }
   // All planes (the planar engine, and the first phase of the hybrid one):
@@ -179,7 +194,7 @@ void evaluate_energy(VsaState& s) {
   s.face_error.resize(nf);
   s.region_energy.assign(s.num_proxies(), 0.0);
   for (int f = 0; f < nf; ++f) {
-    const double e = s.error(f, s.proxies[s.label[f]]);
+    const double e = s.cached_error(f, s.label[f]);
     s.face_error[f] = e;
     s.region_energy[s.label[f]] += e;
   }

@@ -71,6 +71,16 @@ struct VsaState {
   std::vector<PlaneMoments> moments;
   std::vector<int> seeds;
 
+  /// Errors of faces against fitted proxies, kept across Lloyd iterations:
+  /// a proxy is a deterministic function of its face set within a phase, so
+  /// its fingerprint (RegionProxy::fitted_to, never 0 for a fitted proxy)
+  /// names it, and a region that was not refitted gives the same errors.
+  /// kErrorSlots (fingerprint, error) pairs per face, most recent first;
+  /// cleared when the allowed types change.
+  static constexpr int kErrorSlots = 4;
+  std::vector<std::uint64_t> error_key;
+  std::vector<double> error_value;
+
   int num_faces() const { return static_cast<int>(faces.size()); }
   std::span<const int> siblings(int f) const {
     const int p = polygon[f];
@@ -79,6 +89,12 @@ struct VsaState {
   int num_proxies() const { return static_cast<int>(proxies.size()); }
 
   double error(int f, const RegionProxy& proxy) const;
+  /// error(f, proxies[i]) through the cache above.
+  double cached_error(int f, int i);
+  void clear_error_cache() {
+    error_key.assign(std::size_t(kErrorSlots) * faces.size(), 0);
+    error_value.assign(error_key.size(), 0.0);
+  }
 };
 
 // partition.cpp
