@@ -46,6 +46,7 @@ struct HybridVsa::Impl {
     s.face_error = std::move(snap.face_error);
     s.region_energy = std::move(snap.region_energy);
     s.energy = snap.energy;
+    s.fit_label = s.label;  // the snapshot's proxies were fitted to its labels
     s.face_error_valid = true;  // snapshots are taken right after an evaluation
   }
   bool hybrid() const { return s.allowed.sphere || s.allowed.cylinder || s.allowed.blend; }
@@ -184,7 +185,6 @@ double HybridVsa::set_phase(int phase) {
   }
   impl_->rejected.clear();
   impl_->merged_fit.clear();
-  s.clear_error_cache();  // the same face sets get new proxies
   for (auto& proxy : s.proxies) proxy.fitted_to = 0;  // new types: every region is refitted
   const double before = s.energy;
   Impl::Snapshot snap = impl_->snapshot();

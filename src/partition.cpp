@@ -19,7 +19,7 @@ double VsaState::error(int f, const RegionProxy& proxy) const {
 
 double VsaState::cached_error(int f, int i) {
   const RegionProxy& proxy = proxies[i];
-  const std::uint64_t key = proxy.fitted_to;
+  const std::uint64_t key = proxy.id;
   if (key == 0) return error(f, proxy);
   if (error_key.size() != std::size_t(kErrorSlots) * faces.size()) clear_error_cache();
   std::uint64_t* k = error_key.data() + std::size_t(kErrorSlots) * f;

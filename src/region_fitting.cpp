@@ -13,6 +13,10 @@
 namespace hvsa::detail {
 namespace {
 
+// Part of a region's area that may have changed since its proxy was fitted
+// for that proxy to be a candidate start of the refinement.
+constexpr double kRefitFraction = 0.05;
+
 // Flip N for the region when most of its area disagrees with it.
 bool majority_flip(const VsaState& s, std::span<const int> faces, const Proxy& shape) {
   double agree = 0;
@@ -56,7 +60,7 @@ RegionFit candidate(const VsaState& s, std::span<const int> faces, Proxy shape) 
 }  // namespace
 
 RegionFit fit_region(const VsaState& s, std::span<const int> faces, const PlaneMoments& moments,
-                     bool refine) {
+                     bool refine, const RegionProxy* previous) {
   const bool l21 = s.options.metric == Metric::L21;
   const Plane plane = l21 ? fit_plane_l21(moments) : fit_plane_l2(moments);
   RegionFit best{{plane, false}, std::numeric_limits<double>::infinity()};
@@ -83,8 +87,16 @@ RegionFit fit_region(const VsaState& s, std::span<const int> faces, const PlaneM
       if (c.energy < best.energy) best = std::move(c);
     }
   // Refine only the winner, from its unrefined fit (the same as fitting it
-  // again with refinement): Levenberg–Marquardt is the expensive part.
+  // again with refinement) or from the region's previous proxy:
+  // Levenberg–Marquardt is the expensive part.
   if (refine && s.options.fit.refine) {
+    // The region's previous proxy, when of the winning type, is often the
+    // better start (it was refined to nearly the same faces).
+    if (previous && previous->shape.index() == best.proxy.shape.index() &&
+        type_of(best.proxy.shape) != ProxyType::Plane) {
+      RegionFit start = candidate(s, faces, previous->shape);
+      if (start.energy < best.energy) best = std::move(start);
+    }
     std::optional<RegionFit> refined;
     if (const auto* sphere = std::get_if<Sphere>(&best.proxy.shape)) {
       refined = candidate(s, faces, refine_sphere(s.faces, faces, *sphere));
@@ -128,6 +140,24 @@ void fit_proxies(VsaState& s) {
     fps[i] = print[i] ^ (static_cast<std::uint64_t>(offsets[i + 1] - offsets[i]) << 40) ^ 1u;
     if (s.proxies[i].fitted_to != fps[i]) todo.push_back(i);
   }
+  // A region whose faces changed by a small part of its area since its proxy
+  // was fitted (boundary faces traded with its neighbours, the usual case in
+  // late Lloyd iterations) still compares all types, but when the winner has
+  // the type of its proxy, the refinement starts from whichever of the two
+  // fits the faces better: the old proxy is usually nearly converged.
+  std::vector<double> moved(k, 0.0);
+  const bool known = s.fit_label.size() == s.label.size();
+  if (known)
+    for (int f = 0; f < s.num_faces(); ++f) {
+      const int before = s.fit_label[f], now = s.label[f];
+      if (before == now) continue;
+      moved[now] += s.faces.area[f];
+      if (before >= 0 && before < k) moved[before] += s.faces.area[f];
+    }
+  auto small_change = [&](int i) {
+    return known && s.proxies[i].fitted_to != 0 && s.moments[i].area > 0 &&
+           moved[i] <= kRefitFraction * s.moments[i].area;
+  };
   // Regions are fitted independently (each reads only shared constant data
   // and writes its own proxy), so the result is the same for any number of
   // threads.
@@ -135,12 +165,14 @@ void fit_proxies(VsaState& s) {
   tbb::parallel_for(std::size_t(0), todo.size(), [&](std::size_t j) {
     const int i = todo[j];
     const std::span<const int> region(faces.data() + offsets[i], offsets[i + 1] - offsets[i]);
-    fitted[j] = fit_region(s, region, s.moments[i], true).proxy;
+    fitted[j] = fit_region(s, region, s.moments[i], true, small_change(i) ? &s.proxies[i] : nullptr).proxy;
   });
   for (std::size_t j = 0; j < todo.size(); ++j) {
     s.proxies[todo[j]] = std::move(fitted[j]);
     s.proxies[todo[j]].fitted_to = fps[todo[j]];
+    s.proxies[todo[j]].id = s.next_proxy_id++;
   }
+  s.fit_label = s.label;
 }
 
 }  // namespace hvsa::detail

@@ -28,6 +28,9 @@ struct RegionProxy {
   /// region whose faces did not change keeps its fit: fitting is
   /// deterministic, and late Lloyd iterations move few regions.
   std::uint64_t fitted_to = 0;
+  /// Names this proxy for the error cache (0: not cached): a new id for
+  /// every fit, kept while the region keeps the proxy.
+  std::uint64_t id = 0;
 };
 
 /// Which proxy types a fit may choose in the current phase of progressive
@@ -52,6 +55,10 @@ struct VsaState {
   Random random{0};
 
   std::vector<int> label;        ///< per face: region id
+  /// Labels the proxies were fitted to (beyond the planar phase): a region
+  /// that lost or gained only a small part of its area since may start its
+  /// refinement from its proxy (see fit_proxies).
+  std::vector<int> fit_label;
   std::vector<RegionProxy> proxies;  ///< per region, local frame
   AllowedTypes allowed;              ///< of the current phase
   std::vector<Eigen::Vector3d> least_curvature;  ///< per vertex, filled when cylinders are first allowed
@@ -71,13 +78,11 @@ struct VsaState {
   std::vector<PlaneMoments> moments;
   std::vector<int> seeds;
 
-  /// Errors of faces against fitted proxies, kept across Lloyd iterations:
-  /// a proxy is a deterministic function of its face set within a phase, so
-  /// its fingerprint (RegionProxy::fitted_to, never 0 for a fitted proxy)
-  /// names it, and a region that was not refitted gives the same errors.
-  /// kErrorSlots (fingerprint, error) pairs per face, most recent first;
-  /// cleared when the allowed types change.
+  /// Errors of faces against fitted proxies, kept across Lloyd iterations
+  /// (a region that was not refitted gives the same errors), by the proxy's
+  /// id: kErrorSlots (id, error) pairs per face, most recent first.
   static constexpr int kErrorSlots = 4;
+  std::uint64_t next_proxy_id = 1;
   std::vector<std::uint64_t> error_key;
   std::vector<double> error_value;
 
@@ -107,13 +112,14 @@ void flood(VsaState& s);
 void fit_proxies(VsaState& s);
 /// Best allowed proxy for a set of faces and its energy under the metric;
 /// `refine` = false gives a quick estimate for merge costs: no
-/// Levenberg–Marquardt refinement and no blend.
+/// Levenberg–Marquardt refinement and no blend. `previous`: the region's
+/// proxy fitted to nearly the same faces, a start for the refinement.
 struct RegionFit {
   RegionProxy proxy;
   double energy;
 };
 RegionFit fit_region(const VsaState& s, std::span<const int> faces, const PlaneMoments& moments,
-                     bool refine);
+                     bool refine, const RegionProxy* previous = nullptr);
 /// Per-face errors, region energies and the total energy.
 void evaluate_energy(VsaState& s);
 /// Closed-form energy of a region's faces against the best plane.
