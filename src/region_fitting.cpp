@@ -16,6 +16,8 @@ namespace {
 // Part of a region's area that may have changed since its proxy was fitted
 // for that proxy to be a candidate start of the refinement.
 constexpr double kRefitFraction = 0.05;
+// Fits in a row that may skip a blend that lost before (see fit_region).
+constexpr int kBlendSkips = 3;
 
 // Flip N for the region when most of its area disagrees with it.
 bool majority_flip(const VsaState& s, std::span<const int> faces, const Proxy& shape) {
@@ -80,12 +82,23 @@ RegionFit fit_region(const VsaState& s, std::span<const int> faces, const PlaneM
       if (c.energy < best.energy) best = c;
     }
   // A blend needs bent normals: a flat region (normals within about 2° of
-  // each other) is left to the plane without the costly fit.
-  if (s.allowed.blend && refine && normals_bend(s, faces))
-    if (auto blend = fit_blend(s.faces, faces, quick)) {
-      RegionFit c = candidate(s, faces, std::move(*blend));
-      if (c.energy < best.energy) best = std::move(c);
+  // each other) is left to the plane without the costly fit. A region whose
+  // blend lost (or failed) when it had nearly the same faces is not tried
+  // again, up to kBlendSkips fits in a row (it may drift away).
+  bool blend_lost = false;
+  int blend_skips = 0;
+  if (s.allowed.blend && refine && normals_bend(s, faces)) {
+    if (previous && previous->blend_lost && previous->blend_skips < kBlendSkips) {
+      blend_lost = true;
+      blend_skips = previous->blend_skips + 1;
+    } else {
+      blend_lost = true;
+      if (auto blend = fit_blend(s.faces, faces, quick)) {
+        RegionFit c = candidate(s, faces, std::move(*blend));
+        if (c.energy < best.energy) best = std::move(c), blend_lost = false;
+      }
     }
+  }
   // Refine only the winner, from its unrefined fit (the same as fitting it
   // again with refinement) or from the region's previous proxy:
   // Levenberg–Marquardt is the expensive part.
@@ -109,6 +122,8 @@ RegionFit fit_region(const VsaState& s, std::span<const int> faces, const PlaneM
     if (refined && refined->energy <= best.energy) best = *refined;
   }
   if (!std::isfinite(best.energy)) best.energy = energy_of(s, faces, best.proxy);
+  best.proxy.blend_lost = blend_lost;
+  best.proxy.blend_skips = blend_skips;
   return best;
 }
 

@@ -31,6 +31,11 @@ struct RegionProxy {
   /// Names this proxy for the error cache (0: not cached): a new id for
   /// every fit, kept while the region keeps the proxy.
   std::uint64_t id = 0;
+  /// Fits in a row, each to nearly the faces of the one before, in which a
+  /// blend was not tried because it had lost (or failed) before.
+  int blend_skips = 0;
+  /// The last blend fit tried for the region lost or failed.
+  bool blend_lost = false;
 };
 
 /// Which proxy types a fit may choose in the current phase of progressive
