@@ -6,11 +6,18 @@
 
 #include <tbb/parallel_for.h>
 
+#include "detail/refine.h"
 #include "detail/vsa_state.h"
 #include "hvsa/metric.h"
 
 namespace hvsa::detail {
 namespace {
+
+// Part of a region's area that may have changed since its proxy was fitted
+// for that proxy to be a candidate start of the refinement.
+constexpr double kRefitFraction = 0.05;
+// Fits in a row that may skip a blend that lost before (see fit_region).
+constexpr int kBlendSkips = 3;
 
 // Flip N for the region when most of its area disagrees with it.
 bool majority_flip(const VsaState& s, std::span<const int> faces, const Proxy& shape) {
@@ -55,7 +62,7 @@ RegionFit candidate(const VsaState& s, std::span<const int> faces, Proxy shape) 
 }  // namespace
 
 RegionFit fit_region(const VsaState& s, std::span<const int> faces, const PlaneMoments& moments,
-                     bool refine) {
+                     bool refine, const RegionProxy* previous) {
   const bool l21 = s.options.metric == Metric::L21;
   const Plane plane = l21 ? fit_plane_l21(moments) : fit_plane_l2(moments);
   RegionFit best{{plane, false}, std::numeric_limits<double>::infinity()};
@@ -75,27 +82,48 @@ RegionFit fit_region(const VsaState& s, std::span<const int> faces, const PlaneM
       if (c.energy < best.energy) best = c;
     }
   // A blend needs bent normals: a flat region (normals within about 2° of
-  // each other) is left to the plane without the costly fit.
-  if (s.allowed.blend && refine && normals_bend(s, faces))
-    if (auto blend = fit_blend(s.faces, faces, quick)) {
-      RegionFit c = candidate(s, faces, std::move(*blend));
-      if (c.energy < best.energy) best = std::move(c);
+  // each other) is left to the plane without the costly fit. A region whose
+  // blend lost (or failed) when it had nearly the same faces is not tried
+  // again, up to kBlendSkips fits in a row (it may drift away).
+  bool blend_lost = false;
+  int blend_skips = 0;
+  if (s.allowed.blend && refine && normals_bend(s, faces)) {
+    if (previous && previous->blend_lost && previous->blend_skips < kBlendSkips) {
+      blend_lost = true;
+      blend_skips = previous->blend_skips + 1;
+    } else {
+      blend_lost = true;
+      if (auto blend = fit_blend(s.faces, faces, quick)) {
+        RegionFit c = candidate(s, faces, std::move(*blend));
+        if (c.energy < best.energy) best = std::move(c), blend_lost = false;
+      }
     }
-  // Refine only the winner: Levenberg–Marquardt is the expensive part.
+  }
+  // Refine only the winner, from its unrefined fit (the same as fitting it
+  // again with refinement) or from the region's previous proxy:
+  // Levenberg–Marquardt is the expensive part.
   if (refine && s.options.fit.refine) {
+    // The region's previous proxy, when of the winning type, is often the
+    // better start (it was refined to nearly the same faces).
+    if (previous && previous->shape.index() == best.proxy.shape.index() &&
+        type_of(best.proxy.shape) != ProxyType::Plane) {
+      RegionFit start = candidate(s, faces, previous->shape);
+      if (start.energy < best.energy) best = std::move(start);
+    }
     std::optional<RegionFit> refined;
-    if (type_of(best.proxy.shape) == ProxyType::Sphere) {
-      if (auto sphere = fit_sphere(s.faces, faces, s.options.fit)) refined = candidate(s, faces, *sphere);
-    } else if (type_of(best.proxy.shape) == ProxyType::Cylinder) {
-      if (auto cyl = fit_cylinder(s.faces, faces, s.least_curvature, s.options.fit))
-        refined = candidate(s, faces, *cyl);
-    } else if (type_of(best.proxy.shape) == ProxyType::Blend) {
-      if (auto blend = fit_blend(s.faces, faces, s.options.fit))
-        refined = candidate(s, faces, std::move(*blend));
+    if (const auto* sphere = std::get_if<Sphere>(&best.proxy.shape)) {
+      refined = candidate(s, faces, refine_sphere(s.faces, faces, *sphere));
+    } else if (const auto* cyl = std::get_if<Cylinder>(&best.proxy.shape)) {
+      refined = candidate(s, faces, refine_cylinder(s.faces, faces, *cyl, s.options.fit));
+    } else if (const auto* blend = std::get_if<Blend>(&best.proxy.shape)) {
+      if (auto b = refine_blend(s.faces, faces, *blend, s.options.fit))
+        refined = candidate(s, faces, std::move(*b));
     }
     if (refined && refined->energy <= best.energy) best = *refined;
   }
   if (!std::isfinite(best.energy)) best.energy = energy_of(s, faces, best.proxy);
+  best.proxy.blend_lost = blend_lost;
+  best.proxy.blend_skips = blend_skips;
   return best;
 }
 
@@ -127,6 +155,24 @@ void fit_proxies(VsaState& s) {
     fps[i] = print[i] ^ (static_cast<std::uint64_t>(offsets[i + 1] - offsets[i]) << 40) ^ 1u;
     if (s.proxies[i].fitted_to != fps[i]) todo.push_back(i);
   }
+  // A region whose faces changed by a small part of its area since its proxy
+  // was fitted (boundary faces traded with its neighbours, the usual case in
+  // late Lloyd iterations) still compares all types, but when the winner has
+  // the type of its proxy, the refinement starts from whichever of the two
+  // fits the faces better: the old proxy is usually nearly converged.
+  std::vector<double> moved(k, 0.0);
+  const bool known = s.fit_label.size() == s.label.size();
+  if (known)
+    for (int f = 0; f < s.num_faces(); ++f) {
+      const int before = s.fit_label[f], now = s.label[f];
+      if (before == now) continue;
+      moved[now] += s.faces.area[f];
+      if (before >= 0 && before < k) moved[before] += s.faces.area[f];
+    }
+  auto small_change = [&](int i) {
+    return known && s.proxies[i].fitted_to != 0 && s.moments[i].area > 0 &&
+           moved[i] <= kRefitFraction * s.moments[i].area;
+  };
   // Regions are fitted independently (each reads only shared constant data
   // and writes its own proxy), so the result is the same for any number of
   // threads.
@@ -134,12 +180,14 @@ void fit_proxies(VsaState& s) {
   tbb::parallel_for(std::size_t(0), todo.size(), [&](std::size_t j) {
     const int i = todo[j];
     const std::span<const int> region(faces.data() + offsets[i], offsets[i + 1] - offsets[i]);
-    fitted[j] = fit_region(s, region, s.moments[i], true).proxy;
+    fitted[j] = fit_region(s, region, s.moments[i], true, small_change(i) ? &s.proxies[i] : nullptr).proxy;
   });
   for (std::size_t j = 0; j < todo.size(); ++j) {
     s.proxies[todo[j]] = std::move(fitted[j]);
     s.proxies[todo[j]].fitted_to = fps[todo[j]];
+    s.proxies[todo[j]].id = s.next_proxy_id++;
   }
+  s.fit_label = s.label;
 }
 
 }  // namespace hvsa::detail

@@ -28,6 +28,14 @@ struct RegionProxy {
   /// region whose faces did not change keeps its fit: fitting is
   /// deterministic, and late Lloyd iterations move few regions.
   std::uint64_t fitted_to = 0;
+  /// Names this proxy for the error cache (0: not cached): a new id for
+  /// every fit, kept while the region keeps the proxy.
+  std::uint64_t id = 0;
+  /// Fits in a row, each to nearly the faces of the one before, in which a
+  /// blend was not tried because it had lost (or failed) before.
+  int blend_skips = 0;
+  /// The last blend fit tried for the region lost or failed.
+  bool blend_lost = false;
 };
 
 /// Which proxy types a fit may choose in the current phase of progressive
@@ -52,6 +60,10 @@ struct VsaState {
   Random random{0};
 
   std::vector<int> label;        ///< per face: region id
+  /// Labels the proxies were fitted to (beyond the planar phase): a region
+  /// that lost or gained only a small part of its area since may start its
+  /// refinement from its proxy (see fit_proxies).
+  std::vector<int> fit_label;
   std::vector<RegionProxy> proxies;  ///< per region, local frame
   AllowedTypes allowed;              ///< of the current phase
   std::vector<Eigen::Vector3d> least_curvature;  ///< per vertex, filled when cylinders are first allowed
@@ -71,6 +83,14 @@ struct VsaState {
   std::vector<PlaneMoments> moments;
   std::vector<int> seeds;
 
+  /// Errors of faces against fitted proxies, kept across Lloyd iterations
+  /// (a region that was not refitted gives the same errors), by the proxy's
+  /// id: kErrorSlots (id, error) pairs per face, most recent first.
+  static constexpr int kErrorSlots = 4;
+  std::uint64_t next_proxy_id = 1;
+  std::vector<std::uint64_t> error_key;
+  std::vector<double> error_value;
+
   int num_faces() const { return static_cast<int>(faces.size()); }
   std::span<const int> siblings(int f) const {
     const int p = polygon[f];
@@ -79,6 +99,12 @@ struct VsaState {
   int num_proxies() const { return static_cast<int>(proxies.size()); }
 
   double error(int f, const RegionProxy& proxy) const;
+  /// error(f, proxies[i]) through the cache above.
+  double cached_error(int f, int i);
+  void clear_error_cache() {
+    error_key.assign(std::size_t(kErrorSlots) * faces.size(), 0);
+    error_value.assign(error_key.size(), 0.0);
+  }
 };
 
 // partition.cpp
@@ -91,13 +117,14 @@ void flood(VsaState& s);
 void fit_proxies(VsaState& s);
 /// Best allowed proxy for a set of faces and its energy under the metric;
 /// `refine` = false gives a quick estimate for merge costs: no
-/// Levenberg–Marquardt refinement and no blend.
+/// Levenberg–Marquardt refinement and no blend. `previous`: the region's
+/// proxy fitted to nearly the same faces, a start for the refinement.
 struct RegionFit {
   RegionProxy proxy;
   double energy;
 };
 RegionFit fit_region(const VsaState& s, std::span<const int> faces, const PlaneMoments& moments,
-                     bool refine);
+                     bool refine, const RegionProxy* previous = nullptr);
 /// Per-face errors, region energies and the total energy.
 void evaluate_energy(VsaState& s);
 /// Closed-form energy of a region's faces against the best plane.
