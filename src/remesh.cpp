@@ -45,15 +45,29 @@ Point to_point(const Eigen::Vector3d& p) { return {p.x(), p.y(), p.z()}; }
 /// A halfedge mesh built from an indexed mesh. Triangles with a repeated
 /// vertex are left out (they have no surface); CGAL's soup orientation splits
 /// non-manifold vertices so that every remaining triangle can be added.
+/// Coordinates are relative to the bounding-box centre: quadrics of points
+/// far from the origin (1e5 and beyond) lose all their digits otherwise.
 struct HalfedgeMesh {
   SurfaceMesh sm;
   RegionMap region;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
 };
 
+Eigen::Vector3d bounding_box_centre(const Mesh& mesh) {
+  if (mesh.positions.empty()) return Eigen::Vector3d::Zero();
+  Eigen::Vector3d lo = mesh.positions[0], hi = lo;
+  for (const auto& p : mesh.positions) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  return 0.5 * (lo + hi);
+}
+
 HalfedgeMesh build_halfedge_mesh(const Mesh& mesh, const std::vector<int>& labels) {
+  const Eigen::Vector3d centre = bounding_box_centre(mesh);
   std::vector<Point> points;
   points.reserve(mesh.num_vertices());
-  for (const auto& p : mesh.positions) points.push_back(to_point(p));
+  for (const auto& p : mesh.positions) points.push_back(to_point(p - centre));
   std::vector<std::vector<std::size_t>> polygons;
   std::vector<int> polygon_label;
   polygons.reserve(mesh.num_faces());
@@ -66,6 +80,7 @@ HalfedgeMesh build_halfedge_mesh(const Mesh& mesh, const std::vector<int>& label
   PMP::orient_polygon_soup(points, polygons);
 
   HalfedgeMesh out;
+  out.centre = centre;
   out.region = out.sm.add_property_map<FaceIndex, int>("f:region", 0).first;
   std::vector<VertexIndex> vertex(points.size());
   for (std::size_t v = 0; v < points.size(); ++v) vertex[v] = out.sm.add_vertex(points[v]);
@@ -151,10 +166,11 @@ class StructurePolicy {
  public:
   using Update_tag = CGAL::Tag_true;  // edge_collapse calls initialize / update_after_collapse
 
-  /// result == nullptr: plain QEM, every collapse allowed at the optimum.
+  /// proxies == nullptr: plain QEM, every collapse allowed at the optimum.
+  /// Otherwise the proxy of each region, in the halfedge mesh's coordinates.
   StructurePolicy(SurfaceMesh& sm, RegionMap region, const RemeshOptions& options,
-                  const Result* result)
-      : quadrics_(sm), region_(region), options_(&options), result_(result) {}
+                  const std::vector<Proxy>* proxies)
+      : quadrics_(sm), region_(region), options_(&options), proxies_(proxies) {}
 
   template <typename VertexPointMap, typename Traits>
   void initialize(const SurfaceMesh& sm, const VertexPointMap vpm, const Traits& gt) const {
@@ -183,7 +199,7 @@ class StructurePolicy {
     const Eigen::Matrix4d q = quadric(profile);
     const Eigen::Vector4d p(placement->x(), placement->y(), placement->z(), 1.0);
     const double error = std::max(0.0, p.dot(q * p));
-    if (!result_ || options_->cost == RemeshCost::Quadric) return error * d.factor;
+    if (!proxies_ || options_->cost == RemeshCost::Quadric) return error * d.factor;
     const double dev = proxy_deviation(profile, to_eigen(*placement));
     if (options_->cost == RemeshCost::ProxyDeviation) return dev * dev * d.factor;
     // Triangle quadrics weigh each face by 4·area², the trace of their 3×3 block.
@@ -248,8 +264,8 @@ class StructurePolicy {
   }
 
   const Proxy* proxy(int region) const {
-    if (region < 0 || region >= int(result_->regions.size())) return nullptr;
-    return &result_->regions[region].proxy;
+    if (region < 0 || region >= int(proxies_->size())) return nullptr;
+    return &(*proxies_)[region];
   }
 
   template <typename Profile>
@@ -278,7 +294,7 @@ class StructurePolicy {
 
   template <typename Profile>
   Decision decide(const Profile& profile) const {
-    if (!result_) return {true, optimum(profile), 1.0};
+    if (!proxies_) return {true, optimum(profile), 1.0};
     const SurfaceMesh& sm = profile.surface_mesh();
     const VertexLabels l0 = labels_around(sm, region_, profile.v0());
     const VertexLabels l1 = labels_around(sm, region_, profile.v1());
@@ -339,42 +355,47 @@ class StructurePolicy {
   Quadrics quadrics_;
   RegionMap region_;
   const RemeshOptions* options_;
-  const Result* result_;
+  const std::vector<Proxy>* proxies_;
 };
 
-/// Stops when the mesh has at most `target` triangles; counts them down
-/// through the visitor.
-struct FaceCount {
-  std::size_t faces = 0;
-  std::size_t collapses = 0;
-};
-
+/// Stops when the mesh has at most `target` triangles (Surface_mesh counts
+/// them in O(1); CGAL may remove more than the two faces of an edge, e.g.
+/// degenerate ones first).
 class FaceCountStop {
  public:
-  FaceCountStop(const FaceCount* count, std::size_t target) : count_(count), target_(target) {}
+  FaceCountStop(const SurfaceMesh* sm, std::size_t target) : sm_(sm), target_(target) {}
   template <typename F, typename Profile>
   bool operator()(const F&, const Profile&, std::size_t, std::size_t) const {
-    return count_->faces <= target_;
+    return sm_->number_of_faces() <= target_;
   }
 
  private:
-  const FaceCount* count_;
+  const SurfaceMesh* sm_;
   std::size_t target_;
 };
 
-struct FaceCountVisitor : SMS::Edge_collapse_visitor_base<SurfaceMesh> {
-  FaceCount* count = nullptr;
-  template <typename Profile>
-  void OnCollapsing(const Profile& profile, const boost::optional<Point>&) {
-    pending = std::size_t(profile.left_face_exists()) + std::size_t(profile.right_face_exists());
-  }
+struct CollapseCounter : SMS::Edge_collapse_visitor_base<SurfaceMesh> {
+  std::size_t* collapses = nullptr;
   template <typename Profile>
   void OnCollapsed(const Profile&, VertexIndex) {
-    count->faces -= std::min(count->faces, pending);
-    ++count->collapses;
+    ++*collapses;
   }
-  std::size_t pending = 0;
 };
+
+/// Runs CGAL's edge collapse with `policy` down to `target` triangles;
+/// nothing when the mesh is not larger. Returns the number of collapses.
+std::size_t collapse(HalfedgeMesh& h, const StructurePolicy& policy, std::size_t target) {
+  std::size_t collapses = 0;
+  if (h.sm.number_of_faces() <= target) return 0;
+  CollapseCounter visitor;
+  visitor.collapses = &collapses;
+  SMS::edge_collapse(h.sm, FaceCountStop(&h.sm, target),
+                     CGAL::parameters::get_cost(policy)
+                         .get_placement(policy)
+                         .filter(SMS::Bounded_normal_change_filter<>())
+                         .visitor(visitor));
+  return collapses;
+}
 
 struct Extracted {
   Mesh mesh;
@@ -391,7 +412,7 @@ Extracted extract(const HalfedgeMesh& h) {
       int& id = index[std::size_t(v)];
       if (id < 0) {
         id = int(out.mesh.positions.size());
-        out.mesh.positions.push_back(to_eigen(h.sm.point(v)));
+        out.mesh.positions.push_back(to_eigen(h.sm.point(v)) + h.centre);
       }
       if (i < 3) t[i] = id;
       ++i;
@@ -401,8 +422,6 @@ Extracted extract(const HalfedgeMesh& h) {
   }
   return out;
 }
-
-std::size_t face_count(const SurfaceMesh& sm) { return sm.number_of_faces(); }
 
 }  // namespace
 
@@ -418,17 +437,12 @@ RemeshResult remesh(const Mesh& mesh, const Result& result, const RemeshOptions&
     if (!h.sm.is_isolated(v) && status_of(labels_around(h.sm, h.region, v)) == Status::Anchor)
       ++out.anchors;
 
-  FaceCount count{face_count(h.sm), 0};
-  FaceCountVisitor visitor;
-  visitor.count = &count;
-  StructurePolicy policy(h.sm, h.region, options, &result);
-  SMS::edge_collapse(h.sm, FaceCountStop(&count, options.target_faces),
-                     CGAL::parameters::get_cost(policy)
-                         .get_placement(policy)
-                         .filter(SMS::Bounded_normal_change_filter<>())
-                         .visitor(visitor));
-  out.collapses = count.collapses;
-  out.target_reached = count.faces <= options.target_faces;
+  std::vector<Proxy> proxies;  // in the halfedge mesh's coordinates
+  proxies.reserve(result.regions.size());
+  for (const Region& r : result.regions) proxies.push_back(translated(r.proxy, -h.centre));
+  const StructurePolicy policy(h.sm, h.region, options, &proxies);
+  out.collapses = collapse(h, policy, options.target_faces);
+  out.target_reached = h.sm.number_of_faces() <= options.target_faces;
   Extracted e = extract(h);
   out.mesh = std::move(e.mesh);
   out.face_region = std::move(e.region);
@@ -437,16 +451,9 @@ RemeshResult remesh(const Mesh& mesh, const Result& result, const RemeshOptions&
 
 Mesh simplify_qem(const Mesh& mesh, std::size_t target_faces) {
   HalfedgeMesh h = build_halfedge_mesh(mesh, {});
-  FaceCount count{face_count(h.sm), 0};
-  FaceCountVisitor visitor;
-  visitor.count = &count;
   const RemeshOptions plain;
-  StructurePolicy policy(h.sm, h.region, plain, nullptr);
-  SMS::edge_collapse(h.sm, FaceCountStop(&count, target_faces),
-                     CGAL::parameters::get_cost(policy)
-                         .get_placement(policy)
-                         .filter(SMS::Bounded_normal_change_filter<>())
-                         .visitor(visitor));
+  const StructurePolicy policy(h.sm, h.region, plain, nullptr);
+  collapse(h, policy, target_faces);
   return extract(h).mesh;
 }
 

@@ -261,3 +261,67 @@ TEST(SimplifyQem, OpenGridKeepsItsBorderAndReachesTarget) {
 
 }  // namespace
 }  // namespace hvsa
+
+namespace hvsa {
+namespace {
+
+// Regression: quadrics in absolute coordinates lost their digits 1e5 and more
+// from the origin (a unit sphere's QEM error went from 2 % to 16–19 %).
+TEST(SimplifyQem, FarFromTheOriginAsGoodAsAtIt) {
+  const auto shape = test::capped_cylinder(0.5, 1.0, 20);
+  const double near = hausdorff(shape.mesh, simplify_qem(shape.mesh, 200));
+  for (double offset : {1e5, 1e9}) {
+    const Mesh far = test::translated(shape.mesh, Eigen::Vector3d(offset, -offset, offset));
+    const Mesh q = simplify_qem(far, 200);
+    EXPECT_LE(q.num_faces(), 200u);
+    EXPECT_LT(hausdorff(far, q), 1.5 * near + 1e-9) << offset;
+  }
+}
+
+TEST(Remesh, FarFromTheOriginAsGoodAsAtIt) {
+  const auto shape = test::rounded_box(1.0, 0.8, 0.6, 0.15, 14);
+  Options o;
+  o.proxies = shape.num_patches();
+  RemeshOptions ro;
+  ro.target_faces = 400;
+  const Result r = approximate(shape.mesh, o);
+  const double near = hausdorff(shape.mesh, remesh(shape.mesh, r, ro).mesh);
+  const Mesh far = test::translated(shape.mesh, Eigen::Vector3d(1e9, 1e9, -1e9));
+  const Result rf = approximate(far, o);
+  const RemeshResult rm = remesh(far, rf, ro);
+  EXPECT_TRUE(rm.target_reached);
+  EXPECT_LT(hausdorff(far, rm.mesh), 1.5 * near + 1e-9);
+}
+
+// Regression: the triangle count came from the collapsed edges' own faces,
+// so a mesh that was already small enough was still decimated (CGAL removes
+// degenerate edges first) and target_reached could be wrong either way.
+TEST(Remesh, AMeshAtOrBelowTheTargetIsLeftAlone) {
+  const Mesh cube = test::cube(2);
+  Options o;
+  o.proxies = 6;
+  const Result r = approximate(cube, o);
+  RemeshOptions ro;
+  ro.target_faces = 48;
+  const RemeshResult rm = remesh(cube, r, ro);
+  EXPECT_EQ(rm.mesh.num_faces(), 48u);
+  EXPECT_EQ(rm.collapses, 0u);
+  EXPECT_TRUE(rm.target_reached);
+  EXPECT_EQ(simplify_qem(cube, 100).num_faces(), 48u);
+}
+
+TEST(Remesh, TargetReachedSaysWhetherTheCountIsAtMostTheTarget) {
+  const Mesh cube = test::cube(4);
+  Options o;
+  o.proxies = 6;
+  const Result r = approximate(cube, o);
+  for (std::size_t target : {1, 12, 13, 40, 95, 200}) {
+    RemeshOptions ro;
+    ro.target_faces = target;
+    const RemeshResult rm = remesh(cube, r, ro);
+    EXPECT_EQ(rm.target_reached, rm.mesh.num_faces() <= target) << target;
+  }
+}
+
+}  // namespace
+}  // namespace hvsa
