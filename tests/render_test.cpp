@@ -341,6 +341,12 @@ TEST_F(RenderCli, BadDirectoriesExitOneWithOneLineAndNoPicture) {
       {"labels.txt", "0\n1\nx\n", "labels.txt:3: 'x' is not a region id"},
       {"labels.txt", "0\n1\n2\n", "3 labels for a mesh of 192 faces"},
       {"labels.txt", labels + "0\n", "193 labels"},
+      {"labels.txt", "99999\n" + labels.substr(labels.find('\n') + 1), "labels.txt:1: region 99999"},
+      {"projected.ply",
+       "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+       "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+       "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
+       "projected.ply of another mesh"},
       {"proxies.json", "", "proxies.json: cannot open"},
       {"proxies.json", "{\n\"proxies\": [\n}", "proxies.json:3: invalid JSON"},
       {"proxies.json", "{\"proxies\": [{\"type\": \"cone\", \"faces\": []}]}", "unknown type 'cone'"},

@@ -117,4 +117,23 @@ std::vector<ProxyType> face_types_of_proxies(const nlohmann::json& proxies,
   return types;
 }
 
+void check_labels_match_proxies(const std::vector<int>& labels, const std::string& labels_path,
+                                const nlohmann::json& proxies, const std::string& proxies_path) {
+  // face_types_of_proxies has checked the list and its face indices.
+  const auto& list = proxies["proxies"];
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const auto& p = list[i];
+    const long long id = p.contains("id") && p["id"].is_number_integer() ? p["id"].get<long long>()
+                                                                         : static_cast<long long>(i);
+    for (const auto& f : p["faces"]) {
+      const std::size_t face = f.get<std::size_t>();
+      if (labels[face] != id)
+        throw InputError(labels_path + ":" + std::to_string(face + 1) + ": region " +
+                         std::to_string(labels[face]) + ", but " + proxies_path + " puts face " +
+                         std::to_string(face) + " in region " + std::to_string(id) +
+                         " (files of different runs?)");
+    }
+  }
+}
+
 }  // namespace hvsa::cli

@@ -23,4 +23,10 @@ std::string mesh_path_of_report(const nlohmann::json& report, const std::string&
 std::vector<ProxyType> face_types_of_proxies(const nlohmann::json& proxies,
                                              const std::string& path, std::size_t input_faces);
 
+/// Every face's label must be the id of the proxy whose "faces" hold it
+/// (labels.txt and proxies.json of the same run); the error names the line
+/// of labels.txt.
+void check_labels_match_proxies(const std::vector<int>& labels, const std::string& labels_path,
+                                const nlohmann::json& proxies, const std::string& proxies_path);
+
 }  // namespace hvsa::cli

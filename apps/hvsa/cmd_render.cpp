@@ -118,8 +118,10 @@ int render_directory(const RenderArgs& a) {
   const Mesh mesh = read_mesh(mesh_path);
   const std::vector<int> labels = read_labels((dir / "labels.txt").string(), mesh.num_input_faces());
   const std::string proxies_path = (dir / "proxies.json").string();
+  const nlohmann::json proxies = read_json_file(proxies_path);
   const std::vector<ProxyType> types =
-      face_types_of_proxies(read_json_file(proxies_path), proxies_path, mesh.num_input_faces());
+      face_types_of_proxies(proxies, proxies_path, mesh.num_input_faces());
+  check_labels_match_proxies(labels, (dir / "labels.txt").string(), proxies, proxies_path);
 
   std::vector<Picture> pictures;
   pictures.push_back({"segmentation_region.png", &mesh,
@@ -131,6 +133,10 @@ int render_directory(const RenderArgs& a) {
   Mesh projected, remeshed;
   if (fs::exists(dir / "projected.ply")) {
     projected = read_mesh((dir / "projected.ply").string());
+    if (projected.num_faces() != mesh.num_faces())
+      throw InputError((dir / "projected.ply").string() + ": " +
+                       std::to_string(projected.num_faces()) + " triangles, the mesh has " +
+                       std::to_string(mesh.num_faces()) + " (projected.ply of another mesh?)");
     pictures.push_back({"projected.png", &projected, {}, a.edges});
   }
   if (fs::exists(dir / "remeshed.ply")) {
