@@ -149,6 +149,7 @@ TEST_F(Cli, UsageErrorsExitTwoWithOneLine) {
       {"approximate MESH -k 6 -o OUT --primitives plane,cone", "cone"},
       {"approximate MESH -k 6 -o OUT --color-by mood", "mood"},
       {"approximate MESH -k 6 -o OUT --seed -1", "non-negative"},
+      {"approximate MESH -k 6 -o OUT --error-samples 99999999999999", "--error-samples"},
       {"approximate MESH -k 6 -o OUT --tol inf", "finite"},
       {"approximate MESH -k 6 -o OUT --hybrid-tol nan", "--hybrid-tol"},
       {"approximate MESH -k 6 -o ''", "empty"},
@@ -295,7 +296,8 @@ TEST_F(Cli, DistanceErrorsExitOneOrTwoWithOneLine) {
                  {"distance M1 M2 -o DIR", "is a directory"}},
                 1, names, out);
   expect_errors({{"distance M1 -o OUT", "B"},
-                 {"distance M1 M2 --samples -1 -o OUT", "at least 0"},
+                 {"distance M1 M2 --samples -1 -o OUT", "from 0 to 100000000"},
+                 {"distance M1 M2 --samples 99999999999999 -o OUT", "from 0 to 100000000"},
                  {"distance M1 M2 --samples many -o OUT", "many"},
                  {"distance M1 M2 --seed -1 -o OUT", "non-negative"},
                  {"distance M1 M2 --frobnicate -o OUT", "frobnicate"},

@@ -292,7 +292,8 @@ Command add_approximate_command(CLI::App& parent) {
       ->required();
   approx->add_option("-k,--proxies", a.k, "Number of regions (proxies), 1 <= k <= #faces and "
                                           "at least the number of connected components")
-      ->required();
+      ->required()
+      ->check(at_least(1));
   approx->add_option("-o,--output", a.outdir, "Output directory (created if needed)")->required();
   approx->add_option("--metric", a.metric,
                      "Error metric: l21 (normal deviation, CSAD04 L2,1; default) or l2 "
@@ -306,15 +307,7 @@ Command add_approximate_command(CLI::App& parent) {
       ->check(CLI::IsMember({"hierarchical", "farthest", "random"}))
       ->capture_default_str();
   approx->add_option("--seed", a.seed, "Seed of every random choice (same seed, same output)")
-      ->check(CLI::Validator(
-          [](std::string& value) -> std::string {
-            if (value.empty() || value.find_first_not_of("0123456789") != std::string::npos)
-              return "--seed must be a non-negative integer, got '" + value + "'";
-            if (value.size() > 20 || (value.size() == 20 && value > "18446744073709551615"))
-              return "--seed is larger than 18446744073709551615";
-            return {};
-          },
-          "UINT64"))
+      ->check(uint64_seed())
       ->capture_default_str();
   approx->add_option("--max-iters", a.max_iters, "Maximum Lloyd iterations per phase")
       ->check(at_least(1))
@@ -388,7 +381,7 @@ Command add_approximate_command(CLI::App& parent) {
   approx->add_option("--error-samples", a.error_samples,
                      "Points sampled per surface to measure the Hausdorff and RMS errors of "
                      "projected.ply and remeshed.ply against the input in report.json (0: skip)")
-      ->check(at_least(0))
+      ->check(between(0, 100000000))
       ->capture_default_str();
   approx->add_flag("-q,--quiet", a.quiet, "No progress or summary on stderr");
 

@@ -104,19 +104,10 @@ Command add_distance_command(CLI::App& parent) {
   cmd->add_option("--samples", a.samples,
                   "Points spread over each surface by area, on top of its vertices and edge "
                   "midpoints")
-      ->check(at_least(0))
+      ->check(between(0, 100000000))
       ->capture_default_str();
   cmd->add_option("--seed", a.seed, "Seed of the sample positions (same seed, same output)")
-      ->check(CLI::Validator(
-          [](std::string& value) -> std::string {
-            // CLI11 reads "-1" into an unsigned integer as 2^64 - 1.
-            if (value.empty() || value.find_first_not_of("0123456789") != std::string::npos)
-              return "--seed must be a non-negative integer, got '" + value + "'";
-            if (value.size() > 20 || (value.size() == 20 && value > "18446744073709551615"))
-              return "--seed is larger than 18446744073709551615";
-            return {};
-          },
-          "UINT64"))
+      ->check(uint64_seed())
       ->capture_default_str();
   auto* output = cmd->add_option("-o,--output", a.output,
                                  "Write the JSON to this file (atomically) instead of stdout");

@@ -21,5 +21,10 @@ Command add_render_command(CLI::App& parent);
 CLI::Validator at_least(long long min);
 /// Finite number >= 0.
 CLI::Validator finite_non_negative();
+/// Integer option in [min, max].
+CLI::Validator between(long long min, long long max);
+/// A seed: a non-negative integer that fits 64 bits (CLI11 alone reads "-1"
+/// into an unsigned integer as 2^64 - 1).
+CLI::Validator uint64_seed();
 
 }  // namespace hvsa::cli

@@ -41,4 +41,35 @@ CLI::Validator finite_non_negative() {
       "NUMBER>=0");
 }
 
+CLI::Validator between(long long min, long long max) {
+  return CLI::Validator(
+      [min, max](std::string& value) -> std::string {
+        long long v = 0;
+        try {
+          std::size_t used = 0;
+          v = std::stoll(value, &used);
+          if (used != value.size()) throw std::invalid_argument(value);
+        } catch (const std::exception&) {
+          return "expected an integer from " + std::to_string(min) + " to " + std::to_string(max) +
+                 ", got '" + value + "'";
+        }
+        if (v < min || v > max)
+          return "must be from " + std::to_string(min) + " to " + std::to_string(max) + ", got " + value;
+        return {};
+      },
+      "INT in [" + std::to_string(min) + ", " + std::to_string(max) + "]");
+}
+
+CLI::Validator uint64_seed() {
+  return CLI::Validator(
+      [](std::string& value) -> std::string {
+        if (value.empty() || value.find_first_not_of("0123456789") != std::string::npos)
+          return "expected a non-negative integer, got '" + value + "'";
+        if (value.size() > 20 || (value.size() == 20 && value > "18446744073709551615"))
+          return "larger than 18446744073709551615";
+        return {};
+      },
+      "UINT64");
+}
+
 }  // namespace hvsa::cli
