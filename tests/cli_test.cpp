@@ -177,6 +177,13 @@ TEST_F(Cli, DataErrorsExitOneWithOneLineNamingTheFile) {
   const RunResult r = run("approximate " + mesh + " -k 6 -o " + (dir_ / "file").string());
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("not a directory"), std::string::npos) << r.err;
+  // Below a file: refused before any work, nothing created.
+  const RunResult below = run("approximate " + mesh + " -k 6 -o " + (dir_ / "file" / "sub").string());
+  EXPECT_EQ(below.code, 1);
+  EXPECT_EQ(lines(below.err), 1) << below.err;
+  EXPECT_NE(below.err.find("cannot create directory"), std::string::npos) << below.err;
+  for (const auto& e : fs::directory_iterator(dir_))
+    EXPECT_EQ(e.path().filename().string().find(".hvsa-probe"), std::string::npos);
 }
 
 TEST_F(Cli, AnOutputThatCannotBeWrittenLeavesNoOtherOutput) {

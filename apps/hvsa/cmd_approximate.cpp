@@ -2,6 +2,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <unistd.h>
 #include <optional>
 #include <iostream>
 #include <map>
@@ -107,6 +108,24 @@ void write_outputs(const ApproximateArgs& a, const hvsa::Options& opt, const hvs
                    const hvsa::Result& result, const Derived& derived, double read_seconds,
                    Clock::time_point start, Clock::time_point write_start);
 
+// Fails before the work when OUTDIR cannot be made: its nearest existing
+// ancestor must be a directory we can create entries in (tried with an
+// empty directory that is removed at once, so nothing is left behind).
+void check_can_create(const std::string& outdir) {
+  fs::path p = fs::absolute(outdir);
+  while (!p.empty() && !fs::exists(p) && p != p.parent_path()) p = p.parent_path();
+  if (fs::exists(outdir)) return;  // a directory: checked by the caller
+  if (!fs::is_directory(p))
+    throw hvsa::InputError(outdir + ": cannot create directory (" + p.string() +
+                           " is not a directory)");
+  const fs::path probe = p / (".hvsa-probe-" + std::to_string(::getpid()));
+  std::error_code ec;
+  if (!fs::create_directory(probe, ec) || ec)
+    throw hvsa::InputError(outdir + ": cannot create directory (" +
+                           (ec ? ec.message() : std::string("not writable")) + " in " + p.string() + ")");
+  fs::remove(probe, ec);
+}
+
 int run_approximate(const ApproximateArgs& a) {
   const auto start = Clock::now();
   hvsa::Options opt;
@@ -160,6 +179,7 @@ int run_approximate(const ApproximateArgs& a) {
     };
   }
 
+  check_can_create(a.outdir);
   const hvsa::Mesh mesh = hvsa::read_mesh(a.mesh);
   const double read_seconds = since(start);
   hvsa::Result result;
