@@ -152,6 +152,8 @@ int render_mesh(const RenderArgs& a) {
   const Mesh mesh = read_mesh(a.path);
   fs::path out = a.output.empty() ? fs::path(fs::path(a.path).stem().string() + ".png") : fs::path(a.output);
   if (fs::is_directory(out) || !out.has_filename()) out /= fs::path(a.path).stem().string() + ".png";
+  if (out.extension() != ".png")
+    throw UsageError("-o " + out.string() + ": pictures are written as PNG; name the file *.png");
   write_pictures({{out.filename().string(), &mesh, {}, a.edges}},
                  out.parent_path(), camera(mesh, a), a);
   return 0;
