@@ -1,6 +1,7 @@
 // Command-line validators whose messages say what is wrong in plain words
 // (CLI11's own print ranges up to the largest double).
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -8,18 +9,27 @@
 
 namespace hvsa::cli {
 
+namespace {
+
+/// The whole of `text` as an integer, or nothing.
+std::optional<long long> parse_integer(const std::string& text) {
+  try {
+    std::size_t used = 0;
+    const long long v = std::stoll(text, &used);
+    if (used == text.size()) return v;
+  } catch (const std::exception&) {
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 CLI::Validator at_least(long long min) {
   return CLI::Validator(
       [min](std::string& value) -> std::string {
-        long long v = 0;
-        try {
-          std::size_t used = 0;
-          v = std::stoll(value, &used);
-          if (used != value.size()) throw std::invalid_argument(value);
-        } catch (const std::exception&) {
-          return "expected an integer, got '" + value + "'";
-        }
-        if (v < min) return "must be at least " + std::to_string(min) + ", got " + value;
+        const auto v = parse_integer(value);
+        if (!v) return "expected an integer, got '" + value + "'";
+        if (*v < min) return "must be at least " + std::to_string(min) + ", got " + value;
         return {};
       },
       "INT>=" + std::to_string(min));
@@ -44,16 +54,11 @@ CLI::Validator finite_non_negative() {
 CLI::Validator between(long long min, long long max) {
   return CLI::Validator(
       [min, max](std::string& value) -> std::string {
-        long long v = 0;
-        try {
-          std::size_t used = 0;
-          v = std::stoll(value, &used);
-          if (used != value.size()) throw std::invalid_argument(value);
-        } catch (const std::exception&) {
+        const auto v = parse_integer(value);
+        if (!v)
           return "expected an integer from " + std::to_string(min) + " to " + std::to_string(max) +
                  ", got '" + value + "'";
-        }
-        if (v < min || v > max)
+        if (*v < min || *v > max)
           return "must be from " + std::to_string(min) + " to " + std::to_string(max) + ", got " + value;
         return {};
       },
