@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "hvsa/errors.h"
@@ -229,6 +230,7 @@ class StructurePolicy {
     const SurfaceMesh& sm = profile.surface_mesh();
     const VertexIndex v0 = profile.v0(), v1 = profile.v1();
     double worst = 0;
+    double near0 = std::numeric_limits<double>::infinity(), near1 = near0;
     for (const VertexIndex centre : {v0, v1})
       for (HalfedgeIndex h : CGAL::halfedges_around_target(centre, sm)) {
         const FaceIndex f = sm.face(h);
@@ -246,6 +248,13 @@ class StructurePolicy {
           }
         }
         if (has_other) continue;
+        // The surface the collapse removes must stay close: the two old
+        // positions against the new fan (the other direction of Hausdorff).
+        const K::Triangle_3 t(to_point(c[0]), to_point(c[1]), to_point(c[2]));
+        if (!t.is_degenerate()) {
+          near0 = std::min(near0, CGAL::squared_distance(profile.p0(), t));
+          near1 = std::min(near1, CGAL::squared_distance(profile.p1(), t));
+        }
         const Proxy* pr = proxy(region_[f]);
         if (!pr) continue;
         const Eigen::Vector3d samples[] = {c[0], c[1], c[2], 0.5 * (c[0] + c[1]), 0.5 * (c[1] + c[2]),
@@ -255,6 +264,8 @@ class StructurePolicy {
           if (std::isfinite(dist)) worst = std::max(worst, dist);
         }
       }
+    if (std::isfinite(near0)) worst = std::max(worst, std::sqrt(near0));
+    if (std::isfinite(near1)) worst = std::max(worst, std::sqrt(near1));
     return worst;
   }
 

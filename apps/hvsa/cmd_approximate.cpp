@@ -41,7 +41,7 @@ struct ApproximateArgs {
   std::string primitives = "plane,sphere,cylinder,blend";
   std::string color_by = "region";
   long long faces = 0;  // 0: 16 per proxy
-  std::string remesh_from = "projected", remesh_placement = "proxies", remesh_cost = "combined";
+  std::string remesh_from = "input", remesh_placement = "proxies", remesh_cost = "combined";
   double boundary_factor = hvsa::RemeshOptions{}.boundary_factor;
   long long error_samples = static_cast<long long>(hvsa::DistanceOptions{}.samples);
   bool quiet = false;
@@ -380,7 +380,7 @@ Command add_approximate_command(CLI::App& parent) {
       ->check(at_least(0))
       ->capture_default_str();
   approx->add_option("--remesh-from", a.remesh_from,
-                     "Decimate the projected mesh (vertices on their proxies) or the input")
+                     "Decimate the input, or the projected mesh (vertices on their proxies)")
       ->check(CLI::IsMember({"projected", "input"}))
       ->capture_default_str();
   approx->add_option("--remesh-placement", a.remesh_placement,
@@ -390,7 +390,8 @@ Command add_approximate_command(CLI::App& parent) {
       ->capture_default_str();
   approx->add_option("--remesh-cost", a.remesh_cost,
                      "Collapse cost: quadric (Garland-Heckbert), proxy (largest distance of the "
-                     "new triangles from their proxies) or combined (the larger of proxy and the "
+                     "new triangles from their proxies and of the old vertices from the new "
+                     "triangles) or combined (the larger of proxy and the "
                      "quadric's mean squared distance)")
       ->check(CLI::IsMember({"quadric", "proxy", "combined"}))
       ->capture_default_str();

@@ -24,10 +24,12 @@ enum class RemeshPlacement { Quadric, OnProxies };
 enum class RemeshWeighting { MovedVertex, EitherVertex };
 
 /// What a collapse costs before F. Quadric: the Garland–Heckbert error of the
-/// decimated mesh's quadrics (the paper). ProxyDeviation: the largest
-/// distance of the triangles around the new vertex (vertices, edge midpoints,
-/// centroids) from the proxies of their regions, squared: the proxies are
-/// exact surfaces, so this is the error the collapse makes where they fit.
+/// decimated mesh's quadrics (the paper). ProxyDeviation: the larger of the
+/// largest distance of the triangles around the new vertex (corners, edge
+/// midpoints, centroids) from the proxies of their regions, and the distance
+/// of the edge's two old positions from those triangles (the other direction
+/// of Hausdorff), squared: the proxies are exact surfaces, so this is the
+/// error the collapse makes where they fit.
 /// Combined: the larger of ProxyDeviation and the quadric error turned into
 /// a mean squared distance (divided by the quadric's weight), so that a
 /// region its proxy fits poorly is still measured against the input.
@@ -35,7 +37,7 @@ enum class RemeshCost { Quadric, ProxyDeviation, Combined };
 
 struct RemeshOptions {
   std::size_t target_faces = 0;  ///< stop at or below this many triangles (0: as far as allowed)
-  RemeshSource source = RemeshSource::Projected;
+  RemeshSource source = RemeshSource::Input;
   RemeshPlacement placement = RemeshPlacement::OnProxies;
   /// Priority factor F of a collapse that moves a boundary vertex (along its
   /// boundary); 1 inside a region. The paper uses 100 to keep boundaries
