@@ -108,96 +108,165 @@ double curve_residual(const std::vector<Eigen::Vector3d>& g, const std::vector<d
   return e;
 }
 
-// Gauss–Newton on the geometric distance of the corners, Σ w (|x − c(t*)| − r)²,
-// over all control points and the radius, with the foot points t* held fixed
-// in each step (the distance's derivative along the curve vanishes there, so
-// the Jacobian is exact to first order). On the rays beyond the ends the foot
-// point depends on the two end control points only. The end linearity
-// constraints are kept as weighted rows; a step that does not lower the cost
-// ends the refinement.
+bool admissible_path(const Blend& b);
+
+// Levenberg–Marquardt on the geometric distance of the corners,
+// Σ w (|x − c(t*)| − r)², over all control points and the radius. The foot
+// points t* are re-solved (globally, on the curve and its rays) at every
+// trial and reused for the next Jacobian; the distance's derivative along the
+// curve vanishes there, so the Jacobian −N(t*)·uᵀ (u the unit direction from
+// the foot to the corner) is exact, also on the rays, where the foot
+// P0 + s(P0 − P1) depends on the two end control points with weights 1 + s
+// and −s.
+//
+// Nothing here may bias an exactly representable blend: a parabola (or a
+// line) is one quadratic polynomial, a clamped uniform quadratic B-spline for
+// any number of segments, and its tube is then fitted to rounding. Hence no
+// penalty on second differences and none of the paper's end linearity
+// ω(P0 − 2P1 + P2) = 0 (both held a parabola's path 2 % of r off). What the
+// distances leave undetermined — the parameterisation along the path (smooth
+// reparameterisations are nearly in the spline space) and the part of the
+// path beyond the data — is fixed by weak fairness rows (10⁻² Σw/#control)
+// that vanish on every single quadratic: third differences of the inner
+// control points P1 … Pn−1 (they are q(k + ½) − q″/8) and the end points as
+// q's extrapolation, P0 = 2P1 − 1.5P2 + 0.5P3 (likewise at the other end).
+// Without them the ill-conditioned modes wander and the refinement stalls far
+// from the optimum.
+//
+// The damping is in the metric M = (Σw/#control)(DᵀD + 10⁻³ I) on the control
+// points (D: second differences) and 10⁻³ Σw on the radius, so that a damped
+// step is smooth along the path; it acts on the step only and does not move
+// the optimum. Trials that raise the cost, lose the radius' sign or make the
+// path inadmissible are refused (μ × 4); accepted ones lower μ (÷ 3). Stops
+// after `iterations` accepted steps or 2·`iterations` trials, when the step is
+// below 10⁻¹⁰ of the size (the path's length plus r), when the cost falls by
+// less than 10⁻⁶ of itself (converged on inexact data: what remains is far
+// below the noise's effect on the parameters) or below 10⁻²⁴ Σw size² (an
+// exact fit: RMS residual below 10⁻¹² of the size).
 void refine_blend(Blend& b, const std::vector<Eigen::Vector3d>& x, const std::vector<double>& w,
-                  double end_weight, int iterations) {
+                  int iterations) {
   const int nc = static_cast<int>(b.control.size()), n = 3 * nc + 1, segments = nc - 2;
-  auto cost_of = [&](const Blend& c) {
+  std::vector<detail::ClosestOnCurve> feet(x.size()), trial_feet(x.size());
+  double wsum = 0;
+  for (double v : w) wsum += v;
+  // Fairness rows Σ c_a P_{j+a}, zero for every path that is a single
+  // quadratic polynomial q (a parabola, a line): the inner control points are
+  // P_{k+1} = q(k + ½) − q″/8, so their third differences vanish, and the end
+  // points are q's extrapolation, P0 = 2P1 − 1.5P2 + 0.5P3 (likewise at the
+  // other end).
+  struct FairRow {
+    int j;
+    double c[4];
+  };
+  std::vector<FairRow> fairness;
+  for (int j = 1; j + 4 < nc; ++j) fairness.push_back({j, {1, -3, 3, -1}});
+  if (nc >= 5) {
+    fairness.push_back({0, {1, -2, 1.5, -0.5}});
+    fairness.push_back({nc - 4, {-0.5, 1.5, -2, 1}});
+  }
+  const double fair = 1e-2 * wsum / nc;
+  auto cost_of = [&](const Blend& c, std::vector<detail::ClosestOnCurve>& f) {
     double e = 0;
     for (std::size_t i = 0; i < x.size(); ++i) {
-      const double d = detail::closest_on_extended_curve(c.control, x[i]).distance - c.radius;
+      f[i] = detail::closest_on_extended_curve(c.control, x[i]);
+      const double d = f[i].distance - c.radius;
       e += w[i] * d * d;
+    }
+    for (const auto& row : fairness) {
+      Eigen::Vector3d value = Eigen::Vector3d::Zero();
+      for (int a = 0; a < 4; ++a) value += row.c[a] * c.control[row.j + a];
+      e += fair * value.squaredNorm();
     }
     return e;
   };
-  double cost = cost_of(b);
-  double wsum = 0;
-  for (double v : w) wsum += v;
-  for (int it = 0; it < iterations; ++it) {
-    Eigen::MatrixXd JtJ = Eigen::MatrixXd::Zero(n, n);
-    Eigen::VectorXd Jtr = Eigen::VectorXd::Zero(n);
-    for (std::size_t i = 0; i < x.size(); ++i) {
-      const auto foot = detail::closest_on_extended_curve(b.control, x[i]);
-      if (!(foot.distance > 0)) continue;
-      const Eigen::Vector3d u = (x[i] - foot.point) / foot.distance;
-      // c(t*) as a combination of control points.
-      int idx[3];
-      double wt[3];
-      int count = 0;
-      if (foot.t < 0) {
-        const double s = -foot.t * 2 * segments;
-        idx[0] = 0, wt[0] = 1 + s, idx[1] = 1, wt[1] = -s, count = 2;
-      } else if (foot.t > 1) {
-        const double s = (foot.t - 1) * 2 * segments;
-        idx[0] = nc - 1, wt[0] = 1 + s, idx[1] = nc - 2, wt[1] = -s, count = 2;
-      } else {
-        const int j = detail::quadratic_basis(nc, foot.t, wt);
-        idx[0] = j, idx[1] = j + 1, idx[2] = j + 2, count = 3;
-      }
-      // r_i = |x − c| − r;  ∂r_i/∂P_k = −wt_k uᵀ,  ∂r_i/∂r = −1. The row has
-      // at most 3·3 + 1 non-zeros: accumulate only those.
-      int col[10];
-      double val[10];
-      int nz = 0;
-      for (int a = 0; a < count; ++a)
-        for (int c = 0; c < 3; ++c) col[nz] = 3 * idx[a] + c, val[nz++] = -wt[a] * u(c);
-      col[nz] = n - 1, val[nz++] = -1;
-      const double r = foot.distance - b.radius;
-      for (int a = 0; a < nz; ++a) {
-        Jtr(col[a]) += w[i] * r * val[a];
-        for (int c = 0; c < nz; ++c) JtJ(col[a], col[c]) += w[i] * val[a] * val[c];
-      }
-    }
-    // End linearity rows ω(P0 − 2P1 + P2) = 0, ω(Pn−2 − 2Pn−1 + Pn) = 0, per
-    // coordinate, and weak second differences everywhere: moving control
-    // points along the path barely changes the distances, and without them
-    // the path may zig-zag (even turn back) while fitting the surface.
-    const double omega2 = end_weight * wsum / nc;
+  double cost = cost_of(b, feet);
+  if (!std::isfinite(cost)) return;
+  double extent = 0;
+  for (int k = 1; k < nc; ++k) extent += (b.control[k] - b.control[k - 1]).norm();
+  const double size = extent + b.radius;
+  // The damping metric (constant: it depends on the indices only).
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n, n);
+  {
+    const double per_control = wsum / nc;
     for (int j = 0; j + 3 <= nc; ++j) {
-      const bool end = j == 0 || j == nc - 3;
-      const double weight = end ? omega2 : 1e-2 * wsum / nc;
-      const Eigen::Vector3d second = b.control[j] - 2 * b.control[j + 1] + b.control[j + 2];
-      for (int c = 0; c < 3; ++c) {
-        Eigen::VectorXd row = Eigen::VectorXd::Zero(n);
-        row(3 * j + c) = 1, row(3 * (j + 1) + c) = -2, row(3 * (j + 2) + c) = 1;
-        JtJ.noalias() += weight * row * row.transpose();
-        Jtr.noalias() += weight * second(c) * row;
+      const double c[3] = {1, -2, 1};
+      for (int a = 0; a < 3; ++a)
+        for (int e = 0; e < 3; ++e)
+          for (int k = 0; k < 3; ++k) M(3 * (j + a) + k, 3 * (j + e) + k) += per_control * c[a] * c[e];
+    }
+    for (int k = 0; k < 3 * nc; ++k) M(k, k) += 1e-3 * per_control;
+    M(n - 1, n - 1) = 1e-3 * wsum;
+  }
+  double mu = 1e-3;
+  int accepted = 0, refused = 0, trials = 0;
+  Eigen::MatrixXd JtJ(n, n);
+  Eigen::VectorXd Jtr(n);
+  bool assemble = true;
+  while (accepted < iterations && trials++ < 2 * iterations && refused < 10) {
+    if (assemble) {
+      JtJ.setZero(), Jtr.setZero();
+      for (std::size_t i = 0; i < x.size(); ++i) {
+        const auto& foot = feet[i];
+        if (!(foot.distance > 0)) continue;
+        const Eigen::Vector3d u = (x[i] - foot.point) / foot.distance;
+        // c(t*) as a combination of control points.
+        int idx[3];
+        double wt[3];
+        int count = 0;
+        if (foot.t < 0) {
+          const double s = -foot.t * 2 * segments;
+          idx[0] = 0, wt[0] = 1 + s, idx[1] = 1, wt[1] = -s, count = 2;
+        } else if (foot.t > 1) {
+          const double s = (foot.t - 1) * 2 * segments;
+          idx[0] = nc - 1, wt[0] = 1 + s, idx[1] = nc - 2, wt[1] = -s, count = 2;
+        } else {
+          const int j = detail::quadratic_basis(nc, foot.t, wt);
+          idx[0] = j, idx[1] = j + 1, idx[2] = j + 2, count = 3;
+        }
+        // r_i = |x − c| − r;  ∂r_i/∂P_k = −wt_k uᵀ,  ∂r_i/∂r = −1. The row has
+        // at most 3·3 + 1 non-zeros: accumulate only those.
+        int col[10];
+        double val[10];
+        int nz = 0;
+        for (int a = 0; a < count; ++a)
+          for (int c = 0; c < 3; ++c) col[nz] = 3 * idx[a] + c, val[nz++] = -wt[a] * u(c);
+        col[nz] = n - 1, val[nz++] = -1;
+        const double r = foot.distance - b.radius;
+        for (int a = 0; a < nz; ++a) {
+          Jtr(col[a]) += w[i] * r * val[a];
+          for (int c = 0; c < nz; ++c) JtJ(col[a], col[c]) += w[i] * val[a] * val[c];
+        }
       }
+      for (const auto& row : fairness) {
+        Eigen::Vector3d value = Eigen::Vector3d::Zero();
+        for (int a = 0; a < 4; ++a) value += row.c[a] * b.control[row.j + a];
+        for (int k = 0; k < 3; ++k)
+          for (int a = 0; a < 4; ++a) {
+            Jtr(3 * (row.j + a) + k) += fair * row.c[a] * value(k);
+            for (int e = 0; e < 4; ++e) JtJ(3 * (row.j + a) + k, 3 * (row.j + e) + k) += fair * row.c[a] * row.c[e];
+          }
+      }
+      assemble = false;
     }
-    JtJ.diagonal().array() += 1e-9 * (JtJ.diagonal().maxCoeff() + 1e-300);
-    const Eigen::VectorXd step = JtJ.ldlt().solve(-Jtr);
-    if (!step.allFinite()) return;
-    // Backtracking: halve the step until the cost falls (foot points move).
-    Blend trial;
-    double c = INFINITY;
-    for (double scale = 1.0; scale > 1e-3; scale *= 0.5) {
-      trial = b;
-      for (int k = 0; k < nc; ++k) trial.control[k] += scale * step.segment<3>(3 * k);
-      trial.radius += scale * step(n - 1);
-      if (!(trial.radius > 0)) continue;
-      c = cost_of(trial);
-      if (c < cost) break;
+    const Eigen::MatrixXd A = JtJ + mu * M;
+    const Eigen::VectorXd step = A.ldlt().solve(-Jtr);
+    if (!step.allFinite()) {
+      mu *= 4, ++refused;
+      continue;
     }
-    if (!(c < cost)) return;
-    const bool tiny = cost - c <= 1e-12 * cost;
-    b = std::move(trial), cost = c;
-    if (tiny) return;
+    Blend trial = b;
+    for (int k = 0; k < nc; ++k) trial.control[k] += step.segment<3>(3 * k);
+    trial.radius += step(n - 1);
+    const double c = trial.radius > 0 ? cost_of(trial, trial_feet) : INFINITY;
+    if (!(c < cost) || !admissible_path(trial)) {
+      mu *= 4, ++refused;
+      continue;
+    }
+    const bool small_step = step.lpNorm<Eigen::Infinity>() <= 1e-10 * size;
+    const bool small_gain = cost - c <= 1e-6 * cost;
+    b = std::move(trial), cost = c, std::swap(feet, trial_feet);
+    mu = std::max(mu / 3, 1e-15), refused = 0, ++accepted, assemble = true;
+    if (small_step || small_gain || cost <= 1e-24 * wsum * size * size) return;
   }
 }
 
@@ -371,7 +440,7 @@ std::optional<Blend> refine_blend(const FaceData& d, std::span<const int> face_i
     if (d.area[f] > 0)
       for (int v : d.triangles[f]) corners.push_back(d.positions[v]), cw.push_back(d.area[f] / 3);
   Blend blend = start;
-  hvsa::refine_blend(blend, corners, cw, options.blend_end_weight, options.blend_refine_iterations);
+  hvsa::refine_blend(blend, corners, cw, options.blend_refine_iterations);
   for (const auto& c : blend.control)
     if (!c.allFinite()) return std::nullopt;
   if (!admissible_path(blend)) return start;

@@ -59,10 +59,13 @@ struct FitOptions {
   double blend_max_radius_deviation = 0.1;
   /// Weight ω of the end linearity constraints, relative to the data weights.
   double blend_end_weight = 100.0;
-  /// Gauss–Newton steps on the corners' geometric distance after the paper's
-  /// three steps (beyond the paper; 0 = none). Each costs a closest-point
-  /// query per corner.
-  int blend_refine_iterations = 10;
+  /// At most this many accepted Levenberg–Marquardt steps (and twice as many
+  /// trials) on the corners' geometric distance after the paper's three steps
+  /// (beyond the paper; 0 = none); it usually stops earlier, on a relative
+  /// gain below 1e-6 (inexact data) or a vanishing residual (an exact blend,
+  /// reached in about 20 steps). Each trial costs a closest-point query per
+  /// corner.
+  int blend_refine_iterations = 20;
 };
 
 /// L2 energy Σ eq.(1) of the faces against a proxy.

@@ -19,7 +19,8 @@ Sphere refine_sphere(const FaceData& d, std::span<const int> face_ids, const Sph
 Cylinder refine_cylinder(const FaceData& d, std::span<const int> face_ids, const Cylinder& start,
                          const FitOptions& options);
 
-/// Gauss–Newton on the corners (options.blend_refine_iterations steps);
+/// Levenberg–Marquardt on the corners (at most options.blend_refine_iterations
+/// steps; exact blends are recovered to rounding);
 /// `start` is kept when the refined path is not admissible; empty when the
 /// refinement diverged.
 std::optional<Blend> refine_blend(const FaceData& d, std::span<const int> face_ids, const Blend& start,
