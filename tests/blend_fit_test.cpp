@@ -3,11 +3,13 @@
 
 #include <cmath>
 #include <numeric>
+#include <optional>
 #include <random>
 
 #include "detail/bspline.h"
 #include "hvsa/face_data.h"
 #include "hvsa/fit.h"
+#include "hvsa/proxy.h"
 #include "support/shapes.h"
 
 using namespace hvsa;
@@ -17,14 +19,16 @@ namespace {
 // A 90° fillet of radius r swept by a ball whose centre runs along the
 // parabola c(s) = (s, a s², 0), s in [-1, 1]: the surface points
 // c + r (cos φ N + sin φ B), N the in-plane normal, B = z.
-Mesh parabola_fillet(double a, double r, int along, int around) {
+// More generally s in [s0, s1] and φ in [φ0, φ1].
+Mesh parabola_fillet(double a, double r, int along, int around, double s0 = -1, double s1 = 1,
+                     double phi0 = 0, double phi1 = 0.5 * M_PI) {
   Mesh m;
   for (int j = 0; j <= along; ++j) {
-    const double s = -1 + 2.0 * j / along;
+    const double s = s0 + (s1 - s0) * j / along;
     const Vector3d c(s, a * s * s, 0), T = Vector3d(1, 2 * a * s, 0).normalized();
     const Vector3d N(-T.y(), T.x(), 0), B(0, 0, 1);
     for (int i = 0; i <= around; ++i) {
-      const double ph = 0.5 * M_PI * i / around;
+      const double ph = phi0 + (phi1 - phi0) * i / around;
       m.positions.push_back(c + r * (std::cos(ph) * N + std::sin(ph) * B));
     }
   }
@@ -35,6 +39,74 @@ std::vector<int> all(const Mesh& m) {
   std::vector<int> ids(m.num_faces());
   std::iota(ids.begin(), ids.end(), 0);
   return ids;
+}
+
+// The blend fitted to the whole mesh, in the mesh's coordinates.
+std::optional<Blend> blend_of(const Mesh& m) {
+  const FaceData d = compute_face_data(m);
+  auto b = fit_blend(d, all(m));
+  if (b)
+    for (auto& c : b->control) c += d.origin;
+  return b;
+}
+
+// A fillet placed by x ↦ scale·R·x + t, its parabola a, and its radius.
+struct Placed {
+  Mesh mesh;
+  double a, r;
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  double scale = 1;
+  Vector3d t = Vector3d::Zero();
+};
+Placed placed(const Mesh& m, double a, double r, const Eigen::Matrix3d& R, double scale, const Vector3d& t) {
+  return {test::transformed(m, R, scale, t), a, r, R, scale, t};
+}
+
+// Largest and RMS |distance| of the vertices to the blend surface.
+double worst_distance(const Blend& b, const Mesh& m) {
+  double worst = 0;
+  for (const auto& p : m.positions) worst = std::max(worst, std::abs(signed_distance(b, p)));
+  return worst;
+}
+double rms_distance(const Blend& b, const Mesh& m) {
+  double sum = 0;
+  for (const auto& p : m.positions) sum += std::pow(signed_distance(b, p), 2);
+  return std::sqrt(sum / m.positions.size());
+}
+
+// Distance of q (in the fillet's own frame) to the parabola (s, a s², 0):
+// Newton on the foot parameter from s = q.x.
+double distance_to_parabola(double a, const Vector3d& q) {
+  double s = q.x();
+  for (int i = 0; i < 60; ++i) {
+    const double f = (s - q.x()) + 2 * a * s * (a * s * s - q.y());
+    const double df = 1 + 2 * a * (3 * a * s * s - q.y());
+    s -= f / df;
+  }
+  return (q - Vector3d(s, a * s * s, 0)).norm();
+}
+
+// Largest distance of the fitted centre path, sampled over the parameter span
+// the vertices project to (inside [0, 1], away from the rays), to the true
+// parabola, in the placed mesh's units.
+double trajectory_error(const Blend& b, const Placed& f) {
+  double lo = 1, hi = 0;
+  for (const auto& p : f.mesh.positions) {
+    const double t = detail::closest_on_extended_curve(b.control, p).t;
+    lo = std::min(lo, t), hi = std::max(hi, t);
+  }
+  lo = std::max(lo, 0.0), hi = std::min(hi, 1.0);
+  double worst = 0;
+  for (int k = 0; k <= 200; ++k) {
+    const Vector3d c = detail::curve_point(b.control, lo + (hi - lo) * k / 200);
+    const Vector3d q = f.R.transpose() * (c - f.t) / f.scale;
+    worst = std::max(worst, f.scale * distance_to_parabola(f.a, q));
+  }
+  return worst;
+}
+
+Eigen::Matrix3d rotation() {
+  return Eigen::AngleAxisd(0.7, Vector3d(1, 2, -0.5).normalized()).toRotationMatrix();
 }
 }  // namespace
 
@@ -115,4 +187,86 @@ TEST(BlendFit, InconsistentRadiiAreRejected) {
 TEST(BlendFit, TooFewFacesGiveNone) {
   const Mesh m = parabola_fillet(0.3, 0.2, 3, 3);
   EXPECT_FALSE(fit_blend(compute_face_data(m), all(m)));
+}
+
+// The fillet's vertices lie exactly on the tube of radius r around a
+// parabola, a clamped uniform quadratic B-spline for any number of segments:
+// the refinement converges to the exact blend. Tolerances 1e-9·r for the
+// radius, every vertex's distance and the centre path (inside the span the
+// vertices project to); observed ≈ 3e-11·r at worst.
+TEST(BlendFit, ExactFilletsAreRecoveredToRounding) {
+  const double r = 0.2;
+  const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
+  const std::vector<std::pair<const char*, Placed>> cases = {
+      {"parabola", placed(parabola_fillet(0.3, r, 120, 12), 0.3, r, I, 1, Vector3d::Zero())},
+      {"straight", placed(parabola_fillet(0.0, r, 120, 12), 0.0, r, I, 1, Vector3d::Zero())},
+      // An asymmetric span of the parabola in a tilted plane, off the
+      // origin, the profile swept over 135° from below the plane of the path.
+      {"tilted", placed(parabola_fillet(0.3, r, 150, 16, -0.6, 1.4, -M_PI / 4, M_PI / 2), 0.3, r,
+                        rotation(), 1, Vector3d(0.3, -1.2, 2.0))},
+  };
+  for (const auto& [name, f] : cases) {
+    SCOPED_TRACE(name);
+    const auto b = blend_of(f.mesh);
+    ASSERT_TRUE(b);
+    EXPECT_NEAR(b->radius, r, 1e-9 * r);
+    EXPECT_LE(worst_distance(*b, f.mesh), 1e-9 * r);
+    EXPECT_LE(trajectory_error(*b, f), 1e-9 * r);
+  }
+}
+
+// Seeded Gaussian noise σ = 1 % of r on every vertex coordinate: radius
+// within 1 % of r (observed ≈ 0.2 %), RMS vertex distance within 1.5 σ (the
+// noise's own normal component is σ; observed ≈ 0.97 σ) and the centre path
+// within 2 % of r of the parabola (observed ≤ 0.7 %).
+TEST(BlendFit, NoisyFilletsAreFittedWithinTheNoise) {
+  const double r = 0.2, sigma = 0.01 * r;
+  for (double a : {0.3, 0.0})
+    for (unsigned seed : {1u, 2u, 3u}) {
+      SCOPED_TRACE(testing::Message() << "a = " << a << ", seed " << seed);
+      const Placed f = placed(test::with_noise(parabola_fillet(a, r, 120, 12), sigma, seed), a, r,
+                              Eigen::Matrix3d::Identity(), 1, Vector3d::Zero());
+      const auto b = blend_of(f.mesh);
+      ASSERT_TRUE(b);
+      EXPECT_NEAR(b->radius, r, 0.01 * r);
+      EXPECT_LE(rms_distance(*b, f.mesh), 1.5 * sigma);
+      EXPECT_LE(trajectory_error(*b, f), 0.02 * r);
+    }
+}
+
+// The exact fillet moved rigidly (rotation, translation 1e3) and scaled
+// uniformly (×7.5, ×1e-3): the radius scales with it within 1e-8 relative,
+// and every vertex's distance and the centre path stay within 1e-9 of the
+// scaled radius (the fit is exact in every placement).
+TEST(BlendFit, FitIsInvariantUnderRigidMotionAndScaling) {
+  const double r = 0.2;
+  const Mesh base = parabola_fillet(0.3, r, 120, 12);
+  const auto b0 = blend_of(base);
+  ASSERT_TRUE(b0);
+  const Vector3d far(1e3, -0.7e3, 0.4e3);
+  struct Motion {
+    double scale;
+    Eigen::Matrix3d R;
+    Vector3d t;
+  };
+  const std::vector<Motion> motions = {{1.0, rotation(), far},
+                                       {7.5, rotation(), far},
+                                       {1e-3, rotation(), Vector3d(0.2, 0.1, -0.3)},
+                                       {7.5, Eigen::Matrix3d::Identity(), Vector3d::Zero()}};
+  for (const auto& [scale, R, t] : motions) {
+    SCOPED_TRACE(testing::Message() << "scale " << scale << ", |t| " << t.norm());
+    const Placed f = placed(base, 0.3, r, R, scale, t);
+    const auto b = blend_of(f.mesh);
+    ASSERT_TRUE(b);
+    EXPECT_NEAR(b->radius / scale, b0->radius, 1e-8 * b0->radius);
+    // Distances consistent: vertex by vertex, the scaled-back distance to the
+    // moved fit equals the distance to the original fit.
+    double worst = 0;
+    for (std::size_t v = 0; v < base.positions.size(); ++v)
+      worst = std::max(worst, std::abs(signed_distance(*b, f.mesh.positions[v]) / scale -
+                                       signed_distance(*b0, base.positions[v])));
+    EXPECT_LE(worst, 1e-9 * r);
+    EXPECT_LE(worst_distance(*b, f.mesh), 1e-9 * scale * r);
+    EXPECT_LE(trajectory_error(*b, f), 1e-9 * scale * r);
+  }
 }
