@@ -11,42 +11,18 @@
 
 #include "hvsa/io.h"
 #include "support/bad_inputs.h"
+#include "support/cli_run.h"
 #include "support/shapes.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct RunResult {
-  int code;
-  std::string out, err;
-};
+using hvsa::test::read_all;
+using hvsa::test::RunResult;
 
-std::string read_all(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-class Cli : public ::testing::Test {
+class Cli : public hvsa::test::CliTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("hvsa_cli_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  RunResult run(const std::string& args) {
-    const std::string cmd = std::string(HVSA_CLI) + " " + args + " > " + (dir_ / "stdout").string() +
-                            " 2> " + (dir_ / "stderr").string() + " < /dev/null";
-    const int status = std::system(cmd.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status),
-            read_all(dir_ / "stdout"), read_all(dir_ / "stderr")};
-  }
   std::string cube_off() {
     const std::string p = (dir_ / "cube.off").string();
     hvsa::test::write_off(p, hvsa::test::cube(2));
@@ -73,8 +49,6 @@ class Cli : public ::testing::Test {
       EXPECT_FALSE(fs::exists(out)) << args;
     }
   }
-
-  fs::path dir_;
 };
 
 TEST_F(Cli, WritesTheFourOutputs) {

@@ -13,6 +13,7 @@
 #include "hvsa/io.h"
 #include "png_image.h"
 #include "render.h"
+#include "support/cli_run.h"
 #include "support/shapes.h"
 
 namespace fs = std::filesystem;
@@ -230,34 +231,11 @@ TEST(Render, SixtyThousandFacesInASecond) {
 
 // ---- hvsa render, run as a program ----
 
-std::string read_all(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using hvsa::test::read_all;
+using hvsa::test::RunResult;
 
-class RenderCli : public ::testing::Test {
+class RenderCli : public hvsa::test::CliTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("hvsa_render_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  struct RunResult {
-    int code;
-    std::string err;
-  };
-  RunResult run(const std::string& args) {
-    const std::string cmd = std::string(HVSA_CLI) + " " + args + " > /dev/null 2> " +
-                            (dir_ / "stderr").string() + " < /dev/null";
-    const int status = std::system(cmd.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), read_all(dir_ / "stderr")};
-  }
   // An approximate output directory of a 4x4-per-side cube.
   fs::path approximated() {
     const std::string mesh = (dir_ / "cube.off").string();
@@ -277,8 +255,6 @@ class RenderCli : public ::testing::Test {
     return found;
   }
   static Image decode(const fs::path& p) { return hvsa::cli::decode_png(read_all(p), p.string()); }
-
-  fs::path dir_;
 };
 
 TEST_F(RenderCli, DirectoryGivesOnePicturePerOutput) {
