@@ -65,16 +65,11 @@ void choose_seeds(VsaState& s, const std::vector<int>& forced) {
 }
 
 namespace {
-// Min-heap order with ties broken by face then proxy (packed in `key`), so
-// the flooding does not depend on the heap's internal layout.
-struct Later {
-  bool operator()(const FloodEntry& a, const FloodEntry& b) const {
-    return a.error != b.error ? a.error > b.error : a.key > b.key;
-  }
-};
 
-// The flooding proper, over an error function err(face, proxy).
-template <class Error>
+// The flooding proper, over an error function err(face, proxy). Polygons:
+// whether input polygons were cut into several triangles (otherwise a face
+// is its own polygon, and the sibling lists are skipped).
+template <bool Polygons, class Error>
 void flood_with(VsaState& s, Error&& err) {
   const int nf = s.num_faces(), k = s.num_proxies();
   s.label.assign(nf, -1);
@@ -85,19 +80,22 @@ void flood_with(VsaState& s, Error&& err) {
   // can never be the one that labels the face, so it is not queued at all.
   auto& queued = s.queued_error;
   queued.assign(nf, std::numeric_limits<double>::infinity());
-  const Later later;
   auto push_neighbours = [&](int f, int i) {
     for (int g : s.adjacency.of(f))
       if (s.label[g] < 0) {
         const double e = err(g, i);
         if (!(e < queued[g])) continue;
         queued[g] = e;
-        heap.push_back({e, (std::uint64_t(std::uint32_t(g)) << 32) | std::uint32_t(i)});
-        std::push_heap(heap.begin(), heap.end(), later);
+        heap.push({e, (std::uint64_t(std::uint32_t(g)) << 32) | std::uint32_t(i)});
       }
   };
   // A face is taken with all triangles of its input polygon.
   auto take = [&](int face, int proxy) {
+    if constexpr (!Polygons) {
+      s.label[face] = proxy;
+      push_neighbours(face, proxy);
+      return;
+    }
     for (int u : s.siblings(face))
       if (s.label[u] < 0) s.label[u] = proxy;
     for (int u : s.siblings(face)) push_neighbours(u, proxy);
@@ -109,9 +107,7 @@ void flood_with(VsaState& s, Error&& err) {
     if (s.seeds[i] >= 0 && s.label[s.seeds[i]] == i)
       for (int u : s.siblings(s.seeds[i])) push_neighbours(u, i);
   while (!heap.empty()) {
-    std::pop_heap(heap.begin(), heap.end(), later);
-    const FloodEntry e = heap.back();
-    heap.pop_back();
+    const FloodEntry e = heap.pop();
     const int face = int(e.key >> 32), proxy = int(e.key & 0xffffffffu);
     if (s.label[face] >= 0) continue;
     take(face, proxy);
@@ -131,6 +127,12 @@ void flood_with(VsaState& s, Error&& err) {
   }
 }
 
+template <class Error>
+void flood_with_any(VsaState& s, Error&& err) {
+  if (s.num_polygons == s.num_faces()) flood_with<false>(s, err);
+  else flood_with<true>(s, err);
+}
+
 }  // namespace
 
 void flood(VsaState& s) {
@@ -138,7 +140,7 @@ void flood(VsaState& s) {
   bool planes = true;
   for (const auto& p : s.proxies) planes = planes && type_of(p.shape) == ProxyType::Plane;
   if (!planes) {
-    flood_with(s, [&](int f, int i) { return s.cached_error(f, i); });
+    flood_with_any(s, [&](int f, int i) { return s.cached_error(f, i); });
     return;
   }
   // All planes (the planar engine, and the first phase of the hybrid one):
@@ -155,9 +157,9 @@ void flood(VsaState& s) {
   }
   const auto& F = s.faces;
   if (s.options.metric == Metric::L21) {
-    flood_with(s, [&](int f, int i) { return (F.normal[f] - normal[i]).squaredNorm() * F.area[f]; });
+    flood_with_any(s, [&](int f, int i) { return (F.normal[f] - normal[i]).squaredNorm() * F.area[f]; });
   } else {
-    flood_with(s, [&](int f, int i) {
+    flood_with_any(s, [&](int f, int i) {
       const auto& t = F.triangles[f];
       const Eigen::Vector3d& n = normal[i];
       return l2_error_from_distances(n.dot(F.positions[t[0]]) - offset[i],

@@ -6,17 +6,13 @@
 #include <vector>
 
 #include "detail/adjacency.h"
+#include "detail/flood_queue.h"
 #include "detail/random.h"
 #include "hvsa/approximate.h"
 #include "hvsa/face_data.h"
 #include "hvsa/fit.h"
 
 namespace hvsa::detail {
-
-struct FloodEntry {
-  double error;
-  std::uint64_t key;  ///< face << 32 | proxy
-};
 
 /// A region's proxy, with the L2,1 normal flip of paper §3 ("Modified
 /// Metrics"): N is negated for the whole region when most of its area
@@ -76,7 +72,7 @@ struct VsaState {
   int iterations = 0;
 
   // Reused work space: no allocation per face in the hot loops.
-  std::vector<FloodEntry> heap;
+  FloodQueue heap;
   std::vector<double> queued_error;
   std::vector<Eigen::Vector3d> plane_normal;  ///< flat copies for the planar flooding
   std::vector<double> plane_offset;
