@@ -64,15 +64,43 @@ ClosestOnCurve closest_on_extended_curve(std::span<const Eigen::Vector3d> contro
   // Start from the nearer end so that far segments are skipped at once.
   consider(control.front(), 0.0);
   consider(control.back(), 1.0);
-  for (int j = 0; j < segments; ++j) {
+  // Each segment lies in the convex hull of its Bézier points b0, b1, b2,
+  // so in a ball around their mean: |p - mid| - reach bounds its distance
+  // from below. The segment of least bound is solved first, and the others
+  // are skipped when their bound exceeds the best distance found (most are).
+  constexpr int kMaxSorted = 32;
+  struct Segment {
     Eigen::Vector3d b0, b1, b2;
-    bezier(control, j, b0, b1, b2);
-    // The segment lies in the convex hull of b0, b1, b2: skip it when a ball
-    // around them is farther than the best point so far.
-    const Eigen::Vector3d mid = (b0 + b1 + b2) / 3.0;
-    const double reach = std::sqrt(std::max({(b0 - mid).squaredNorm(), (b1 - mid).squaredNorm(),
-                                             (b2 - mid).squaredNorm()}));
-    if ((p - mid).norm() - reach > best.distance) continue;
+    double lower;
+  };
+  Segment seg[kMaxSorted];
+  const bool sorted = segments <= kMaxSorted;
+  int first = 0;
+  if (sorted) {
+    for (int j = 0; j < segments; ++j) {
+      Segment& q = seg[j];
+      bezier(control, j, q.b0, q.b1, q.b2);
+      const Eigen::Vector3d mid = (q.b0 + q.b1 + q.b2) / 3.0;
+      const double reach = std::sqrt(std::max({(q.b0 - mid).squaredNorm(), (q.b1 - mid).squaredNorm(),
+                                               (q.b2 - mid).squaredNorm()}));
+      q.lower = (p - mid).norm() - reach;
+      if (q.lower < seg[first].lower) first = j;
+    }
+  }
+  for (int visit = 0; visit < segments; ++visit) {
+    // `first`, then every other segment in order.
+    const int j = !sorted ? visit : visit == 0 ? first : visit <= first ? visit - 1 : visit;
+    Eigen::Vector3d b0, b1, b2;
+    if (sorted) {
+      if (seg[j].lower > best.distance) continue;
+      b0 = seg[j].b0, b1 = seg[j].b1, b2 = seg[j].b2;
+    } else {
+      bezier(control, j, b0, b1, b2);
+      const Eigen::Vector3d mid = (b0 + b1 + b2) / 3.0;
+      const double reach = std::sqrt(std::max({(b0 - mid).squaredNorm(), (b1 - mid).squaredNorm(),
+                                               (b2 - mid).squaredNorm()}));
+      if ((p - mid).norm() - reach > best.distance) continue;
+    }
     // b(u) = b0 + 2u e1 + u² e2, e1 = b1 - b0, e2 = b0 - 2 b1 + b2.
     const Eigen::Vector3d e1 = b1 - b0, e2 = b0 - 2 * b1 + b2, r = b0 - p;
     // g(u) = (b(u) - p)·b'(u)/2 = c3 u³ + c2 u² + c1 u + c0.
@@ -105,7 +133,10 @@ ClosestOnCurve closest_on_extended_curve(std::span<const Eigen::Vector3d> contro
         if ((gu < 0) == (glo < 0)) lo = u, glo = gu; else hi = u;
         const double d = dg(u);
         double next = d != 0 ? u - gu / d : 0.5 * (lo + hi);
-        if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);  // safeguard
+        // Safeguard: a Newton step leaving the bracket is replaced by
+        // bisection. The bracket is closed, since u itself has just become
+        // one of its ends and the converged step stays there.
+        if (!(next >= lo && next <= hi)) next = 0.5 * (lo + hi);
         if (std::abs(next - u) < 1e-15) { u = next; break; }
         u = next;
       }
