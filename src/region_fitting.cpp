@@ -2,6 +2,7 @@
 // Embedding"): every allowed type is fitted to a region, guided by L2, and the
 // one of least energy under the chosen metric is kept.
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <limits>
 
 #include <tbb/parallel_for.h>
@@ -18,6 +19,12 @@ namespace {
 constexpr double kRefitFraction = 0.05;
 // Fits in a row that may skip a blend that lost before (see fit_region).
 constexpr int kBlendSkips = 3;
+// A blend whose unrefined energy is within this factor of the best unrefined
+// fit is refined as well (see fit_region).
+constexpr double kBlendRefineFactor = 10.0;
+// Levenberg–Marquardt steps of a blend refined from the region's previous
+// blend (instead of FitOptions::blend_refine_iterations).
+constexpr int kWarmBlendIterations = 5;
 
 // Flip N for the region when most of its area disagrees with it.
 bool majority_flip(const VsaState& s, std::span<const int> faces, const Proxy& shape) {
@@ -87,6 +94,7 @@ RegionFit fit_region(const VsaState& s, std::span<const int> faces, const PlaneM
   // again, up to kBlendSkips fits in a row (it may drift away).
   bool blend_lost = false;
   int blend_skips = 0;
+  std::optional<RegionFit> runner_up;  // a blend that lost before refinement, but not by far
   if (s.allowed.blend && refine && normals_bend(s, faces)) {
     if (previous && previous->blend_lost && previous->blend_skips < kBlendSkips) {
       blend_lost = true;
@@ -96,6 +104,7 @@ RegionFit fit_region(const VsaState& s, std::span<const int> faces, const PlaneM
       if (auto blend = fit_blend(s.faces, faces, quick)) {
         RegionFit c = candidate(s, faces, std::move(*blend));
         if (c.energy < best.energy) best = std::move(c), blend_lost = false;
+        else if (c.energy < kBlendRefineFactor * best.energy) runner_up = std::move(c);
       }
     }
   }
@@ -105,10 +114,16 @@ RegionFit fit_region(const VsaState& s, std::span<const int> faces, const PlaneM
   if (refine && s.options.fit.refine) {
     // The region's previous proxy, when of the winning type, is often the
     // better start (it was refined to nearly the same faces).
+    FitOptions fit = s.options.fit;
     if (previous && previous->shape.index() == best.proxy.shape.index() &&
         type_of(best.proxy.shape) != ProxyType::Plane) {
       RegionFit start = candidate(s, faces, previous->shape);
-      if (start.energy < best.energy) best = std::move(start);
+      if (start.energy < best.energy) {
+        best = std::move(start);
+        // A blend refined to nearly these faces needs few more steps; the
+        // next fit goes on from where this one stops.
+        fit.blend_refine_iterations = std::min(fit.blend_refine_iterations, kWarmBlendIterations);
+      }
     }
     std::optional<RegionFit> refined;
     if (const auto* sphere = std::get_if<Sphere>(&best.proxy.shape)) {
@@ -116,10 +131,20 @@ RegionFit fit_region(const VsaState& s, std::span<const int> faces, const PlaneM
     } else if (const auto* cyl = std::get_if<Cylinder>(&best.proxy.shape)) {
       refined = candidate(s, faces, refine_cylinder(s.faces, faces, *cyl, s.options.fit));
     } else if (const auto* blend = std::get_if<Blend>(&best.proxy.shape)) {
-      if (auto b = refine_blend(s.faces, faces, *blend, s.options.fit))
+      if (auto b = refine_blend(s.faces, faces, *blend, fit))
         refined = candidate(s, faces, std::move(*b));
     }
     if (refined && refined->energy <= best.energy) best = *refined;
+    // The unrefined blend is a crude start: on exact fillets refinement
+    // lowers its energy 5-12 times (the quadratic B-spline path through
+    // window centres is only approximate), far more than it lowers a sphere's
+    // or a cylinder's, so a blend that lost by less than that is refined too
+    // and compared refined against refined.
+    if (runner_up)
+      if (auto b = refine_blend(s.faces, faces, std::get<Blend>(runner_up->proxy.shape), s.options.fit)) {
+        RegionFit c = candidate(s, faces, std::move(*b));
+        if (c.energy < best.energy) best = std::move(c), blend_lost = false;
+      }
   }
   if (!std::isfinite(best.energy)) best.energy = energy_of(s, faces, best.proxy);
   best.proxy.blend_lost = blend_lost;

@@ -39,15 +39,7 @@ hvsa_test(distance_test support/shapes.cpp)
 hvsa_test(remesh_test support/shapes.cpp support/cad_shapes.cpp)
 target_link_libraries(distance_test PRIVATE TBB::tbb)
 hvsa_test(cli_test support/shapes.cpp)
-# Known failure, kept visible: under L2 the fillet ring of filleted_boss ends
-# up a sphere band (94.3 % of the area right, the bar is 95 %). It runs as
-# its own CTest test that is expected to fail, so that a fix shows up as a
-# failure to update here rather than passing unnoticed.
-hvsa_test(structure_test support/shapes.cpp support/cad_shapes.cpp
-          FILTER "-Cad/StructureRecovery.PatchesFoundWithTheirTypes/filleted_boss_L2")
-add_test(NAME known_failure.structure_filleted_boss_L2
-         COMMAND structure_test --gtest_filter=Cad/StructureRecovery.PatchesFoundWithTheirTypes/filleted_boss_L2)
-set_tests_properties(known_failure.structure_filleted_boss_L2 PROPERTIES WILL_FAIL TRUE LABELS known_failure)
+hvsa_test(structure_test support/shapes.cpp support/cad_shapes.cpp)
 target_link_libraries(cli_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(cli_test hvsa_cli)
 # The renderer is part of the CLI, not of the library: its sources are

@@ -437,9 +437,10 @@ TEST_P(StructureRecovery, PatchesFoundWithTheirTypes) {
   //    plane on one facet column; tolerance 1e-6 finds the true partition.
   //  - ball_ended_rod L2 (9 %): two blends whose control polygons fold back
   //    at the ends (so each tube ends in a ball) cover cylinder + caps.
-  //  - filleted_boss L2 (94.3 %): the fillet ring is typed sphere; the open
-  //    blend trajectory leaves a gap of ~40 degrees in the ring, and the
-  //    unrefined blend used to rank the candidates loses to a sphere.
+  //  - filleted_boss L2 (94.3 %, until the blend was refined whenever its
+  //    unrefined fit lost by less than a factor 10): the fillet ring was
+  //    typed sphere, as the crude unrefined blend lost the ranking to a
+  //    sphere that the refined blend beats.
   EXPECT_GE(fraction, 0.95) << c.shape << " with " << metric_name << ": " << mistyped
                             << " patches mis-typed, " << poorly_covered << " poorly covered";
 }
