@@ -53,56 +53,59 @@ Eigen::Vector3d curve_derivative(std::span<const Eigen::Vector3d> control, doubl
   return (2 * (1 - u) * (b1 - b0) + 2 * u * (b2 - b1)) * segments;
 }
 
-ClosestOnCurve closest_on_extended_curve(std::span<const Eigen::Vector3d> control,
-                                         const Eigen::Vector3d& p) {
+ExtendedCurve::ExtendedCurve(std::span<const Eigen::Vector3d> control) {
   const int segments = static_cast<int>(control.size()) - 2;
-  ClosestOnCurve best{control[0], 0.0, std::numeric_limits<double>::infinity()};
+  Segment* out = local_;
+  if (segments > kLocal) {
+    more_.resize(segments);
+    out = more_.data();
+  }
+  segments_ = out;
+  num_segments_ = segments;
+  for (int j = 0; j < segments; ++j) {
+    Eigen::Vector3d b0, b1, b2;
+    bezier(control, j, b0, b1, b2);
+    Segment& q = out[j];
+    q.b0 = b0, q.e1 = b1 - b0, q.e2 = b0 - 2 * b1 + b2;
+    // The segment lies in the convex hull of b0, b1, b2, so in this ball.
+    q.mid = (b0 + b1 + b2) / 3.0;
+    q.reach = std::sqrt(std::max({(b0 - q.mid).squaredNorm(), (b1 - q.mid).squaredNorm(),
+                                  (b2 - q.mid).squaredNorm()}));
+  }
+  front_ = control.front(), back_ = control.back();
+  front_dir_ = control[0] - control[1];
+  back_dir_ = control.back() - control[control.size() - 2];
+}
+
+ClosestOnCurve ExtendedCurve::closest(const Eigen::Vector3d& p) const {
+  const int segments = num_segments_;
+  ClosestOnCurve best{front_, 0.0, std::numeric_limits<double>::infinity()};
   auto consider = [&](const Eigen::Vector3d& q, double t) {
     const double d = (q - p).norm();
     if (d < best.distance) best = {q, t, d};
   };
-  // Start from the nearer end so that far segments are skipped at once.
-  consider(control.front(), 0.0);
-  consider(control.back(), 1.0);
-  // Each segment lies in the convex hull of its Bézier points b0, b1, b2,
-  // so in a ball around their mean: |p - mid| - reach bounds its distance
-  // from below. The segment of least bound is solved first, and the others
-  // are skipped when their bound exceeds the best distance found (most are).
-  constexpr int kMaxSorted = 32;
-  struct Segment {
-    Eigen::Vector3d b0, b1, b2;
-    double lower;
-  };
-  Segment seg[kMaxSorted];
-  const bool sorted = segments <= kMaxSorted;
+  consider(front_, 0.0);
+  consider(back_, 1.0);
+  // |p - mid| - reach bounds a segment's distance from below: the segment of
+  // least bound is solved first, and the others are skipped when their bound
+  // exceeds the best distance found (most are). Bounds of up to kSorted
+  // segments are kept on the stack; beyond, segments are taken in order.
+  constexpr int kSorted = 32;
+  double lower[kSorted];
+  const bool sorted = segments <= kSorted;
   int first = 0;
-  if (sorted) {
+  if (sorted)
     for (int j = 0; j < segments; ++j) {
-      Segment& q = seg[j];
-      bezier(control, j, q.b0, q.b1, q.b2);
-      const Eigen::Vector3d mid = (q.b0 + q.b1 + q.b2) / 3.0;
-      const double reach = std::sqrt(std::max({(q.b0 - mid).squaredNorm(), (q.b1 - mid).squaredNorm(),
-                                               (q.b2 - mid).squaredNorm()}));
-      q.lower = (p - mid).norm() - reach;
-      if (q.lower < seg[first].lower) first = j;
+      lower[j] = (p - segments_[j].mid).norm() - segments_[j].reach;
+      if (lower[j] < lower[first]) first = j;
     }
-  }
   for (int visit = 0; visit < segments; ++visit) {
     // `first`, then every other segment in order.
     const int j = !sorted ? visit : visit == 0 ? first : visit <= first ? visit - 1 : visit;
-    Eigen::Vector3d b0, b1, b2;
-    if (sorted) {
-      if (seg[j].lower > best.distance) continue;
-      b0 = seg[j].b0, b1 = seg[j].b1, b2 = seg[j].b2;
-    } else {
-      bezier(control, j, b0, b1, b2);
-      const Eigen::Vector3d mid = (b0 + b1 + b2) / 3.0;
-      const double reach = std::sqrt(std::max({(b0 - mid).squaredNorm(), (b1 - mid).squaredNorm(),
-                                               (b2 - mid).squaredNorm()}));
-      if ((p - mid).norm() - reach > best.distance) continue;
-    }
-    // b(u) = b0 + 2u e1 + u² e2, e1 = b1 - b0, e2 = b0 - 2 b1 + b2.
-    const Eigen::Vector3d e1 = b1 - b0, e2 = b0 - 2 * b1 + b2, r = b0 - p;
+    const Segment& q = segments_[j];
+    const double bound = sorted ? lower[j] : (p - q.mid).norm() - q.reach;
+    if (bound > best.distance) continue;
+    const Eigen::Vector3d &b0 = q.b0, &e1 = q.e1, &e2 = q.e2, r = b0 - p;
     // g(u) = (b(u) - p)·b'(u)/2 = c3 u³ + c2 u² + c1 u + c0.
     const double c3 = e2.dot(e2), c2 = 3 * e1.dot(e2), c1 = 2 * e1.dot(e1) + r.dot(e2),
                  c0 = r.dot(e1);
@@ -144,10 +147,9 @@ ClosestOnCurve closest_on_extended_curve(std::span<const Eigen::Vector3d> contro
     }
   }
   // Rays along the end tangents.
-  const Eigen::Vector3d t0 = control[0] - control[1], t1 = control.back() - control[control.size() - 2];
   for (int end = 0; end < 2; ++end) {
-    const Eigen::Vector3d& o = end == 0 ? control.front() : control.back();
-    const Eigen::Vector3d& d = end == 0 ? t0 : t1;
+    const Eigen::Vector3d& o = end == 0 ? front_ : back_;
+    const Eigen::Vector3d& d = end == 0 ? front_dir_ : back_dir_;
     const double len2 = d.squaredNorm();
     if (!(len2 > 0)) continue;
     const double s = (p - o).dot(d) / len2;
@@ -155,6 +157,11 @@ ClosestOnCurve closest_on_extended_curve(std::span<const Eigen::Vector3d> contro
     if (s > 0) consider(o + s * d, end == 0 ? -s / (2 * segments) : 1 + s / (2 * segments));
   }
   return best;
+}
+
+ClosestOnCurve closest_on_extended_curve(std::span<const Eigen::Vector3d> control,
+                                         const Eigen::Vector3d& p) {
+  return ExtendedCurve(control).closest(p);
 }
 
 }  // namespace hvsa::detail

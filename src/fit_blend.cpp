@@ -100,8 +100,9 @@ double curve_residual(const std::vector<Eigen::Vector3d>& g, const std::vector<d
                       std::vector<double>& t, const std::vector<Eigen::Vector3d>& control) {
   // Corrected parameters: closest point on the curve, so that g − h(t) ⟂ h′(t).
   double e = 0;
+  const detail::ExtendedCurve curve(control);
   for (std::size_t i = 0; i < g.size(); ++i) {
-    const auto c = detail::closest_on_extended_curve(control, g[i]);
+    const auto c = curve.closest(g[i]);
     t[i] = std::clamp(c.t, 0.0, 1.0);
     e += w[i] * c.distance * c.distance;
   }
@@ -167,8 +168,9 @@ void refine_blend(Blend& b, const std::vector<Eigen::Vector3d>& x, const std::ve
   const double fair = 1e-2 * wsum / nc;
   auto cost_of = [&](const Blend& c, std::vector<detail::ClosestOnCurve>& f) {
     double e = 0;
+    const detail::ExtendedCurve curve(c.control);
     for (std::size_t i = 0; i < x.size(); ++i) {
-      f[i] = detail::closest_on_extended_curve(c.control, x[i]);
+      f[i] = curve.closest(x[i]);
       const double d = f[i].distance - c.radius;
       e += w[i] * d * d;
     }

@@ -135,13 +135,15 @@ RegionFit fit_region(const VsaState& s, std::span<const int> faces, const PlaneM
         refined = candidate(s, faces, std::move(*b));
     }
     if (refined && refined->energy <= best.energy) best = *refined;
+    FitOptions runner_fit = s.options.fit;
+    runner_fit.blend_refine_iterations = std::min(runner_fit.blend_refine_iterations, kWarmBlendIterations);
     // The unrefined blend is a crude start: on exact fillets refinement
     // lowers its energy 5-12 times (the quadratic B-spline path through
     // window centres is only approximate), far more than it lowers a sphere's
     // or a cylinder's, so a blend that lost by less than that is refined too
     // and compared refined against refined.
     if (runner_up)
-      if (auto b = refine_blend(s.faces, faces, std::get<Blend>(runner_up->proxy.shape), s.options.fit)) {
+      if (auto b = refine_blend(s.faces, faces, std::get<Blend>(runner_up->proxy.shape), runner_fit)) {
         RegionFit c = candidate(s, faces, std::move(*b));
         if (c.energy < best.energy) best = std::move(c), blend_lost = false;
       }

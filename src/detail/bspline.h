@@ -31,4 +31,29 @@ struct ClosestOnCurve {
 ClosestOnCurve closest_on_extended_curve(std::span<const Eigen::Vector3d> control,
                                          const Eigen::Vector3d& p);
 
+/// The same search for many points on one curve: the Bézier segments, their
+/// bounding balls and the end rays are computed once.
+class ExtendedCurve {
+ public:
+  explicit ExtendedCurve(std::span<const Eigen::Vector3d> control);
+  ExtendedCurve(const ExtendedCurve&) = delete;  // segments_ may point into local_
+  ExtendedCurve& operator=(const ExtendedCurve&) = delete;
+  ClosestOnCurve closest(const Eigen::Vector3d& p) const;
+
+ private:
+  struct Segment {
+    Eigen::Vector3d b0, e1, e2;  ///< b(u) = b0 + 2u e1 + u² e2
+    Eigen::Vector3d mid;         ///< centre of a ball holding the segment
+    double reach;                ///< its radius
+  };
+  // Curves of up to kLocal segments (every fitted blend) keep them here, so
+  // that a single query allocates nothing.
+  static constexpr int kLocal = 16;
+  Segment local_[kLocal];
+  std::vector<Segment> more_;
+  const Segment* segments_ = nullptr;
+  int num_segments_ = 0;
+  Eigen::Vector3d front_, back_, front_dir_, back_dir_;
+};
+
 }  // namespace hvsa::detail
