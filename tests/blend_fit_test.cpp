@@ -154,6 +154,33 @@ TEST(BSpline, ClosestPointMatchesDenseSampling) {
   }
 }
 
+// Long control polygons take the other storage and visiting paths of
+// ExtendedCurve (more than 16 and more than 32 segments).
+TEST(BSpline, ClosestPointOnLongCurvesMatchesDenseSampling) {
+  for (int n : {18, 40}) {
+    std::vector<Vector3d> P;
+    for (int i = 0; i < n; ++i) P.emplace_back(0.3 * i, std::sin(0.7 * i), 0.2 * std::cos(1.3 * i));
+    const detail::ExtendedCurve curve(P);
+    std::mt19937 rng(n);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (int trial = 0; trial < 100; ++trial) {
+      const Vector3d p(0.3 * (n - 1) * (u(rng) + 1) / 2, 2 * u(rng), 2 * u(rng));
+      double brute = INFINITY;
+      for (int i = 0; i <= 40000; ++i) brute = std::min(brute, (detail::curve_point(P, i / 40000.0) - p).norm());
+      for (int e = 0; e < 2; ++e) {
+        const Vector3d o = e ? P.back() : P.front();
+        const Vector3d d = e ? Vector3d(P[n - 1] - P[n - 2]) : Vector3d(P[0] - P[1]);
+        brute = std::min(brute, (o + std::max(0.0, (p - o).dot(d) / d.squaredNorm()) * d - p).norm());
+      }
+      const auto c = curve.closest(p);
+      EXPECT_LE(c.distance, brute + 1e-9) << "n " << n << " trial " << trial;
+      EXPECT_GT(c.distance, brute - 1e-3);  // sampling resolution
+      EXPECT_NEAR((c.point - p).norm(), c.distance, 1e-12);
+      EXPECT_EQ(c.distance, detail::closest_on_extended_curve(P, p).distance);
+    }
+  }
+}
+
 TEST(BlendFit, RecoversAParabolaFillet) {
   const double r = 0.2;
   const Mesh m = parabola_fillet(0.3, r, 120, 12);
