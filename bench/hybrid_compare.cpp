@@ -41,10 +41,12 @@ struct Run {
   double seconds;
 };
 
-Run run(const hvsa::Mesh& mesh, int k, hvsa::Metric metric, bool hybrid, int repeat) {
+Run run(const hvsa::Mesh& mesh, int k, hvsa::Metric metric, bool hybrid, int repeat,
+        int teleport_batch = 0) {
   hvsa::Options o;
   o.proxies = k;
   o.metric = metric;
+  o.teleport_batch = teleport_batch;
   if (!hybrid) o.primitives = {true, false, false, false};
   std::vector<double> times;
   Run r;
@@ -68,14 +70,15 @@ std::string types(const hvsa::Result& r) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  int repeat = 1;
+  int repeat = 1, batch = 4;
   std::string output;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--repeat" && i + 1 < argc) repeat = std::max(1, std::atoi(argv[++i]));
     else if (a == "--output" && i + 1 < argc) output = argv[++i];
+    else if (a == "--teleport-batch" && i + 1 < argc) batch = std::max(0, std::atoi(argv[++i]));
     else {
-      std::fprintf(stderr, "usage: hybrid_compare [--repeat N] [--output FILE]\n");
+      std::fprintf(stderr, "usage: hybrid_compare [--repeat N] [--output FILE] [--teleport-batch B (0: skip)]\n");
       return 2;
     }
   }
@@ -84,25 +87,36 @@ int main(int argc, char** argv) {
                                  {"rocker-arm.off", 30},      {"rocker-arm.off", 200},
                                  {"bunny00.off", 30},         {"bunny00.off", 200}};
   std::ostringstream md;
+  if (batch > 0)
+    md << "Batched: the hybrid run again with `Options::teleport_batch = " << batch
+       << "` (`--teleport-batch " << batch << "`: the first teleports of each phase in batches of k/"
+       << batch << ", halved when one fails), as ratios to the default hybrid run.\n\n";
   md << "| mesh | faces | k | metric | planar E | hybrid E | hybrid/planar E | planar s | hybrid s "
-        "| hybrid/planar t | hybrid types p/s/c/b |\n|---|---:|---:|---|---:|---:|---:|---:|---:|---:|---|\n";
+        "| hybrid/planar t | hybrid types p/s/c/b | batched/hybrid E | batched/hybrid t |\n"
+        "|---|---:|---:|---|---:|---:|---:|---:|---:|---:|---|---:|---:|\n";
   for (const Row& row : rows) {
     const std::string path = find(row.file);
     if (path.empty()) {
       std::fprintf(stderr, "missing: %s\n", row.file.c_str());
-      md << "| " << row.file << " | | " << row.k << " | | missing | | | | | | |\n";
+      md << "| " << row.file << " | | " << row.k << " | | missing | | | | | | | | |\n";
       continue;
     }
     const hvsa::Mesh mesh = hvsa::read_mesh(path);
     for (hvsa::Metric metric : {hvsa::Metric::L2, hvsa::Metric::L21}) {
       const Run p = run(mesh, row.k, metric, false, repeat);
       const Run h = run(mesh, row.k, metric, true, repeat);
+      char batched[64] = " | |";
+      if (batch > 0) {
+        const Run b = run(mesh, row.k, metric, true, repeat, batch);
+        std::snprintf(batched, sizeof batched, " %.3f | %.2f |", b.result.energy / h.result.energy,
+                      b.seconds / h.seconds);
+      }
       char line[512];
       std::snprintf(line, sizeof line,
-                    "| %s | %zu | %d | %s | %.6g | %.6g | %.3f | %.3f | %.3f | %.2f | %s |\n",
+                    "| %s | %zu | %d | %s | %.6g | %.6g | %.3f | %.3f | %.3f | %.2f | %s |%s\n",
                     row.file.c_str(), mesh.num_faces(), row.k, metric == hvsa::Metric::L2 ? "L2" : "L2,1",
                     p.result.energy, h.result.energy, h.result.energy / p.result.energy, p.seconds,
-                    h.seconds, h.seconds / p.seconds, types(h.result).c_str());
+                    h.seconds, h.seconds / p.seconds, types(h.result).c_str(), batched);
       md << line;
       std::fputs(line, stdout);
       std::fflush(stdout);

@@ -40,8 +40,17 @@ Result approximate(const Mesh& mesh, const Options& options) {
     const int it0 = vsa.iterations();
     converged = vsa.run_to_convergence(options.max_iterations);
     const auto b = Clock::now();
-    int kept = 0;
-    for (int n = 0, failures = 0; n < attempts && failures < 3; ++n) {
+    int kept = 0, n = 0;
+    // Batches first (one convergence judges many teleports), halved when one
+    // fails, then single teleports.
+    if (options.teleport_batch > 0) {
+      for (int m = vsa.num_proxies() / options.teleport_batch; m >= 2 && n < attempts; ++n) {
+        const int got = vsa.teleport(m);
+        kept += got;
+        if (got == 0) m /= 2;
+      }
+    }
+    for (int failures = 0; n < attempts && failures < 3; ++n) {
       const bool ok = vsa.teleport();
       kept += ok;
       failures = ok ? 0 : failures + 1;

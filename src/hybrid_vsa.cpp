@@ -199,22 +199,30 @@ bool HybridVsa::run_to_convergence(int max_iterations) {
   return impl_->converge(max_iterations, true);
 }
 
-bool HybridVsa::teleport() {
+bool HybridVsa::teleport() { return teleport(1) > 0; }
+
+int HybridVsa::teleport(int count) {
   Impl& im = *impl_;
   VsaState& s = im.s;
   const int k = s.num_proxies();
-  if (k < 2) return false;
+  if (k < 2 || count < 1) return 0;
   detail::accumulate_moments(s);
-  const std::vector<int> count = detail::polygons_per_region(s);
+  const std::vector<int> faces_in = detail::polygons_per_region(s);
 
-  // Worst region (with at least two faces) and its worst face.
-  int worst = -1;
+  // The `count` worst regions (with at least two faces), worst first.
+  std::vector<int> worst;
   for (int i = 0; i < k; ++i)
-    if (count[i] >= 2 && (worst < 0 || s.region_energy[i] > s.region_energy[worst])) worst = i;
-  if (worst < 0 || !(s.region_energy[worst] > 0)) return false;
-  const int worst_face = detail::worst_face(s, worst);
+    if (faces_in[i] >= 2 && s.region_energy[i] > 0) worst.push_back(i);
+  const std::size_t n_worst = std::min<std::size_t>(worst.size(), count);
+  std::partial_sort(worst.begin(), worst.begin() + n_worst, worst.end(), [&](int a, int b) {
+    return s.region_energy[a] > s.region_energy[b] || (s.region_energy[a] == s.region_energy[b] && a < b);
+  });
+  worst.resize(n_worst);
+  if (worst.empty()) return 0;
+  std::vector<char> is_worst(k, 0);
+  for (int w : worst) is_worst[w] = 1;
 
-  // Adjacent pair of smallest merge cost, the worst region excluded.
+  // Adjacent pairs, the worst regions excluded.
   std::vector<std::pair<int, int>> pairs;
   for (int f = 0; f < s.num_faces(); ++f)
     for (int g : s.adjacency.of(f)) {
@@ -223,18 +231,19 @@ bool HybridVsa::teleport() {
     }
   std::sort(pairs.begin(), pairs.end());
   pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
-  // Beyond planes the merge cost needs a fit of the union (Pratt only, no
-  // refinement: it ranks pairs, the teleport itself is then measured).
-  const bool hybrid = s.allowed.sphere || s.allowed.cylinder || s.allowed.blend;
-  std::vector<int> offsets, region_faces;
-  if (hybrid) detail::faces_by_region(s, offsets, region_faces);
   std::vector<std::pair<int, int>> candidates;
   for (auto [a, b] : pairs) {
-    if (a == worst || b == worst) continue;
+    if (is_worst[a] || is_worst[b]) continue;
     if (std::find(im.rejected.begin(), im.rejected.end(), std::make_pair(a, b)) != im.rejected.end())
       continue;
     candidates.emplace_back(a, b);
   }
+  // Merge cost: the energy of the union's best fit. Beyond the planar phase
+  // that needs a fit of the union (Pratt only, no refinement: it ranks
+  // pairs, the teleport itself is then measured).
+  const bool hybrid = im.hybrid();
+  std::vector<int> offsets, region_faces;
+  if (hybrid) detail::faces_by_region(s, offsets, region_faces);
   std::vector<double> merged(candidates.size());
   for (std::size_t j = 0; j < candidates.size(); ++j) {
     const auto [a, b] = candidates[j];
@@ -268,30 +277,46 @@ bool HybridVsa::teleport() {
       merged[todo[t]] = std::min(merged[todo[t]], fitted[t]);
     }
   }
-  int bi = -1, bj = -1;
-  double best_cost = std::numeric_limits<double>::infinity();
-  for (std::size_t j = 0; j < candidates.size(); ++j) {
+  // Cheapest disjoint pairs, matched with the worst regions in order; a
+  // merge is used only while it costs less than the region it frees a proxy
+  // for holds (else nothing is to win).
+  std::vector<std::size_t> order(candidates.size());
+  for (std::size_t j = 0; j < order.size(); ++j) order[j] = j;
+  auto cost = [&](std::size_t j) {
+    return merged[j] - s.region_energy[candidates[j].first] - s.region_energy[candidates[j].second];
+  };
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return cost(x) < cost(y); });
+  std::vector<char> used(k, 0);
+  struct Move { int keep, freed, worst_face; };
+  std::vector<Move> moves;
+  for (std::size_t j : order) {
+    if (moves.size() == worst.size()) break;
     const auto [a, b] = candidates[j];
-    const double cost = merged[j] - s.region_energy[a] - s.region_energy[b];
-    if (cost < best_cost) best_cost = cost, bi = a, bj = b;
+    if (used[a] || used[b]) continue;
+    if (cost(j) >= s.region_energy[worst[moves.size()]]) break;
+    used[a] = used[b] = 1;
+    moves.push_back({a, b, -1});
   }
-  if (bi < 0) return false;
-  // Merging costs more than the worst region holds: nothing to win.
-  if (best_cost >= s.region_energy[worst]) return false;
+  if (moves.empty()) return 0;
+  for (std::size_t m = 0; m < moves.size(); ++m) moves[m].worst_face = detail::worst_face(s, worst[m]);
 
   ++im.teleports_tried;
   Impl::Snapshot before = im.snapshot();
-  for (int& l : s.label)
-    if (l == bj) l = bi;
+  std::vector<int> into(k);
+  for (int i = 0; i < k; ++i) into[i] = i;
+  for (const Move& m : moves) into[m.freed] = m.keep;
+  for (int& l : s.label) l = into[l];
   s.face_error_valid = false;
   detail::fit_proxies(s);
   std::vector<int> forced(k, -1);
-  forced[bj] = worst_face;
-  Plane p;
-  p.point = s.faces.barycenter[worst_face];
-  p.normal = s.faces.normal[worst_face].squaredNorm() > 0 ? s.faces.normal[worst_face]
-                                                           : Eigen::Vector3d::UnitZ();
-  s.proxies[bj] = {p, false};
+  for (const Move& m : moves) {
+    forced[m.freed] = m.worst_face;
+    Plane p;
+    p.point = s.faces.barycenter[m.worst_face];
+    p.normal = s.faces.normal[m.worst_face].squaredNorm() > 0 ? s.faces.normal[m.worst_face]
+                                                               : Eigen::Vector3d::UnitZ();
+    s.proxies[m.freed] = {p, false};
+  }
   detail::choose_seeds(s, forced);
   detail::flood(s);
   detail::fit_proxies(s);
@@ -299,15 +324,16 @@ bool HybridVsa::teleport() {
   ++s.iterations;
   im.converge(im.teleport_iterations(), false);
   if (s.energy < before.energy * (1.0 - 1e-12)) {
-    ++im.teleports;
+    im.teleports += static_cast<int>(moves.size());
     s.history.push_back(s.energy);
     im.rejected.clear();
     im.report("teleport");
-    return true;
+    return static_cast<int>(moves.size());
   }
   im.restore(std::move(before));
-  im.rejected.emplace_back(bi, bj);
-  return false;
+  // A single move that failed is not tried again until something changes.
+  if (moves.size() == 1) im.rejected.emplace_back(moves[0].keep, moves[0].freed);
+  return 0;
 }
 
 int HybridVsa::num_proxies() const { return impl_->s.num_proxies(); }

@@ -243,6 +243,39 @@ INSTANTIATE_TEST_SUITE_P(
                       RealCase{"couplingdown.off", 40, Metric::L2, Seeding::Hierarchical},
                       RealCase{"anchor_dense.off", 30, Metric::L21, Seeding::Farthest}));
 
+TEST(Partition, BatchedTeleportsKeepAllOrNothing) {
+  // teleport(count) either lowers the energy with every move kept, or leaves
+  // the partition exactly as it was; k regions, all connected, either way.
+  const Mesh m = load("fandisk.off");
+  for (const int count : {2, 8, 30}) {
+    Options o = planar(150);
+    HybridVsa vsa(m, o);
+    vsa.initialize_seeds();
+    vsa.run_to_convergence(o.max_iterations);
+    const double before = vsa.energy();
+    const std::vector<int> labels = vsa.labels();
+    const int kept = vsa.teleport(count);
+    EXPECT_GE(kept, 0);
+    EXPECT_LE(kept, count);
+    if (kept > 0) {
+      EXPECT_LT(vsa.energy(), before) << count;
+    } else {
+      EXPECT_EQ(vsa.energy(), before) << count;
+      EXPECT_EQ(vsa.labels(), labels) << count;
+    }
+    expect_valid_partition(m, vsa.result(), 150, o.metric);
+  }
+  // Through approximate(), batches first then single teleports.
+  for (const Metric metric : {Metric::L21, Metric::L2}) {
+    Options o = planar(150);
+    o.metric = metric;
+    o.teleport_batch = 8;
+    const Result r = approximate(m, o);
+    expect_valid_partition(m, r, 150, metric);
+    EXPECT_GT(r.teleports, 0);
+  }
+}
+
 TEST(Partition, PolygonsStayWholeAndCountAsOneFace) {
   // A cube of 24 quads, each cut into two triangles: regions are made of
   // whole quads, and k counts quads (regression: k was checked against

@@ -33,6 +33,7 @@ struct ApproximateArgs {
   int max_iters = 200;
   double tol = 1e-4;
   int teleports = -1;
+  int teleport_batch = hvsa::Options{}.teleport_batch;
   int relaxations = hvsa::Options{}.relaxations, teleport_iterations = hvsa::Options{}.teleport_iterations;
   int patience = hvsa::Options{}.patience;
   double hybrid_tol = hvsa::Options{}.hybrid_tolerance;
@@ -138,6 +139,7 @@ int run_approximate(const ApproximateArgs& a) {
   opt.max_iterations = a.max_iters;
   opt.tolerance = a.tol;
   opt.max_teleports = a.teleports;
+  opt.teleport_batch = a.teleport_batch;
   opt.relaxations = a.relaxations;
   opt.teleport_iterations = a.teleport_iterations;
   opt.patience = a.patience;
@@ -258,6 +260,7 @@ void write_outputs(const ApproximateArgs& a, const hvsa::Options& opt, const hvs
                    {"tol", opt.tolerance},
                    {"relaxations", opt.relaxations},
                    {"max_teleports", opt.max_teleports},
+                   {"teleport_batch", opt.teleport_batch},
                    {"teleport_iterations", opt.teleport_iterations},
                    {"patience", opt.patience},
                    {"hybrid_tol", opt.hybrid_tolerance},
@@ -340,6 +343,11 @@ Command add_approximate_command(CLI::App& parent) {
   approx->add_option("--teleports", a.teleports,
                      "Teleport attempts after convergence (-1: up to k; 0: none)")
       ->check(at_least(-1))
+      ->capture_default_str();
+  approx->add_option("--teleport-batch", a.teleport_batch,
+                     "First teleports go in batches of k / this, judged together and halved "
+                     "when a batch fails (0: one at a time)")
+      ->check(at_least(0))
       ->capture_default_str();
   approx->add_option("--relaxations", a.relaxations,
                      "Lloyd iterations after each seeding round")

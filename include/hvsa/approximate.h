@@ -43,6 +43,7 @@ struct Options {
   double tolerance = 1e-4;                 ///< stop when |E_{t-1} - E_t| <= tolerance * E_{t-1}
   int relaxations = 2;                     ///< Lloyd iterations after each seeding round
   int max_teleports = -1;                  ///< teleport attempts per phase; -1 = up to k, 0 = none
+  int teleport_batch = 0;                  ///< > 0: first batch of k / teleport_batch teleports (0: one at a time)
   int teleport_iterations = 4;             ///< Lloyd iterations that judge a teleport (>= 1)
   int patience = 2;                        ///< Lloyd steps without a new lowest energy before stopping
   /// The same three for the phases with spheres, cylinders and blends. They
@@ -126,6 +127,10 @@ class HybridVsa {
   /// freed proxy at the worst face of the worst region, then converges; kept
   /// only when the energy falls. Returns whether it was kept.
   bool teleport();
+  /// Up to `count` teleports at once: the cheapest disjoint merges free
+  /// proxies for the `count` worst regions, then one convergence judges them
+  /// all together. Returns how many were kept (0 or all of them).
+  int teleport(int count);
 
   int num_proxies() const;
   double energy() const;
