@@ -259,7 +259,12 @@ class StructurePolicy {
         if (!pr) continue;
         const Eigen::Vector3d samples[] = {c[0], c[1], c[2], 0.5 * (c[0] + c[1]), 0.5 * (c[1] + c[2]),
                                            0.5 * (c[2] + c[0]), (c[0] + c[1] + c[2]) / 3.0};
-        for (const auto& s : samples) {
+        // The distance from a plane is affine, so its largest magnitude over
+        // a triangle is at a corner; curved proxies need the inner samples
+        // (a chord's midpoint lies inside a sphere).
+        const int used = std::holds_alternative<Plane>(*pr) ? 3 : 7;
+        for (int j = 0; j < used; ++j) {
+          const Eigen::Vector3d& s = samples[j];
           const double dist = std::abs(signed_distance(*pr, s));
           if (std::isfinite(dist)) worst = std::max(worst, dist);
         }
