@@ -186,6 +186,8 @@ class StructurePolicy {
   template <typename Profile>
   boost::optional<Point> operator()(const Profile& profile) const {
     const Decision d = decide(profile);
+    // CGAL asks for the cost right after the placement of the same profile.
+    last_ = {true, profile.v0(), profile.v1(), profile.p0(), profile.p1(), d};
     if (!d.allowed) return {};
     return to_point(d.position);
   }
@@ -195,7 +197,10 @@ class StructurePolicy {
   boost::optional<double> operator()(const Profile& profile,
                                      const boost::optional<Point>& placement) const {
     if (!placement) return {};
-    const Decision d = decide(profile);
+    const bool same = last_.valid && last_.v0 == profile.v0() && last_.v1 == profile.v1() &&
+                      last_.p0 == profile.p0() && last_.p1 == profile.p1();
+    last_.valid = false;
+    const Decision d = same ? last_.decision : decide(profile);
     if (!d.allowed) return {};
     const Eigen::Matrix4d q = quadric(profile);
     const Eigen::Vector4d p(placement->x(), placement->y(), placement->z(), 1.0);
@@ -215,6 +220,15 @@ class StructurePolicy {
     Eigen::Vector3d position = Eigen::Vector3d::Zero();
     double factor = 1;
   };
+  struct LastDecision {
+    bool valid = false;
+    VertexIndex v0, v1;
+    Point p0, p1;
+    Decision decision;
+  };
+  mutable LastDecision last_;
+  // The fan a collapse leaves, reused between calls (no allocation per edge).
+  mutable std::vector<K::Triangle_3> fan_;
 
   template <typename Profile>
   Eigen::Matrix4d quadric(const Profile& profile) const {
@@ -230,7 +244,7 @@ class StructurePolicy {
     const SurfaceMesh& sm = profile.surface_mesh();
     const VertexIndex v0 = profile.v0(), v1 = profile.v1();
     double worst = 0;
-    double near0 = std::numeric_limits<double>::infinity(), near1 = near0;
+    fan_.clear();
     for (const VertexIndex centre : {v0, v1})
       for (HalfedgeIndex h : CGAL::halfedges_around_target(centre, sm)) {
         const FaceIndex f = sm.face(h);
@@ -251,10 +265,7 @@ class StructurePolicy {
         // The surface the collapse removes must stay close: the two old
         // positions against the new fan (the other direction of Hausdorff).
         const K::Triangle_3 t(to_point(c[0]), to_point(c[1]), to_point(c[2]));
-        if (!t.is_degenerate()) {
-          near0 = std::min(near0, CGAL::squared_distance(profile.p0(), t));
-          near1 = std::min(near1, CGAL::squared_distance(profile.p1(), t));
-        }
+        if (!t.is_degenerate()) fan_.push_back(t);
         const Proxy* pr = proxy(region_[f]);
         if (!pr) continue;
         const Eigen::Vector3d samples[] = {c[0], c[1], c[2], 0.5 * (c[0] + c[1]), 0.5 * (c[1] + c[2]),
@@ -269,8 +280,16 @@ class StructurePolicy {
           if (std::isfinite(dist)) worst = std::max(worst, dist);
         }
       }
-    if (std::isfinite(near0)) worst = std::max(worst, std::sqrt(near0));
-    if (std::isfinite(near1)) worst = std::max(worst, std::sqrt(near1));
+    // Each old position's distance counts only where it exceeds the rest, so
+    // the search over the fan stops at the first triangle within `worst`.
+    for (const Point& old : {profile.p0(), profile.p1()}) {
+      double near = std::numeric_limits<double>::infinity();
+      for (const K::Triangle_3& t : fan_) {
+        near = std::min(near, CGAL::squared_distance(old, t));
+        if (near <= worst * worst) break;
+      }
+      if (std::isfinite(near)) worst = std::max(worst, std::sqrt(near));
+    }
     return worst;
   }
 
