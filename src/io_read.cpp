@@ -345,6 +345,10 @@ std::optional<Problem> scan_off(std::string_view text) {
                                std::to_string(nv) + " vertices)"};
     }
   }
+  // CGAL stops at the declared count and would drop the rest silently.
+  if (next_tokens())
+    return Problem{lines.number(), "unexpected " + quote(join(tokens)) + " after the " +
+                                       std::to_string(nf) + " faces the header declares"};
   return std::nullopt;
 }
 
@@ -515,7 +519,7 @@ std::size_t ply_type_size(std::string_view t) {
 
 /// Walks the data of a PLY file through its lists, without storing anything,
 /// and reports a list longer than what follows it in the file.
-std::optional<Problem> check_ply_list_lengths(std::string_view bytes, std::size_t pos,
+std::optional<Problem> check_ply_data(std::string_view bytes, std::size_t pos,
                                               const std::vector<PlyElement>& elements, bool ascii,
                                               bool big_endian) {
   std::size_t line = 1 + static_cast<std::size_t>(std::count(
@@ -571,6 +575,16 @@ std::optional<Problem> check_ply_list_lengths(std::string_view bytes, std::size_
         pos += length * ply_type_size(p.type);
       }
     }
+  }
+  // CGAL reads the declared items and would drop the rest silently (the
+  // header's counts too small); trailing white space is harmless.
+  if (ascii) {
+    std::string_view token;
+    if (next_token(token))
+      return Problem{line, "unexpected " + quote(token) + " after the last item the PLY header declares"};
+  } else if (bytes.find_first_not_of(" \t\r\n", pos) != std::string_view::npos) {
+    return Problem{0, std::to_string(bytes.size() - pos) +
+                          " bytes after the last item the PLY header declares"};
   }
   return std::nullopt;
 }
@@ -680,13 +694,10 @@ std::optional<Problem> check_ply_header(std::string_view bytes) {
   }
   if (!has_vertices) return Problem{0, "PLY file has no vertex element"};
 
-  // CGAL resizes a list to the length written in the file before reading it:
-  // with 32-bit lengths, walk the data first (lengths of 8 or 16 bits are harmless).
-  for (const PlyElement& e : elements)
-    for (const PlyProperty& p : e.properties)
-      if (p.list && ply_type_size(p.size_type) == 4)
-        return check_ply_list_lengths(bytes, data_start, elements, ascii, big_endian);
-  return std::nullopt;
+  // Walk the data before CGAL reads it: CGAL resizes a list to the length
+  // written in the file (32-bit lengths could ask for gigabytes) and ignores
+  // what follows the declared items.
+  return check_ply_data(bytes, data_start, elements, ascii, big_endian);
 }
 
 // ---------------------------------------------------------------------------
@@ -1011,13 +1022,21 @@ Mesh read_mesh(const std::string& path) {
   const Format format = format_of(path);
   std::string content = read_file(path);
   // A UTF-8 byte-order mark (some Windows editors write one) is not content.
-  if (format != Format::stl && content.rfind("\xEF\xBB\xBF", 0) == 0) content.erase(0, 3);
+  // (A binary STL's 80-byte header may hold anything, but its records hold
+  // NUL bytes; an ASCII STL has none.)
+  if (content.rfind("\xEF\xBB\xBF", 0) == 0 &&
+      (format != Format::stl || content.find('\0') == std::string::npos))
+    content.erase(0, 3);
   if (content.empty()) fail(path, "file is empty");
   if (format == Format::ply)
     if (auto problem = check_ply_header(content)) fail(path, *problem);
   if (format == Format::stl)
     if (auto problem = check_binary_stl_coordinates(content)) fail(path, *problem);
   if (format == Format::obj) prepare_obj(content);
+  // CGAL's OFF reader truncates "3.7" to an index and stops at the declared
+  // face count: check every line first (a binary OFF is skipped by the scan).
+  if (format == Format::off)
+    if (auto problem = scan_off(content)) fail(path, *problem);
 
   const std::string cannot_parse =
       std::string("cannot parse ") + format_name(format) + " content (truncated or garbled file)";

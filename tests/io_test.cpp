@@ -670,5 +670,12 @@ TEST(IoRegression, Utf8ByteOrderMarkIsIgnored) {
   const hvsa::Mesh m = hvsa::read_mesh(path);
   EXPECT_EQ(m.num_faces(), 1u);
   EXPECT_EQ(m.num_vertices(), 3u);
+  // Regression: in an ASCII STL the mark hid the "solid" keyword and the
+  // file was read as binary garbage (78 components, diagonal 3e34).
+  const std::string stl = (dir / "bom.stl").string();
+  std::ofstream(stl, std::ios::binary) << "\xEF\xBB\xBF" + stl_ascii(cube_soup());
+  const hvsa::Mesh cube = hvsa::read_mesh(stl);
+  EXPECT_EQ(cube.num_faces(), 12u);
+  EXPECT_EQ(cube.num_vertices(), 8u);
   std::filesystem::remove_all(dir);
 }
