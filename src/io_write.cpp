@@ -11,24 +11,39 @@
 
 namespace hvsa {
 
-void write_file_atomically(const std::string& path, const std::string& content) {
+void write_file_atomically(const std::string& given, const std::string& content) {
+  // The rename would replace whatever is at the path: a device (/dev/null
+  // run as root), a FIFO or a link. Links are followed to a regular file;
+  // anything else that is not a regular file is refused.
+  namespace fs = std::filesystem;
+  std::string path = given;
+  std::error_code ec;
+  fs::file_status st = fs::symlink_status(path, ec);
+  if (!ec && fs::exists(st)) {
+    if (fs::is_symlink(st)) {
+      const fs::path target = fs::canonical(path, ec);
+      if (ec) throw InputError(given + ": is a symbolic link to nothing (" + ec.message() + ")");
+      path = target.string();
+      st = fs::status(path, ec);
+    }
+    if (!fs::is_regular_file(st)) throw InputError(given + ": exists and is not a regular file");
+  }
   // Same directory as the target, so that the rename is atomic.
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path + ": cannot write file (" + std::strerror(errno) + ")");
+    if (!out) throw InputError(given + ": cannot write file (" + std::strerror(errno) + ")");
     out.write(content.data(), static_cast<std::streamsize>(content.size()));
     out.flush();
     if (!out) {
       std::remove(tmp.c_str());
-      throw InputError(path + ": write failed (disk full?)");
+      throw InputError(given + ": write failed (disk full?)");
     }
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
+  fs::rename(tmp, path, ec);
   if (ec) {
     std::remove(tmp.c_str());
-    throw InputError(path + ": cannot rename temporary file (" + ec.message() + ")");
+    throw InputError(given + ": cannot rename temporary file (" + ec.message() + ")");
   }
 }
 

@@ -1,6 +1,7 @@
 // The command line end to end: exit codes, one-line errors, no output on
 // failure, and the four files on success.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 
 #include <cmath>
@@ -257,6 +258,48 @@ TEST_F(Cli, DistanceWritesTheSameJsonToAFile) {
   again.erase("seconds");
   first.erase("seconds");
   EXPECT_EQ(again, first);
+}
+
+TEST_F(Cli, OutputsThatAreNotRegularFilesAreRefusedAndLinksFollowed) {
+  // Regression: the atomic rename replaced a FIFO (and, as root, a device
+  // such as /dev/null) with a regular file and exited 0.
+  const std::string a = cube_off();
+  for (const char* command : {"distance", "simplify"}) {
+    const bool json = std::string(command) == "distance";
+    const fs::path fifo = dir_ / (json ? "fifo.json" : "fifo.ply");
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
+    const std::string args = json ? "distance " + a + " " + a + " --samples 100 -q -o " + fifo.string()
+                                  : "simplify " + a + " --faces 6 -q -o " + fifo.string();
+    const RunResult r = run(args);
+    EXPECT_EQ(r.code, 1) << args << "\n" << r.err;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find(fifo.string() + ": exists and is not a regular file"), std::string::npos) << r.err;
+    EXPECT_TRUE(fs::is_fifo(fifo)) << "the FIFO is left alone";
+  }
+  // A link to a regular file: the file is written, the link stays a link.
+  const fs::path target = dir_ / "target.json", link = dir_ / "link.json";
+  std::ofstream(target) << "old\n";
+  fs::create_symlink(target.filename(), link);
+  const RunResult r = run("distance " + a + " " + a + " --samples 100 -q -o " + link.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::is_symlink(link));
+  EXPECT_EQ(nlohmann::json::parse(read_all(target))["hausdorff"]["absolute"].get<double>(), 0.0);
+  // A dangling link is refused.
+  fs::create_symlink("nowhere.json", dir_ / "dangling.json");
+  const RunResult d = run("distance " + a + " " + a + " -q -o " + (dir_ / "dangling.json").string());
+  EXPECT_EQ(d.code, 1);
+  EXPECT_NE(d.err.find("symbolic link to nothing"), std::string::npos) << d.err;
+}
+
+TEST_F(Cli, AResultLostOnAFullStandardOutputFails) {
+  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+  const std::string a = cube_off();
+  const std::string err = (dir_ / "stderr").string();
+  const int status = std::system((std::string(HVSA_CLI) + " distance " + a + " " + a +
+                                  " --samples 100 -q > /dev/full 2> " + err).c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 1);
+  EXPECT_EQ(read_all(err), "hvsa: error: standard output: write failed\n");
 }
 
 TEST_F(Cli, DistanceErrorsExitOneOrTwoWithOneLine) {

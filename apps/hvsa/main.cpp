@@ -1,6 +1,7 @@
 // hvsa: the command line. Parse, run the chosen subcommand, map errors to exit
 // codes (0 ok, 1 bad data, 2 bad usage).
 #include <CLI/CLI.hpp>
+#include <cstdio>
 #include <iostream>
 #include <new>
 #include <vector>
@@ -33,7 +34,16 @@ int main(int argc, char** argv) {
   }
   try {
     for (const auto& c : commands)
-      if (*c.app) return c.run();
+      if (*c.app) {
+        const int code = c.run();
+        // A result printed to a full disk or a closed pipe is lost: say so.
+        std::cout.flush();
+        if (!std::cout || std::fflush(stdout) != 0 || std::ferror(stdout)) {
+          std::cerr << "hvsa: error: standard output: write failed\n";
+          return 1;
+        }
+        return code;
+      }
   } catch (const hvsa::UsageError& e) {
     std::cerr << "hvsa: error: " << e.what() << "\n";
     return 2;
