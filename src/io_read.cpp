@@ -415,13 +415,57 @@ std::uint32_t read_le32(std::string_view bytes, std::size_t at) {
   return value;
 }
 
+/// An ASCII STL, line by line: solid, then facets of three vertices.
+/// (Keywords were lower-cased before CGAL read the file.)
+std::optional<Problem> scan_stl_ascii(std::string_view text) {
+  Lines lines(text);
+  std::string_view line;
+  bool in_loop = false, ended = false;
+  int vertices = 0;
+  while (lines.next(line)) {
+    const auto tokens = split(line);
+    if (tokens.empty()) continue;
+    const std::string_view key = tokens[0];
+    const std::size_t at = lines.number();
+    if (ended) return Problem{at, "unexpected " + quote(key) + " after 'endsolid'"};
+    if (key == "solid" || key == "endfacet") continue;
+    if (key == "facet") {
+      if (tokens.size() != 5 || tokens[1] != "normal")
+        return Problem{at, "expected 'facet normal nx ny nz', got " + quote(join(tokens))};
+      for (std::size_t k = 2; k < 5; ++k)
+        if (parse_coordinate(tokens[k]) == Number::garbled)
+          return Problem{at, "expected a number in the facet normal, got " + quote(tokens[k])};
+    } else if (key == "outer") {
+      if (tokens.size() != 2 || tokens[1] != "loop")
+        return Problem{at, "expected 'outer loop', got " + quote(join(tokens))};
+      in_loop = true;
+      vertices = 0;
+    } else if (key == "vertex") {
+      if (!in_loop) return Problem{at, "'vertex' outside an 'outer loop'"};
+      if (tokens.size() != 4)
+        return Problem{at, "expected 3 coordinates after 'vertex', got " + quote(join(tokens, 1))};
+      if (auto problem = check_coordinates(tokens, 1, 3, at)) return problem;
+      ++vertices;
+    } else if (key == "endloop") {
+      if (vertices != 3)
+        return Problem{at, "facet has " + std::to_string(vertices) + " vertices (an STL facet has 3)"};
+      in_loop = false;
+    } else if (key == "endsolid") {
+      ended = true;
+    } else {
+      return Problem{at, "unexpected " + quote(key) +
+                             " (expected facet, outer loop, vertex, endloop, endfacet or endsolid)"};
+    }
+  }
+  if (!ended) return Problem{0, "ASCII STL has no 'endsolid' line (truncated)"};
+  return std::nullopt;
+}
+
 std::optional<Problem> diagnose_stl(std::string_view bytes) {
   const bool text = bytes.find('\0') == std::string_view::npos;
   if (text) {
     const std::size_t start = bytes.find_first_not_of(" \t\r\n\v\f");
-    if (start != std::string_view::npos && bytes.substr(start, 5) == "solid" &&
-        bytes.find("endsolid") == std::string_view::npos)
-      return Problem{0, "ASCII STL has no 'endsolid' line (truncated)"};
+    if (start != std::string_view::npos && bytes.substr(start, 5) == "solid") return scan_stl_ascii(bytes);
     return std::nullopt;
   }
   if (bytes.size() < 84)
@@ -537,20 +581,50 @@ std::optional<Problem> check_ply_data(std::string_view bytes, std::size_t pos,
     token = bytes.substr(start, pos - start);
     return !token.empty();
   };
+  // ASCII: a value of the property's type (CGAL's reader fails on the file
+  // without saying where); coordinates finite.
+  const PlyElement* element = nullptr;
+  std::size_t item = 0;
+  const auto check_value = [&](std::string_view token, const PlyProperty& p) -> std::optional<Problem> {
+    const std::string where = element->name + " " + std::to_string(item) + " property '" + p.name + "'";
+    if (is_ply_float_type(p.type)) {
+      const Number n = parse_coordinate(token);
+      if (n == Number::garbled) return Problem{line, "expected a number for " + where + ", got " + quote(token)};
+      const bool coordinate = (element->name == "vertex" || element->name == "vertices") &&
+                              (p.name == "x" || p.name == "y" || p.name == "z");
+      if (n == Number::non_finite && coordinate)
+        return Problem{line, "non-finite coordinate " + quote(token) + " in " + element->name + " " +
+                                 std::to_string(item)};
+      if (n == Number::ok && (p.type == "float" || p.type == "float32") &&
+          std::abs(std::strtod(std::string(token).c_str(), nullptr)) > std::numeric_limits<float>::max())
+        return Problem{line, "value " + quote(token) + " of " + where + " does not fit its type float"};
+      return std::nullopt;
+    }
+    long long value = 0;
+    if (!parse_integer(token, value))
+      return Problem{line, "expected an integer (" + p.type + ") for " + where + ", got " + quote(token)};
+    return std::nullopt;
+  };
   for (const PlyElement& e : elements) {
-    for (std::size_t item = 0; item < e.count; ++item) {
+    element = &e;
+    for (item = 0; item < e.count; ++item) {
       for (const PlyProperty& p : e.properties) {
         std::string_view token;
         if (ascii) {
           if (!next_token(token)) return truncated(e, item);
-          if (!p.list) continue;
+          if (!p.list) {
+            if (auto problem = check_value(token, p)) return problem;
+            continue;
+          }
           long long length = 0;
           if (!parse_integer(token, length) || length < 0 ||
               static_cast<unsigned long long>(length) > (bytes.size() - pos) / 2)
             return Problem{line, "PLY list length " + quote(token) + " in " + e.name + " " +
                                      std::to_string(item) + " " + past_the_end};
-          for (long long k = 0; k < length; ++k)
+          for (long long k = 0; k < length; ++k) {
             if (!next_token(token)) return truncated(e, item);
+            if (auto problem = check_value(token, p)) return problem;
+          }
           continue;
         }
         if (!p.list) {
@@ -1033,6 +1107,17 @@ Mesh read_mesh(const std::string& path) {
   if (format == Format::stl)
     if (auto problem = check_binary_stl_coordinates(content)) fail(path, *problem);
   if (format == Format::obj) prepare_obj(content);
+  // ASCII STL keywords are case-insensitive in practice ("SOLID", "Facet"),
+  // CGAL's reader knows only lower case (else it reads the text as binary).
+  if (format == Format::stl && content.find('\0') == std::string::npos) {
+    const std::size_t start = content.find_first_not_of(" \t\r\n\v\f");
+    if (start != std::string::npos && content.size() - start >= 5) {
+      std::string head = content.substr(start, 5);
+      for (char& c : head) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+      if (head == "solid")
+        for (char& c : content) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    }
+  }
   // CGAL's OFF reader truncates "3.7" to an index and stops at the declared
   // face count: check every line first (a binary OFF is skipped by the scan).
   if (format == Format::off)

@@ -661,6 +661,18 @@ TEST(IoRegression, BinarySTLWithMoreDataThanAnnouncedIsRejected) {
   std::filesystem::remove_all(dir);
 }
 
+// Regression: upper-case keywords made CGAL take an ASCII STL for binary.
+TEST(IoRegression, AsciiStlKeywordsInUpperCase) {
+  const hvsa::Mesh m = hvsa::read_mesh(write(
+      "upper.stl",
+      "SOLID T\nFACET NORMAL 0 0 1\nOUTER LOOP\nVERTEX 0 0 0\nVERTEX 1 0 0\nVERTEX 0 1E0 0\n"
+      "ENDLOOP\nENDFACET\nEndSolid T\n"));
+  ASSERT_EQ(m.num_faces(), 1u);
+  ASSERT_EQ(m.num_vertices(), 3u);
+  EXPECT_NEAR(m.positions[m.triangles[0][2]].y() + m.positions[m.triangles[0][1]].y() +
+                  m.positions[m.triangles[0][0]].y(), 1.0, 0.0);
+}
+
 // Regression: a UTF-8 byte-order mark made the OFF header unreadable.
 TEST(IoRegression, Utf8ByteOrderMarkIsIgnored) {
   const auto dir = std::filesystem::temp_directory_path() / ("hvsa_io_bom_" + std::to_string(::getpid()));

@@ -60,6 +60,8 @@ int run_distance(const DistanceArgs& args) {
   }
   const Mesh a = read_surface(args.a);
   const Mesh b = read_surface(args.b);
+  validate(a, args.a);  // errors name the file (measure_distance knows no names)
+  validate(b, args.b);
   DistanceOptions options;
   options.samples = static_cast<std::size_t>(args.samples);
   options.seed = args.seed;

@@ -369,6 +369,15 @@ inline std::vector<BadInput> bad_inputs() {
        "PLY data ends inside vertex 4 (truncated)"},
       {"ply_truncated_data", "truncated.ply", one_triangle_ply_head + "0 0 0\n1 0 0\n",
        "PLY data ends inside vertex 2 (truncated)"},
+      {"ply_ascii_nan", "nan_ascii.ply", one_triangle_ply_head + "0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n",
+       "non-finite coordinate 'nan' in vertex 1", 11},
+      {"ply_ascii_garbled_number", "garbled_ascii.ply", one_triangle_ply_head + "0 0 0\n1 0 0\n0 1x 0\n3 0 1 2\n",
+       "expected a number for vertex 2 property 'y', got '1x'", 12},
+      {"ply_ascii_fractional_index", "fractional_ascii.ply",
+       one_triangle_ply_head + "0 0 0\n1 0 0\n0 1 0\n3 0 1.5 2\n",
+       "expected an integer (int) for face 0 property 'vertex_indices', got '1.5'", 13},
+      {"ply_ascii_float_overflow", "overflow_ascii.ply", one_triangle_ply_head + "0 0 0\n1e200 0 0\n0 1 0\n3 0 1 2\n",
+       "value '1e200' of vertex 1 property 'x' does not fit its type float", 11},
       {"ply_more_items_than_declared", "more_items.ply",
        one_triangle_ply_head + one_triangle_ply_data + "3 0 2 1\n",
        "unexpected '3' after the last item the PLY header declares", 14},
@@ -394,7 +403,15 @@ inline std::vector<BadInput> bad_inputs() {
       {"stl_ascii_garbled", "garbled_ascii.stl",
        "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 abc 0\nvertex 1 0 0\nvertex 0 1 0\n"
        "endloop\nendfacet\nendsolid t\n",
-       "cannot parse STL content (truncated or garbled file)"},
+       "expected 3 coordinates, got 'abc'", 4},
+      {"stl_ascii_nan", "nan_ascii.stl",
+       "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 nan 0\nvertex 0 1 0\n"
+       "endloop\nendfacet\nendsolid t\n",
+       "non-finite coordinate 'nan'", 5},
+      {"stl_ascii_four_vertices", "four_vertices.stl",
+       "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\n"
+       "vertex 1 1 0\nendloop\nendfacet\nendsolid t\n",
+       "facet has 4 vertices (an STL facet has 3)", 8},
   };
   return c;
 }
