@@ -158,6 +158,18 @@ bool is_blank(char c) {
   return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f' || c == '\n';
 }
 
+/// Tokens of a line into `tokens` (reused: scanning a file allocates once).
+void split_into(std::string_view line, std::vector<std::string_view>& tokens) {
+  tokens.clear();
+  std::size_t i = 0;
+  while (i < line.size()) {
+    while (i < line.size() && is_blank(line[i])) ++i;
+    const std::size_t start = i;
+    while (i < line.size() && !is_blank(line[i])) ++i;
+    if (i > start) tokens.push_back(line.substr(start, i - start));
+  }
+}
+
 std::vector<std::string_view> split(std::string_view line) {
   std::vector<std::string_view> tokens;
   std::size_t i = 0;
@@ -195,6 +207,12 @@ std::string join(const std::vector<std::string_view>& tokens, std::size_t first 
 enum class Number { ok, garbled, non_finite };
 
 Number parse_coordinate(std::string_view token) {
+  {  // the common case without a copy; strtod below takes what from_chars does not ("+1", hex)
+    double value = 0;
+    const auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
+    if (ec == std::errc() && ptr == token.data() + token.size() && !token.empty())
+      return std::isfinite(value) ? Number::ok : Number::non_finite;
+  }
   const std::string copy(token);
   char* end = nullptr;
   const double value = std::strtod(copy.c_str(), &end);
@@ -278,7 +296,7 @@ std::optional<Problem> scan_off(std::string_view text) {
   std::vector<std::string_view> tokens;
   const auto next_tokens = [&] {
     while (lines.next(line)) {
-      tokens = split(strip_comment(line));
+      split_into(strip_comment(line), tokens);
       if (!tokens.empty()) return true;
     }
     return false;
