@@ -106,6 +106,12 @@ void check_options(const Options& o) {
   if (o.teleport_iterations < 1 || o.hybrid_teleport_iterations < 1)
     throw UsageError("teleport iterations must be >= 1");
   if (o.patience < 0 || o.hybrid_patience < 0) throw UsageError("patience must be >= 0");
+  if (o.teleport_batch < 0) throw UsageError("teleport batch must be >= 0");
+  if (o.curvature_rings < 1) throw UsageError("curvature rings must be >= 1");
+  if (!(o.fit.max_radius_ratio > 0) || !std::isfinite(o.fit.max_radius_ratio))
+    throw UsageError("max radius ratio must be a finite number > 0");
+  if (!(o.fit.max_axis_spread >= 0) || !(o.fit.max_axis_spread <= 1))
+    throw UsageError("max axis spread must be in [0, 1]");
 }
 }  // namespace
 

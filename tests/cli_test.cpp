@@ -102,7 +102,8 @@ TEST_F(Cli, HelpExplainsEveryOption) {
   const RunResult r = run("approximate --help");
   EXPECT_EQ(r.code, 0);
   for (const char* opt : {"-k", "--metric", "--seeding", "--seed", "--max-iters", "--tol", "-o",
-                          "--quiet", "--teleports", "l21", "hierarchical"})
+                          "--quiet", "--teleports", "--teleport-batch", "--curvature-rings",
+                          "--max-radius-ratio", "--max-axis-spread", "l21", "hierarchical"})
     EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
 }
 
@@ -127,6 +128,11 @@ TEST_F(Cli, UsageErrorsExitTwoWithOneLine) {
       {"approximate MESH -k 6 -o OUT --error-samples 99999999999999", "--error-samples"},
       {"approximate MESH -k 6 -o OUT --tol inf", "finite"},
       {"approximate MESH -k 6 -o OUT --hybrid-tol nan", "--hybrid-tol"},
+      {"approximate MESH -k 6 -o OUT --teleport-batch -1", "--teleport-batch"},
+      {"approximate MESH -k 6 -o OUT --curvature-rings 0", "--curvature-rings"},
+      {"approximate MESH -k 6 -o OUT --max-radius-ratio 0", "finite number > 0"},
+      {"approximate MESH -k 6 -o OUT --max-radius-ratio inf", "--max-radius-ratio"},
+      {"approximate MESH -k 6 -o OUT --max-axis-spread 1.5", "<= 1"},
       {"approximate MESH -k 6 -o ''", "empty"},
       {"approximate MESH -k 6 -o OUT --seed 99999999999999999999", "larger"},
       {"transmogrify", "subcommand"},

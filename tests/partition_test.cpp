@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <set>
@@ -168,6 +169,22 @@ TEST(Partition, RejectsBadK) {
   Mesh empty;
   o.proxies = 1;
   EXPECT_THROW(approximate(empty, o), InputError);
+}
+
+TEST(Partition, RejectsOutOfRangeFitOptions) {
+  const Mesh m = test::cube(1);
+  const auto throws = [&](auto change) {
+    Options o;
+    o.proxies = 6;
+    change(o);
+    EXPECT_THROW(approximate(m, o), UsageError);
+  };
+  throws([](Options& o) { o.curvature_rings = 0; });
+  throws([](Options& o) { o.teleport_batch = -1; });
+  throws([](Options& o) { o.fit.max_radius_ratio = 0; });
+  throws([](Options& o) { o.fit.max_radius_ratio = std::numeric_limits<double>::infinity(); });
+  throws([](Options& o) { o.fit.max_axis_spread = std::numeric_limits<double>::quiet_NaN(); });
+  throws([](Options& o) { o.fit.max_axis_spread = 1.5; });
 }
 
 TEST(Partition, DegenerateFacesAndNonManifoldEdges) {

@@ -38,6 +38,9 @@ struct ApproximateArgs {
   int patience = hvsa::Options{}.patience;
   double hybrid_tol = hvsa::Options{}.hybrid_tolerance;
   int hybrid_patience = hvsa::Options{}.hybrid_patience;
+  int curvature_rings = hvsa::Options{}.curvature_rings;
+  double max_radius_ratio = hvsa::FitOptions{}.max_radius_ratio;
+  double max_axis_spread = hvsa::FitOptions{}.max_axis_spread;
   int hybrid_teleport_iterations = hvsa::Options{}.hybrid_teleport_iterations;
   std::string primitives = "plane,sphere,cylinder,blend";
   std::string color_by = "region";
@@ -145,6 +148,9 @@ int run_approximate(const ApproximateArgs& a) {
   opt.patience = a.patience;
   opt.hybrid_tolerance = a.hybrid_tol;
   opt.hybrid_patience = a.hybrid_patience;
+  opt.curvature_rings = a.curvature_rings;
+  opt.fit.max_radius_ratio = a.max_radius_ratio;
+  opt.fit.max_axis_spread = a.max_axis_spread;
   opt.hybrid_teleport_iterations = a.hybrid_teleport_iterations;
   opt.primitives = {false, false, false, false};
   {
@@ -266,6 +272,9 @@ void write_outputs(const ApproximateArgs& a, const hvsa::Options& opt, const hvs
                    {"hybrid_tol", opt.hybrid_tolerance},
                    {"hybrid_patience", opt.hybrid_patience},
                    {"hybrid_teleport_iterations", opt.hybrid_teleport_iterations},
+                   {"curvature_rings", opt.curvature_rings},
+                   {"max_radius_ratio", opt.fit.max_radius_ratio},
+                   {"max_axis_spread", opt.fit.max_axis_spread},
                    {"primitives", a.primitives}}},
       {"regions", result.regions.size()},
       {"phases", phases},
@@ -371,6 +380,21 @@ Command add_approximate_command(CLI::App& parent) {
   approx->add_option("--hybrid-teleport-iters", a.hybrid_teleport_iterations,
                      "--teleport-iters for those phases")
       ->check(at_least(1))
+      ->capture_default_str();
+  approx->add_option("--curvature-rings", a.curvature_rings,
+                     "Rings of faces around a vertex over which the curvature tensor is "
+                     "averaged (cylinder axes)")
+      ->check(at_least(1))
+      ->capture_default_str();
+  approx->add_option("--max-radius-ratio", a.max_radius_ratio,
+                     "A sphere, cylinder or blend whose radius exceeds this many times the RMS "
+                     "spread of its region's barycentres is rejected (a plane serves the region)")
+      ->check(finite_above(0))
+      ->capture_default_str();
+  approx->add_option("--max-axis-spread", a.max_axis_spread,
+                     "Curvature-axis spread (1 - lambda_max / trace) above which a region is "
+                     "isotropic and gets no curvature-axis cylinder")
+      ->check(finite_above(0, 1))
       ->capture_default_str();
   approx->add_option("--primitives", a.primitives,
                      "Comma-separated proxy types a region may take after the planar phase: "

@@ -3,6 +3,7 @@
 // maps errors to exit codes (0 ok, 1 bad data, 2 bad usage).
 #pragma once
 #include <CLI/CLI.hpp>
+#include <limits>
 #include <functional>
 
 namespace hvsa::cli {
@@ -21,6 +22,8 @@ Command add_render_command(CLI::App& parent);
 CLI::Validator at_least(long long min);
 /// Finite number >= 0.
 CLI::Validator finite_non_negative();
+/// A finite number in (low, high].
+CLI::Validator finite_above(double low, double high = std::numeric_limits<double>::infinity());
 /// Integer option in [min, max].
 CLI::Validator between(long long min, long long max);
 /// A seed: a non-negative integer that fits 64 bits (CLI11 alone reads "-1"

@@ -1,6 +1,7 @@
 // Command-line validators whose messages say what is wrong in plain words
 // (CLI11's own print ranges up to the largest double).
 #include <cmath>
+#include <sstream>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -49,6 +50,28 @@ CLI::Validator finite_non_negative() {
         return {};
       },
       "NUMBER>=0");
+}
+
+CLI::Validator finite_above(double low, double high) {
+  return CLI::Validator(
+      [low, high](std::string& value) -> std::string {
+        double v = 0;
+        try {
+          std::size_t used = 0;
+          v = std::stod(value, &used);
+          if (used != value.size()) throw std::invalid_argument(value);
+        } catch (const std::exception&) {
+          return "expected a number, got '" + value + "'";
+        }
+        if (!std::isfinite(v) || !(v > low) || !(v <= high)) {
+          std::ostringstream range;
+          range << "must be a finite number > " << low;
+          if (std::isfinite(high)) range << " and <= " << high;
+          return range.str() + ", got " + value;
+        }
+        return {};
+      },
+      "NUMBER>" + std::to_string(low));
 }
 
 CLI::Validator between(long long min, long long max) {
