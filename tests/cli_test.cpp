@@ -135,7 +135,8 @@ TEST_F(Cli, UsageErrorsExitTwoWithOneLine) {
       {"approximate MESH -k 6 -o OUT --max-axis-spread 1.5", "<= 1"},
       {"approximate MESH -k 6 -o ''", "empty"},
       {"approximate MESH -k 6 -o OUT --seed 99999999999999999999", "larger"},
-      {"transmogrify", "subcommand"},
+      {"transmogrify", "unknown command 'transmogrify'"},
+      {"approximate MESH -k 2147483648 -o OUT", "at most 2147483647"},
   };
   expect_errors(cases, 2, {{"MESH", mesh}, {"OUT", out}}, out);
 }

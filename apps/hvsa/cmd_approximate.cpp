@@ -409,7 +409,7 @@ Command add_approximate_command(CLI::App& parent) {
   approx->add_option("--faces", a.faces,
                      "Triangles of remeshed.ply, the structure-weighted QEM remeshing (0: 16 "
                      "per proxy)")
-      ->check(at_least(0))
+      ->check(at_least(0, std::numeric_limits<long long>::max()))
       ->capture_default_str();
   approx->add_option("--remesh-from", a.remesh_from,
                      "Decimate the input, or the projected mesh (vertices on their proxies)")

@@ -46,7 +46,7 @@ Command add_simplify_command(CLI::App& parent) {
   cmd->add_option("MESH", args->mesh, "Input mesh: .off, .obj, .ply or .stl")->required();
   cmd->add_option("--faces", args->faces, "Target number of triangles")
       ->required()
-      ->check(at_least(1));
+      ->check(at_least(1, std::numeric_limits<long long>::max()));
   cmd->add_option("-o,--output", args->output, "Output mesh (.ply)")->required();
   cmd->add_flag("-q,--quiet", args->quiet, "No summary on stderr");
   return {cmd, [args] { return run_simplify(*args); }};

@@ -19,7 +19,7 @@ Command add_distance_command(CLI::App& parent);
 Command add_render_command(CLI::App& parent);
 
 /// Integer option >= min, with a plain message otherwise.
-CLI::Validator at_least(long long min);
+CLI::Validator at_least(long long min, long long max = std::numeric_limits<int>::max());
 /// Finite number >= 0.
 CLI::Validator finite_non_negative();
 /// A finite number in (low, high].

@@ -20,6 +20,16 @@ int main(int argc, char** argv) {
       hvsa::cli::add_render_command(app),
   };
 
+  // CLI11 reports an unknown command as "A subcommand is required".
+  if (argc > 1 && argv[1][0] != '-') {
+    bool known = false;
+    for (const auto& c : commands) known = known || c.app->get_name() == argv[1];
+    if (!known) {
+      std::cerr << "hvsa: error: unknown command '" << argv[1]
+                << "' (expected approximate, simplify, distance or render; see hvsa --help)\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -25,12 +25,13 @@ std::optional<long long> parse_integer(const std::string& text) {
 
 }  // namespace
 
-CLI::Validator at_least(long long min) {
+CLI::Validator at_least(long long min, long long max) {
   return CLI::Validator(
-      [min](std::string& value) -> std::string {
+      [min, max](std::string& value) -> std::string {
         const auto v = parse_integer(value);
         if (!v) return "expected an integer, got '" + value + "'";
         if (*v < min) return "must be at least " + std::to_string(min) + ", got " + value;
+        if (*v > max) return "must be at most " + std::to_string(max) + ", got " + value;
         return {};
       },
       "INT>=" + std::to_string(min));
