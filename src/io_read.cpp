@@ -511,6 +511,9 @@ std::optional<Problem> check_binary_stl_coordinates(std::string_view bytes) {
     return Problem{0, "binary STL header announces " + std::to_string(count) +
                           " triangles but the file holds data for " +
                           std::to_string((bytes.size() - 84) / 50)};
+  if (binary && bytes.size() > 84 + 50 * count)
+    return Problem{0, std::to_string(bytes.size() - 84 - 50 * count) + " bytes after the " +
+                          std::to_string(count) + " triangles the binary STL header announces"};
   for (std::uint64_t t = 0; t < count; ++t) {
     for (std::size_t k = 3; k < 12; ++k) {  // the 3 normal floats come first
       const float value = std::bit_cast<float>(read_le32(bytes, 84 + 50 * t + 4 * k));

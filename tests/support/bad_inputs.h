@@ -392,6 +392,8 @@ inline std::vector<BadInput> bad_inputs() {
       // STL.
       {"stl_binary_truncated", "truncated.stl", stl_binary(cube_soup()).substr(0, 84 + 3 * 50),
        "binary STL header announces 12 triangles but the file holds data for 3 (truncated)"},
+      {"stl_binary_trailing_bytes", "trailing.stl", stl_binary(cube_soup()) + std::string(7, '\1'),
+       "7 bytes after the 12 triangles the binary STL header announces"},
       {"stl_binary_too_short", "short.stl", std::string(40, '\0'),
        "file is too short for a binary STL"},
       {"stl_binary_nan", "nan.stl", stl_binary(nan_soup),
