@@ -1,5 +1,6 @@
 #include "hvsa/approximate.h"
 
+#include <algorithm>
 #include <chrono>
 
 #include "detail/adjacency.h"
@@ -43,10 +44,14 @@ Result approximate(const Mesh& mesh, const Options& options) {
     int kept = 0, n = 0;
     // Batches first (one convergence judges many teleports), halved when one
     // fails, then single teleports.
+    // A batch of m counts as m attempts.
     if (options.teleport_batch > 0) {
-      for (int m = vsa.num_proxies() / options.teleport_batch; m >= 2 && n < attempts; ++n) {
+      for (int m = vsa.num_proxies() / options.teleport_batch; m >= 2;) {
+        m = std::min(m, attempts - n);
+        if (m < 2) break;
         const int got = vsa.teleport(m);
         kept += got;
+        n += m;
         if (got == 0) m /= 2;
       }
     }

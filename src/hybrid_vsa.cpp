@@ -288,6 +288,11 @@ int HybridVsa::teleport(int count) {
   // for holds (else nothing is to win).
   std::vector<std::size_t> order(candidates.size());
   for (std::size_t j = 0; j < order.size(); ++j) order[j] = j;
+  // A failed fit may leave a non-finite cost: never a candidate (and never
+  // inside the sort, whose order it would break).
+  order.erase(std::remove_if(order.begin(), order.end(),
+                             [&](std::size_t j) { return !std::isfinite(merged[j]); }),
+              order.end());
   auto cost = [&](std::size_t j) {
     return merged[j] - s.region_energy[candidates[j].first] - s.region_energy[candidates[j].second];
   };
@@ -306,7 +311,7 @@ int HybridVsa::teleport(int count) {
   if (moves.empty()) return 0;
   for (std::size_t m = 0; m < moves.size(); ++m) moves[m].worst_face = detail::worst_face(s, worst[m]);
 
-  ++im.teleports_tried;
+  im.teleports_tried += static_cast<int>(moves.size());
   Impl::Snapshot before = im.snapshot();
   std::vector<int> into(k);
   for (int i = 0; i < k; ++i) into[i] = i;

@@ -306,9 +306,10 @@ std::optional<Problem> scan_off(std::string_view text) {
   const std::string_view keyword = tokens[0];
   const std::size_t prefix = keyword.size() >= 3 ? keyword.size() - 3 : 0;
   if (keyword.size() < 3 || keyword.substr(prefix) != "OFF" ||
-      keyword.substr(0, prefix).find_first_not_of("STCN4") != std::string_view::npos)
+      keyword.substr(0, prefix).find_first_not_of("STCN4n") != std::string_view::npos)
     return Problem{lines.number(), "expected an OFF header, got " + quote(keyword)};
   if (tokens.size() > 1 && tokens[1] == "BINARY") return std::nullopt;  // no lines to point at
+  if (keyword.substr(0, prefix).find('n') != std::string_view::npos) return std::nullopt;  // nOFF: CGAL's own checks
   const bool homogeneous = keyword.substr(0, prefix).find('4') != std::string_view::npos;
 
   std::size_t first = 1;
@@ -616,8 +617,9 @@ std::optional<Problem> check_ply_data(std::string_view bytes, std::size_t pos,
       if (n == Number::non_finite && coordinate)
         return Problem{line, "non-finite coordinate " + quote(token) + " in " + element->name + " " +
                                  std::to_string(item)};
+      // strtof rounds as a float reader does: 3.4028235e38 is FLT_MAX, 1e39 is inf.
       if (n == Number::ok && (p.type == "float" || p.type == "float32") &&
-          std::abs(std::strtod(std::string(token).c_str(), nullptr)) > std::numeric_limits<float>::max())
+          !std::isfinite(std::strtof(std::string(token).c_str(), nullptr)))
         return Problem{line, "value " + quote(token) + " of " + where + " does not fit its type float"};
       return std::nullopt;
     }

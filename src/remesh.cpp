@@ -19,6 +19,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <string>
 
 #include "hvsa/errors.h"
@@ -187,7 +188,7 @@ class StructurePolicy {
   boost::optional<Point> operator()(const Profile& profile) const {
     const Decision d = decide(profile);
     // CGAL asks for the cost right after the placement of the same profile.
-    last_ = {true, profile.v0(), profile.v1(), profile.p0(), profile.p1(), d};
+    *last_ = {true, profile.v0(), profile.v1(), profile.p0(), profile.p1(), d};
     if (!d.allowed) return {};
     return to_point(d.position);
   }
@@ -197,10 +198,11 @@ class StructurePolicy {
   boost::optional<double> operator()(const Profile& profile,
                                      const boost::optional<Point>& placement) const {
     if (!placement) return {};
-    const bool same = last_.valid && last_.v0 == profile.v0() && last_.v1 == profile.v1() &&
-                      last_.p0 == profile.p0() && last_.p1 == profile.p1();
-    last_.valid = false;
-    const Decision d = same ? last_.decision : decide(profile);
+    const LastDecision& last = *last_;
+    const bool same = last.valid && last.v0 == profile.v0() && last.v1 == profile.v1() &&
+                      last.p0 == profile.p0() && last.p1 == profile.p1();
+    last_->valid = false;
+    const Decision d = same ? last.decision : decide(profile);
     if (!d.allowed) return {};
     const Eigen::Matrix4d q = quadric(profile);
     const Eigen::Vector4d p(placement->x(), placement->y(), placement->z(), 1.0);
@@ -226,7 +228,8 @@ class StructurePolicy {
     Point p0, p1;
     Decision decision;
   };
-  mutable LastDecision last_;
+  // Shared: CGAL copies the policy once as cost and once as placement.
+  std::shared_ptr<LastDecision> last_ = std::make_shared<LastDecision>();
   // The fan a collapse leaves, reused between calls (no allocation per edge).
   mutable std::vector<K::Triangle_3> fan_;
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -133,6 +134,7 @@ TEST_F(Cli, UsageErrorsExitTwoWithOneLine) {
       {"approximate MESH -k 6 -o OUT --max-radius-ratio 0", "finite number > 0"},
       {"approximate MESH -k 6 -o OUT --max-radius-ratio inf", "--max-radius-ratio"},
       {"approximate MESH -k 6 -o OUT --max-axis-spread 1.5", "<= 1"},
+      {"approximate MESH -k 6 -o OUT --max-axis-spread -0.1", ">= 0"},
       {"approximate MESH -k 6 -o ''", "empty"},
       {"approximate MESH -k 6 -o OUT --seed 99999999999999999999", "larger"},
       {"transmogrify", "unknown command 'transmogrify'"},
@@ -267,22 +269,31 @@ TEST_F(Cli, DistanceWritesTheSameJsonToAFile) {
   EXPECT_EQ(again, first);
 }
 
-TEST_F(Cli, OutputsThatAreNotRegularFilesAreRefusedAndLinksFollowed) {
+TEST_F(Cli, OutputsThatAreNotRegularFilesAreWrittenInPlaceAndLinksFollowed) {
   // Regression: the atomic rename replaced a FIFO (and, as root, a device
-  // such as /dev/null) with a regular file and exited 0.
+  // such as /dev/null) with a regular file. Now they are written to.
   const std::string a = cube_off();
   for (const char* command : {"distance", "simplify"}) {
     const bool json = std::string(command) == "distance";
-    const fs::path fifo = dir_ / (json ? "fifo.json" : "fifo.ply");
+    const fs::path fifo = dir_ / (json ? "fifo.json" : "fifo.ply"), copy = dir_ / "copy";
     ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
+    // A reader in the background, as a pipeline would have.
+    ASSERT_EQ(std::system(("cat " + fifo.string() + " > " + copy.string() + " &").c_str()), 0);
     const std::string args = json ? "distance " + a + " " + a + " --samples 100 -q -o " + fifo.string()
                                   : "simplify " + a + " --faces 6 -q -o " + fifo.string();
     const RunResult r = run(args);
-    EXPECT_EQ(r.code, 1) << args << "\n" << r.err;
-    EXPECT_EQ(lines(r.err), 1) << r.err;
-    EXPECT_NE(r.err.find(fifo.string() + ": exists and is not a regular file"), std::string::npos) << r.err;
-    EXPECT_TRUE(fs::is_fifo(fifo)) << "the FIFO is left alone";
+    EXPECT_EQ(r.code, 0) << args << "\n" << r.err;
+    EXPECT_TRUE(fs::is_fifo(fifo)) << "the FIFO stays a FIFO";
+    for (int i = 0; i < 100 && read_all(copy).empty(); ++i) ::usleep(20000);
+    const std::string got = read_all(copy);
+    if (json) EXPECT_EQ(nlohmann::json::parse(got)["hausdorff"]["absolute"].get<double>(), 0.0);
+    else EXPECT_EQ(got.rfind("ply\n", 0), 0u) << "a PLY came through";
+    fs::remove(fifo);
+    fs::remove(copy);
   }
+  const RunResult null = run("distance " + a + " " + a + " --samples 100 -q -o /dev/null");
+  EXPECT_EQ(null.code, 0) << null.err;
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
   // A link to a regular file: the file is written, the link stays a link.
   const fs::path target = dir_ / "target.json", link = dir_ / "link.json";
   std::ofstream(target) << "old\n";

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <fstream>
 #include <unistd.h>
 #include <map>
@@ -659,6 +660,27 @@ TEST(IoRegression, BinarySTLWithMoreDataThanAnnouncedIsRejected) {
               std::string::npos) << e.what();
   }
   std::filesystem::remove_all(dir);
+}
+
+// Regressions of the stricter readers: valid files they must not refuse.
+TEST(IoRegression, ValidEdgeCasesStayReadable) {
+  // FLT_MAX as printed with 8 or 9 digits rounds to FLT_MAX: it fits a float.
+  const std::string head =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  const hvsa::Mesh big = hvsa::read_mesh(
+      write("flt_max.ply", head + "0 0 0\n3.40282347e+38 0 0\n0 -3.4028235e+38 0\n3 0 1 2\n"));
+  EXPECT_EQ(big.num_faces(), 1u);
+  EXPECT_EQ(big.positions[big.triangles[0][1]].x() + big.positions[big.triangles[0][2]].x() +
+                big.positions[big.triangles[0][0]].x(),
+            double(std::numeric_limits<float>::max()));
+  // nOFF: a dimension line before the counts.
+  const hvsa::Mesh n = hvsa::read_mesh(write("n.off", "nOFF\n3\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"));
+  EXPECT_EQ(n.num_faces(), 1u);
+  // OFF with colours after the indices, comments, CRLF, no final newline.
+  const hvsa::Mesh c = hvsa::read_mesh(
+      write("c.off", "OFF # a comment\r\n3 1 0\r\n0 0 0\r\n1 0 0\r\n# between\r\n0 1 0\r\n3 0 1 2 255 0 0"));
+  EXPECT_EQ(c.num_faces(), 1u);
 }
 
 // Regression: upper-case keywords made CGAL take an ASCII STL for binary.

@@ -394,7 +394,7 @@ Command add_approximate_command(CLI::App& parent) {
   approx->add_option("--max-axis-spread", a.max_axis_spread,
                      "Curvature-axis spread (1 - lambda_max / trace) above which a region is "
                      "isotropic and gets no curvature-axis cylinder")
-      ->check(finite_above(0, 1))
+      ->check(finite_above(0, 1, true))
       ->capture_default_str();
   approx->add_option("--primitives", a.primitives,
                      "Comma-separated proxy types a region may take after the planar phase: "

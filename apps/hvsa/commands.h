@@ -22,8 +22,9 @@ Command add_render_command(CLI::App& parent);
 CLI::Validator at_least(long long min, long long max = std::numeric_limits<int>::max());
 /// Finite number >= 0.
 CLI::Validator finite_non_negative();
-/// A finite number in (low, high].
-CLI::Validator finite_above(double low, double high = std::numeric_limits<double>::infinity());
+/// A finite number in (low, high], or [low, high] when low_included.
+CLI::Validator finite_above(double low, double high = std::numeric_limits<double>::infinity(),
+                            bool low_included = false);
 /// Integer option in [min, max].
 CLI::Validator between(long long min, long long max);
 /// A seed: a non-negative integer that fits 64 bits (CLI11 alone reads "-1"

@@ -53,9 +53,9 @@ CLI::Validator finite_non_negative() {
       "NUMBER>=0");
 }
 
-CLI::Validator finite_above(double low, double high) {
+CLI::Validator finite_above(double low, double high, bool low_included) {
   return CLI::Validator(
-      [low, high](std::string& value) -> std::string {
+      [low, high, low_included](std::string& value) -> std::string {
         double v = 0;
         try {
           std::size_t used = 0;
@@ -64,15 +64,15 @@ CLI::Validator finite_above(double low, double high) {
         } catch (const std::exception&) {
           return "expected a number, got '" + value + "'";
         }
-        if (!std::isfinite(v) || !(v > low) || !(v <= high)) {
+        if (!std::isfinite(v) || !(low_included ? v >= low : v > low) || !(v <= high)) {
           std::ostringstream range;
-          range << "must be a finite number > " << low;
+          range << "must be a finite number " << (low_included ? ">= " : "> ") << low;
           if (std::isfinite(high)) range << " and <= " << high;
           return range.str() + ", got " + value;
         }
         return {};
       },
-      "NUMBER>" + std::to_string(low));
+      "NUMBER");
 }
 
 CLI::Validator between(long long min, long long max) {
