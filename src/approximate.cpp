@@ -42,9 +42,8 @@ Result approximate(const Mesh& mesh, const Options& options) {
     converged = vsa.run_to_convergence(options.max_iterations);
     const auto b = Clock::now();
     int kept = 0, n = 0;
-    // Batches first (one convergence judges many teleports), halved when one
-    // fails, then single teleports.
-    // A batch of m counts as m attempts.
+    // Batches first (one convergence judges many teleports; a batch of m
+    // counts as m attempts), halved when one fails, then single teleports.
     if (options.teleport_batch > 0) {
       for (int m = vsa.num_proxies() / options.teleport_batch; m >= 2;) {
         m = std::min(m, attempts - n);

@@ -172,13 +172,7 @@ void split_into(std::string_view line, std::vector<std::string_view>& tokens) {
 
 std::vector<std::string_view> split(std::string_view line) {
   std::vector<std::string_view> tokens;
-  std::size_t i = 0;
-  while (i < line.size()) {
-    while (i < line.size() && is_blank(line[i])) ++i;
-    const std::size_t start = i;
-    while (i < line.size() && !is_blank(line[i])) ++i;
-    if (i > start) tokens.push_back(line.substr(start, i - start));
-  }
+  split_into(line, tokens);
   return tokens;
 }
 

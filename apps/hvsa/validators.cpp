@@ -23,6 +23,17 @@ std::optional<long long> parse_integer(const std::string& text) {
   return std::nullopt;
 }
 
+/// The whole of `text` as a number (nan and inf included), or nothing.
+std::optional<double> parse_number(const std::string& text) {
+  try {
+    std::size_t used = 0;
+    const double v = std::stod(text, &used);
+    if (used == text.size()) return v;
+  } catch (const std::exception&) {
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 CLI::Validator at_least(long long min, long long max) {
@@ -39,14 +50,9 @@ CLI::Validator at_least(long long min, long long max) {
 CLI::Validator finite_non_negative() {
   return CLI::Validator(
       [](std::string& value) -> std::string {
-        double v = 0;
-        try {
-          std::size_t used = 0;
-          v = std::stod(value, &used);
-          if (used != value.size()) throw std::invalid_argument(value);
-        } catch (const std::exception&) {
-          return "expected a number, got '" + value + "'";
-        }
+        const auto parsed = parse_number(value);
+        if (!parsed) return "expected a number, got '" + value + "'";
+        const double v = *parsed;
         if (!std::isfinite(v) || v < 0) return "must be a finite number >= 0, got " + value;
         return {};
       },
@@ -56,14 +62,9 @@ CLI::Validator finite_non_negative() {
 CLI::Validator finite_above(double low, double high, bool low_included) {
   return CLI::Validator(
       [low, high, low_included](std::string& value) -> std::string {
-        double v = 0;
-        try {
-          std::size_t used = 0;
-          v = std::stod(value, &used);
-          if (used != value.size()) throw std::invalid_argument(value);
-        } catch (const std::exception&) {
-          return "expected a number, got '" + value + "'";
-        }
+        const auto parsed = parse_number(value);
+        if (!parsed) return "expected a number, got '" + value + "'";
+        const double v = *parsed;
         if (!std::isfinite(v) || !(low_included ? v >= low : v > low) || !(v <= high)) {
           std::ostringstream range;
           range << "must be a finite number " << (low_included ? ">= " : "> ") << low;
