@@ -1,7 +1,7 @@
 # Benchmarks against CGAL's Surface_mesh_approximation. Built only with
 # -DHVSA_BUILD_BENCH=ON; meant for Release (bench/run.sh configures build/bench).
-# CGAL is confined to vsa_compare.cpp; its headers come from system include
-# directories, so their own warnings stay silent.
+# CGAL is confined to vsa_compare.cpp, cgal_vsa_mesh.cpp and qem_baselines.cpp;
+# its headers come from system include directories, so their own warnings stay silent.
 
 set(HVSA_BENCH_CGAL_MESHES "${PROJECT_SOURCE_DIR}/data/cgal/data/meshes" CACHE PATH
     "CGAL's example meshes (unpacked by scripts/setup.sh)")
@@ -28,9 +28,30 @@ foreach(tool hybrid_compare abc_report remesh_compare)
     HVSA_BENCH_SHARED_MESHES="${HVSA_BENCH_SHARED_MESHES}")
 endforeach()
 
-# The remeshing comparison also runs CGAL's VSA for its anchor mesh.
+# The plain-QEM baselines (CGAL's edge collapse under every policy, with and
+# without the normal filter, and hvsa::simplify_qem) and the scale ladder
+# (flat midpoint subdivision, noisy and two-component copies, OFF writer).
+add_library(qem_baselines STATIC qem_baselines.cpp)
+target_link_libraries(qem_baselines PUBLIC hvsa PRIVATE CGAL::CGAL)
+# -Wno-maybe-uninitialized: GCC 12 flags Eigen's 4x4 copy inside CGAL's
+# Garland–Heckbert property maps (a false positive in system headers,
+# reported at the instantiation in our file).
+target_compile_options(qem_baselines PRIVATE ${HVSA_WARNINGS} -Wno-maybe-uninitialized)
+add_library(ladder STATIC ladder.cpp)
+target_link_libraries(ladder PUBLIC hvsa)
+target_compile_options(ladder PRIVATE ${HVSA_WARNINGS})
+
+add_executable(qem_variants qem_variants.cpp)
+target_link_libraries(qem_variants PRIVATE qem_baselines ladder)
+target_compile_options(qem_variants PRIVATE ${HVSA_WARNINGS})
+add_executable(make_ladder make_ladder.cpp)
+target_link_libraries(make_ladder PRIVATE ladder)
+target_compile_options(make_ladder PRIVATE ${HVSA_WARNINGS})
+
+# The remeshing comparison also runs CGAL's VSA for its anchor mesh, and
+# takes the best plain QEM of qem_baselines per row.
 target_sources(remesh_compare PRIVATE cgal_vsa_mesh.cpp)
-target_link_libraries(remesh_compare PRIVATE CGAL::CGAL)
+target_link_libraries(remesh_compare PRIVATE CGAL::CGAL qem_baselines ladder)
 
 # Google Benchmark micro-benchmarks of one Lloyd step.
 find_package(benchmark REQUIRED)
