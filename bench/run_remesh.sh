@@ -1,8 +1,13 @@
 #!/usr/bin/env bash
-# The paper's remeshing comparisons (§4, Fig. 2, 3, 9): builds
-# bench/remesh_compare (Release, build/bench), runs it and replaces the
-# section between <!-- remesh-begin --> and <!-- remesh-end --> of
-# bench/RESULTS.md. VARIANTS=1 adds the table of remesher variants.
+# The paper's remeshing comparisons (§4, Fig. 2, 3, 9) against the best plain
+# QEM: builds bench/remesh_compare (Release, build/bench), runs it and replaces
+# sections of bench/RESULTS.md:
+#   (default)   the main table, between <!-- remesh-begin --> and <!-- remesh-end -->
+#   VARIANTS=1  the main table with the remesher variants added
+#   HELDOUT=1   the held-out meshes, <!-- remesh-heldout-begin/end -->
+#   SCALE=1     the scale ladder, <!-- remesh-scale-begin/end --> (long: up to 1.3M triangles)
+# HELDOUT=1 and SCALE=1 run only their tables (together: both), unless
+# MAIN=1 or VARIANTS=1 asks for the main table as well.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cmake -S . -B build/bench -DCMAKE_BUILD_TYPE=Release -DHVSA_BUILD_BENCH=ON \
@@ -10,10 +15,27 @@ cmake -S . -B build/bench -DCMAKE_BUILD_TYPE=Release -DHVSA_BUILD_BENCH=ON \
 cmake --build build/bench --target remesh_compare -j "${JOBS:-2}"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-args=()
-[ "${VARIANTS:-0}" = 1 ] && args+=(--variants)
-build/bench/bench/remesh_compare "${args[@]}" --output "$tmp/remesh.md"
 . bench/replace_section.sh
-replace_section remesh "$tmp/remesh.md" "Remeshing and vertex projection against plain QEM (paper §4)" \
-  "bash bench/run_remesh.sh"
+
+main=1
+if [ "${HELDOUT:-0}" = 1 ] || [ "${SCALE:-0}" = 1 ]; then main=0; fi
+if [ "${MAIN:-0}" = 1 ] || [ "${VARIANTS:-0}" = 1 ]; then main=1; fi
+
+if [ "$main" = 1 ]; then
+  args=()
+  [ "${VARIANTS:-0}" = 1 ] && args+=(--variants)
+  build/bench/bench/remesh_compare "${args[@]}" --output "$tmp/remesh.md"
+  replace_section remesh "$tmp/remesh.md" \
+    "Remeshing and vertex projection against the best plain QEM (paper §4)" "bash bench/run_remesh.sh"
+fi
+if [ "${HELDOUT:-0}" = 1 ]; then
+  build/bench/bench/remesh_compare --heldout --output "$tmp/heldout.md"
+  replace_section remesh-heldout "$tmp/heldout.md" \
+    "Remeshing against the best plain QEM: held-out meshes" "HELDOUT=1 bash bench/run_remesh.sh"
+fi
+if [ "${SCALE:-0}" = 1 ]; then
+  build/bench/bench/remesh_compare --scale --output "$tmp/scale.md"
+  replace_section remesh-scale "$tmp/scale.md" \
+    "Remeshing time on the scale ladder" "SCALE=1 bash bench/run_remesh.sh"
+fi
 echo "run_remesh.sh: updated bench/RESULTS.md" >&2
