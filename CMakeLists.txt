@@ -51,7 +51,9 @@ add_library(hvsa
   src/io_read.cpp
   src/io_write.cpp
   src/projection.cpp
-  src/remesh.cpp
+  src/approximation/edge_collapse.cpp
+  src/approximation/fit_to_input.cpp
+  src/approximation/remesh.cpp
   src/distance.cpp
 )
 target_include_directories(hvsa PUBLIC

@@ -132,10 +132,9 @@ TEST(Remesh, CubeGoesDownToItsTwelveTrianglesKeepingTheCorners) {
   Options o;
   o.proxies = 6;
   const Result r = approximate(cube, o);
-  for (auto cost : {RemeshCost::Quadric, RemeshCost::ProxyDeviation, RemeshCost::Combined}) {
-    RemeshOptions ro;
+  for (const RemeshOptions& base : {RemeshOptions{}, RemeshOptions::paper(12)}) {
+    RemeshOptions ro = base;
     ro.target_faces = 12;
-    ro.cost = cost;
     const RemeshResult rm = remesh(cube, r, ro);
     EXPECT_EQ(rm.anchors, 8u);
     EXPECT_EQ(rm.mesh.num_faces(), 12u);
@@ -153,8 +152,9 @@ TEST(Remesh, CubeGoesDownToItsTwelveTrianglesKeepingTheCorners) {
   }
 }
 
-TEST(Remesh, NoCollapseCutsAcrossTheStructure) {
-  // Below the structure's minimum the remesher stops rather than destroy it.
+TEST(Remesh, BelowTheStructuresMinimumTheRulesGiveWayAndSaySo) {
+  // A cube's structure needs 12 triangles; a tetrahedron (4) is what the
+  // topology allows, and the target is the user's.
   const Mesh cube = test::cube(4);
   Options o;
   o.proxies = 6;
@@ -162,9 +162,15 @@ TEST(Remesh, NoCollapseCutsAcrossTheStructure) {
   RemeshOptions ro;
   ro.target_faces = 4;
   const RemeshResult rm = remesh(cube, r, ro);
-  EXPECT_FALSE(rm.target_reached);
-  EXPECT_EQ(rm.mesh.num_faces(), 12u);
+  EXPECT_TRUE(rm.target_reached);
+  EXPECT_TRUE(rm.structure_relaxed);
+  EXPECT_EQ(rm.mesh.num_faces(), 4u);
   expect_closed_manifold(rm.mesh, 2);
+  // At 12 the rules hold.
+  ro.target_faces = 12;
+  const RemeshResult kept = remesh(cube, r, ro);
+  EXPECT_FALSE(kept.structure_relaxed);
+  EXPECT_EQ(kept.mesh.num_faces(), 12u);
 }
 
 TEST(Remesh, RoundedBoxMeetsTargetAndStaysClosedWithEveryAnchor) {
@@ -176,25 +182,26 @@ TEST(Remesh, RoundedBoxMeetsTargetAndStaysClosedWithEveryAnchor) {
   ASSERT_GE(anchors.size(), 8u);
   for (auto source : {RemeshSource::Input, RemeshSource::Projected})
     for (auto placement : {RemeshPlacement::Quadric, RemeshPlacement::OnProxies})
-      for (auto cost : {RemeshCost::Quadric, RemeshCost::ProxyDeviation, RemeshCost::Combined}) {
-        RemeshOptions ro;
+      for (bool paper : {false, true}) {
+        RemeshOptions ro = paper ? RemeshOptions::paper(400) : RemeshOptions{};
         ro.target_faces = 400;
         ro.source = source;
         ro.placement = placement;
-        ro.cost = cost;
         const RemeshResult rm = remesh(shape.mesh, r, ro);
         SCOPED_TRACE(testing::Message() << "source " << int(source) << " placement " << int(placement)
-                                        << " cost " << int(cost));
+                                        << " paper " << paper);
         EXPECT_TRUE(rm.target_reached);
         // Interior edges go two triangles at a time.
         EXPECT_LE(rm.mesh.num_faces(), 400u);
         EXPECT_GE(rm.mesh.num_faces(), 398u);
         expect_closed_manifold(rm.mesh, 2);
         expect_finite(rm.mesh);
-        // Anchors never move (in the projected source they sit on the
-        // projection of the input anchor).
+        // Every anchor stays a vertex: exactly where it was in the paper's
+        // variant (in the projected source on the projection of the input
+        // anchor); near it after the fit otherwise.
         const Mesh src = source == RemeshSource::Projected ? project_vertices(shape.mesh, r) : shape.mesh;
-        for (const Vector3d& a : anchors_of(src, r.labels)) EXPECT_TRUE(has_vertex_at(rm.mesh, a, 1e-12));
+        for (const Vector3d& a : anchors_of(src, r.labels))
+          EXPECT_TRUE(has_vertex_at(rm.mesh, a, paper ? 1e-12 : 0.02)) << a.transpose();
         // 400 triangles for a box with rounded edges of radius 0.15: the
         // coarse mesh stays within a few % of the 1.44 diagonal.
         EXPECT_LT(hausdorff(shape.mesh, rm.mesh), 0.05);
@@ -231,7 +238,10 @@ TEST(Remesh, NonManifoldAndDegenerateInputIsHandled) {
   ro.target_faces = 24;
   const RemeshResult rm = remesh(m, r, ro);
   expect_finite(rm.mesh);
-  EXPECT_GE(rm.mesh.num_faces(), 24u);
+  // Reached: a collapse of the shared edge removes its four triangles.
+  EXPECT_TRUE(rm.target_reached);
+  EXPECT_LE(rm.mesh.num_faces(), 24u);
+  EXPECT_GE(rm.mesh.num_faces(), 20u);
   EXPECT_EQ(rm.face_region.size(), rm.mesh.num_faces());
   const Mesh q = simplify_qem(m, 24);
   expect_finite(q);

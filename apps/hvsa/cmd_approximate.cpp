@@ -45,8 +45,10 @@ struct ApproximateArgs {
   std::string primitives = "plane,sphere,cylinder,blend";
   std::string color_by = "region";
   long long faces = 0;  // 0: 16 per proxy
-  std::string remesh_from = "input", remesh_placement = "proxies", remesh_cost = "combined";
+  std::string remesh_from = "input", remesh_placement = "quadric", remesh_variant = "default";
   double boundary_factor = hvsa::RemeshOptions{}.boundary_factor;
+  double boundary_weight = hvsa::RemeshOptions{}.boundary_weight;
+  int fit_rounds = hvsa::RemeshOptions{}.fit_rounds;
   long long error_samples = static_cast<long long>(hvsa::DistanceOptions{}.samples);
   bool quiet = false;
 };
@@ -62,6 +64,7 @@ struct Derived {
   hvsa::RemeshResult remeshed;
   std::optional<hvsa::DistanceReport> projected_error, remeshed_error;
   double seconds_project = 0, seconds_remesh = 0, seconds_errors = 0;
+  bool progress_shown = false;
 };
 
 Derived derive(const ApproximateArgs& a, const hvsa::Mesh& mesh, const hvsa::Result& result) {
@@ -70,25 +73,44 @@ Derived derive(const ApproximateArgs& a, const hvsa::Mesh& mesh, const hvsa::Res
   d.projected = hvsa::project_vertices(mesh, result);
   d.seconds_project = since(t);
   t = Clock::now();
-  d.remesh_options.target_faces =
-      a.faces > 0 ? static_cast<std::size_t>(a.faces) : 16 * result.regions.size();
+  const std::size_t target = a.faces > 0 ? static_cast<std::size_t>(a.faces) : 16 * result.regions.size();
+  if (a.remesh_variant == "paper") {
+    d.remesh_options = hvsa::RemeshOptions::paper(target);
+  } else {
+    d.remesh_options.target_faces = target;
+    d.remesh_options.placement = a.remesh_placement == "proxies" ? hvsa::RemeshPlacement::OnProxies
+                                                                 : hvsa::RemeshPlacement::Quadric;
+    d.remesh_options.boundary_factor = a.boundary_factor;
+    d.remesh_options.boundary_weight = a.boundary_weight;
+    d.remesh_options.fit_rounds = a.fit_rounds;
+  }
   d.remesh_options.source =
       a.remesh_from == "input" ? hvsa::RemeshSource::Input : hvsa::RemeshSource::Projected;
-  d.remesh_options.placement = a.remesh_placement == "proxies" ? hvsa::RemeshPlacement::OnProxies
-                                                               : hvsa::RemeshPlacement::Quadric;
-  d.remesh_options.cost = a.remesh_cost == "quadric" ? hvsa::RemeshCost::Quadric
-                          : a.remesh_cost == "proxy" ? hvsa::RemeshCost::ProxyDeviation
-                                                     : hvsa::RemeshCost::Combined;
-  d.remesh_options.boundary_factor = a.boundary_factor;
+  auto last = Clock::now();
+  if (!a.quiet)
+    d.remesh_options.progress = [&, start = Clock::now()](const hvsa::RemeshProgress& p) {
+      if (since(last) < 0.5 && p.fraction < 1) return;
+      last = Clock::now();
+      std::fprintf(stderr, "\r[remesh %s] %3.0f %%  %.1f s   ", p.phase.c_str(), 100 * p.fraction,
+                   since(start));
+      d.progress_shown = true;
+    };
   d.remeshed = hvsa::remesh(mesh, result, d.remesh_options);
+  if (d.progress_shown) std::fprintf(stderr, "\r%79s\r", "");
   d.seconds_remesh = since(t);
   if (a.error_samples > 0) {
     t = Clock::now();
     hvsa::DistanceOptions dopt;
     dopt.samples = static_cast<std::size_t>(a.error_samples);
+    // No finer progress: each measurement is one parallel pass.
+    if (!a.quiet && mesh.num_faces() > 100000)
+      std::fprintf(stderr, "\r[errors] projected.ply against the input   ");
     d.projected_error = hvsa::measure_distance(mesh, d.projected, dopt);
+    if (!a.quiet && mesh.num_faces() > 100000)
+      std::fprintf(stderr, "\r[errors] remeshed.ply against the input (%.1f s)   ", since(t));
     if (d.remeshed.mesh.num_faces() > 0)
       d.remeshed_error = hvsa::measure_distance(mesh, d.remeshed.mesh, dopt);
+    if (!a.quiet && mesh.num_faces() > 100000) std::fprintf(stderr, "\r%79s\r", "");
     d.seconds_errors = since(t);
   }
   return d;
@@ -292,10 +314,15 @@ void write_outputs(const ApproximateArgs& a, const hvsa::Options& opt, const hvs
                     {"vertices", derived.remeshed.mesh.num_vertices()},
                     {"target_reached", derived.remeshed.target_reached},
                     {"anchors", derived.remeshed.anchors},
+                    {"structure_relaxed", derived.remeshed.structure_relaxed},
+                    {"variant", a.remesh_variant},
                     {"source", a.remesh_from},
-                    {"placement", a.remesh_placement},
-                    {"cost", a.remesh_cost},
-                    {"boundary_factor", a.boundary_factor},
+                    {"placement", derived.remesh_options.placement == hvsa::RemeshPlacement::OnProxies
+                                      ? "proxies" : "quadric"},
+                    {"boundary_factor", derived.remesh_options.boundary_factor},
+                    {"anchor_factor", derived.remesh_options.anchor_factor},
+                    {"boundary_weight", derived.remesh_options.boundary_weight},
+                    {"fit_rounds", derived.remeshed.fit_rounds},
                     {"error", error_json(derived.remeshed_error)}}},
       {"seconds", {{"read", read_seconds},
                    {"setup", result.seconds_setup},
@@ -416,20 +443,28 @@ Command add_approximate_command(CLI::App& parent) {
       ->check(CLI::IsMember({"projected", "input"}))
       ->capture_default_str();
   approx->add_option("--remesh-placement", a.remesh_placement,
-                     "Where a collapse puts its vertex: quadric (the QEM optimum) or proxies (the "
-                     "optimum moved onto the region's proxy, or onto both proxies of a boundary)")
+                     "Where a collapse puts its vertex: quadric (the QEM optimum) or proxies (that "
+                     "optimum moved onto the region's proxy, or onto both proxies of a boundary, "
+                     "when that costs at most 4 times its quadric error)")
       ->check(CLI::IsMember({"quadric", "proxies"}))
-      ->capture_default_str();
-  approx->add_option("--remesh-cost", a.remesh_cost,
-                     "Collapse cost: quadric (Garland-Heckbert), proxy (largest distance of the "
-                     "new triangles from their proxies and of the old vertices from the new "
-                     "triangles) or combined (the larger of proxy and the "
-                     "quadric's mean squared distance)")
-      ->check(CLI::IsMember({"quadric", "proxy", "combined"}))
       ->capture_default_str();
   approx->add_option("--boundary-factor", a.boundary_factor,
                      "Cost factor F of moving a region-boundary vertex (the paper: 100)")
+      ->check(finite_above(0))
+      ->capture_default_str();
+  approx->add_option("--boundary-weight", a.boundary_weight,
+                     "Weight of the planes holding region-boundary vertices on their curve, per "
+                     "squared edge length (0: none)")
       ->check(finite_non_negative())
+      ->capture_default_str();
+  approx->add_option("--fit-rounds", a.fit_rounds,
+                     "Rounds of fitting the remeshed vertices to the input after decimation (0: none)")
+      ->check(between(0, 100))
+      ->capture_default_str();
+  approx->add_option("--remesh-variant", a.remesh_variant,
+                     "default, or paper (F = 1/100/1000 of either end, QEM placement, no boundary "
+                     "planes, no fitting; overrides the four options above)")
+      ->check(CLI::IsMember({"default", "paper"}))
       ->capture_default_str();
   approx->add_option("--error-samples", a.error_samples,
                      "Points sampled per surface to measure the Hausdorff and RMS errors of "

@@ -1,7 +1,10 @@
 // Coarse triangle meshes: plain Garland–Heckbert QEM decimation, and the
-// paper's structure-weighted remeshing (§4), both by CGAL's edge collapse.
+// paper's structure-preserving remeshing (§4), both by hvsa's own quadric
+// edge collapse on flat arrays.
 #pragma once
 #include <cstddef>
+#include <functional>
+#include <string>
 #include <vector>
 
 #include "hvsa/approximate.h"
@@ -13,43 +16,53 @@ namespace hvsa {
 /// projected onto their proxies (project_vertices). The paper does not say.
 enum class RemeshSource { Input, Projected };
 
-/// Where a collapsed edge's vertex goes. Quadric: the QEM optimum (the
-/// paper). OnProxies: the QEM optimum moved onto the region's proxy, onto the
-/// intersection of both proxies on a region boundary.
+/// Where a collapse puts the vertex it makes. Quadric: the QEM optimum (the
+/// paper). OnProxies: that optimum moved onto the region's proxy (onto both
+/// proxies on a region boundary) when that costs at most 4 times its quadric
+/// error, so that a poor proxy cannot pull the mesh off the input.
 enum class RemeshPlacement { Quadric, OnProxies };
 
-/// Whose status sets F: the vertex the collapse moves (a collapse into an
-/// anchor costs 1 for an interior vertex), or the higher of both ends (the
-/// paper's wording read literally).
-enum class RemeshWeighting { MovedVertex, EitherVertex };
-
-/// What a collapse costs before F. Quadric: the Garland–Heckbert error of the
-/// decimated mesh's quadrics (the paper). ProxyDeviation: the larger of the
-/// largest distance of the triangles around the new vertex (corners, edge
-/// midpoints, centroids) from the proxies of their regions, and the distance
-/// of the edge's two old positions from those triangles (the other direction
-/// of Hausdorff), squared: the proxies are exact surfaces, so this is the
-/// error the collapse makes where they fit.
-/// Combined: the larger of ProxyDeviation and the quadric error turned into
-/// a mean squared distance (divided by the quadric's weight), so that a
-/// region its proxy fits poorly is still measured against the input.
-enum class RemeshCost { Quadric, ProxyDeviation, Combined };
+/// What the remesher is told while it runs.
+struct RemeshProgress {
+  std::string phase;  ///< "collapse" or "fit"
+  double fraction = 0;  ///< of the phase, 0..1
+};
 
 struct RemeshOptions {
-  std::size_t target_faces = 0;  ///< stop at or below this many triangles (0: as far as allowed)
+  /// Stop at or below this many triangles (0: as far as the rules allow).
+  std::size_t target_faces = 0;
   RemeshSource source = RemeshSource::Input;
-  RemeshPlacement placement = RemeshPlacement::OnProxies;
-  /// Priority factor F of a collapse that moves a boundary vertex (along its
-  /// boundary); 1 inside a region. The paper uses 100 to keep boundaries
-  /// until the end; here the collapse rules keep them anyway, and 100 made
-  /// the coarse meshes worse (bench/RESULTS.md, remesher variants), since it
-  /// strips curved regions of their inner vertices first.
+  RemeshPlacement placement = RemeshPlacement::Quadric;
+  /// Priority factor F (paper §4) of a collapse that moves a region-boundary
+  /// vertex along its boundary; 1 inside a region. The paper: 100.
   double boundary_factor = 1;
-  /// F of a collapse into an anchor under EitherVertex weighting (paper:
+  /// F of a collapse into an anchor when `factor_of_either_vertex` (paper:
   /// 1000); anchors themselves never move.
-  double anchor_factor = 1000;
-  RemeshWeighting weighting = RemeshWeighting::MovedVertex;
-  RemeshCost cost = RemeshCost::Combined;
+  double anchor_factor = 1;
+  /// F from the higher status of the edge's two ends (the paper's wording)
+  /// instead of the vertex that moves.
+  bool factor_of_either_vertex = false;
+  /// Weight of the constraint planes that hold region-boundary vertices on
+  /// the curve where their regions meet, per squared edge length (0: none).
+  double boundary_weight = 0;
+  /// A collapse into an anchor leaves the anchor where it is (the paper);
+  /// the fit after decimation may still move it along the surface.
+  bool pin_anchors = true;
+  /// A collapse of an interior vertex into a region-boundary vertex leaves
+  /// the boundary vertex where it is (the paper); false: it moves to the
+  /// quadric's minimiser, which measured lower errors.
+  bool pin_boundaries = false;
+  /// Rounds of fitting the coarse vertices to the input after decimation:
+  /// least squares of the distances, both ways, between the input and the
+  /// coarse triangles of the same region; a step that would fold a triangle
+  /// or raise the largest distance is damped or refused. 0: none.
+  int fit_rounds = 8;
+  /// Called now and then; may be empty. The library never prints.
+  std::function<void(const RemeshProgress&)> progress;
+
+  /// The paper's variant: F = 1 / 100 / 1000 of either end, QEM placement,
+  /// pinned higher-status vertices, no boundary planes, no fitting.
+  static RemeshOptions paper(std::size_t target_faces);
 };
 
 struct RemeshResult {
@@ -58,22 +71,33 @@ struct RemeshResult {
   std::size_t anchors = 0;       ///< anchor vertices in the input
   std::size_t collapses = 0;
   bool target_reached = false;   ///< false when no allowed collapse was left
+  /// The structure rules had to give way to reach the target (the rules
+  /// allowed no further collapse): boundaries may then be cut.
+  bool structure_relaxed = false;
+  int fit_rounds = 0;            ///< fitting rounds run
 };
 
-/// Structure-weighted QEM remeshing of `mesh` partitioned by `result`:
-/// Garland–Heckbert edge collapse (triangle quadrics) whose priority is the
-/// quadric error times F. Anchors (vertices on the boundary of three or more
-/// regions, or where a region boundary meets the mesh border) never move. Collapses stay inside the structure: a vertex
+/// Structure-preserving remeshing of `mesh` partitioned by `result` (paper
+/// §4): quadric edge collapse whose cost is the Garland–Heckbert error
+/// against the input's face planes (times F), so that the input, not the
+/// proxies, decides where vertices go. The structure holds: every coarse
+/// triangle lies in one region; anchors (vertices of three or more regions,
+/// or where a region boundary meets the mesh border) never move; a vertex
 /// inside a region may move anywhere, a boundary vertex only along its
-/// boundary, and a collapse into a vertex of higher status puts the new
-/// vertex there. Collapses that flip a triangle's normal or would break the
-/// manifold are refused. Non-manifold input is split at its non-manifold
-/// vertices first. \throw InputError when result does not match mesh.
+/// boundary; a collapse into a vertex of higher status leaves that vertex
+/// where it is. Collapses that fold a triangle, make one of zero area or
+/// break the manifold are refused. Then `fit_rounds` rounds fit the vertices
+/// to the input. \throw InputError when result does not match mesh.
 RemeshResult remesh(const Mesh& mesh, const Result& result, const RemeshOptions& options);
 
-/// Plain Garland–Heckbert QEM (the baseline): the same edge collapse with
-/// triangle quadrics, border edges kept by CGAL's boundary quadrics, normal
-/// flips refused; nothing else constrained.
-Mesh simplify_qem(const Mesh& mesh, std::size_t target_faces);
+/// Classic Garland–Heckbert QEM [GH97] (the baseline): face-plane quadrics
+/// weighted by area, constraint planes at borders (weight 100 per squared
+/// edge length), each vertex at the quadric's minimiser nearest to the edge
+/// midpoint (the best of the ends and the midpoint when that is worse),
+/// collapses that fold a triangle or break the manifold refused. Stops at or
+/// below `target_faces` triangles, or when no allowed collapse is left.
+/// `progress` (may be empty) is told the fraction done.
+Mesh simplify_qem(const Mesh& mesh, std::size_t target_faces,
+                  const std::function<void(double)>& progress = {});
 
 }  // namespace hvsa

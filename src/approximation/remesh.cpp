@@ -1,0 +1,136 @@
+// Structure-preserving remeshing (paper §4) and classic QEM, both on the
+// flat-array edge collapse of edge_collapse.h; the remesh then fits the
+// coarse vertices to the input (fit_to_input.h).
+#include "hvsa/remesh.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "approximation/edge_collapse.h"
+#include "approximation/fit_to_input.h"
+#include "hvsa/errors.h"
+#include "hvsa/projection.h"
+#include "hvsa/proxy.h"
+
+namespace hvsa {
+namespace {
+
+/// A point near x on both proxies: averaged projections, which converge to
+/// the nearest point of their intersection when the proxies cross at a clear
+/// angle. Where they are nearly tangent their intersection may lie far away
+/// although both pass close to x; then one averaged projection is taken.
+Eigen::Vector3d onto_both(const Proxy& a, const Proxy& b, const Eigen::Vector3d& x) {
+  const Eigen::Vector3d once = 0.5 * (project(a, x) + project(b, x));
+  const double reach = std::max(std::abs(signed_distance(a, x)), std::abs(signed_distance(b, x)));
+  Eigen::Vector3d y = once;
+  for (int it = 0; it < 50; ++it) {
+    const Eigen::Vector3d next = 0.5 * (project(a, y) + project(b, y));
+    const double step = (next - y).norm();
+    y = next;
+    if (step <= 1e-12 * (1.0 + y.norm())) break;
+  }
+  if (y.allFinite() && (y - x).norm() <= 3 * reach) return y;
+  return once.allFinite() ? once : x;
+}
+
+}  // namespace
+
+RemeshOptions RemeshOptions::paper(std::size_t target_faces) {
+  RemeshOptions o;
+  o.target_faces = target_faces;
+  o.placement = RemeshPlacement::Quadric;
+  o.boundary_factor = 100;
+  o.anchor_factor = 1000;
+  o.factor_of_either_vertex = true;
+  o.boundary_weight = 0;
+  o.pin_anchors = true;
+  o.pin_boundaries = true;
+  o.fit_rounds = 0;
+  return o;
+}
+
+RemeshResult remesh(const Mesh& mesh, const Result& result, const RemeshOptions& options) {
+  if (result.labels.size() != mesh.num_faces())
+    throw InputError("remesh: " + std::to_string(result.labels.size()) + " labels for " +
+                     std::to_string(mesh.num_faces()) + " triangles");
+  for (int r : result.labels)
+    if (r < 0 || r >= int(result.regions.size()))
+      throw InputError("remesh: label " + std::to_string(r) + " names no region");
+  if (!(options.boundary_factor > 0) || !(options.anchor_factor > 0) || !(options.boundary_weight >= 0) ||
+      options.fit_rounds < 0)
+    throw UsageError("remesh: factors must be positive, the boundary weight and fit rounds non-negative");
+  const Mesh source = options.source == RemeshSource::Projected ? project_vertices(mesh, result) : mesh;
+
+  detail::CollapseOptions co;
+  co.target_faces = options.target_faces;
+  co.regions = result.labels;
+  co.region_boundary_weight = options.boundary_weight;
+  co.boundary_factor = options.boundary_factor;
+  co.anchor_factor = options.anchor_factor;
+  co.factor_of_either_vertex = options.factor_of_either_vertex;
+  co.pin_anchors = options.pin_anchors;
+  co.pin_boundaries = options.pin_boundaries;
+  const Eigen::Vector3d* centre = nullptr;  // set below: proxies live in input coordinates
+  Eigen::Vector3d frame = Eigen::Vector3d::Zero();
+  if (options.placement == RemeshPlacement::OnProxies) {
+    // The collapse works relative to the bounding-box centre.
+    if (!source.positions.empty()) {
+      Eigen::Vector3d lo = source.positions[0], hi = lo;
+      for (const auto& p : source.positions) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+      frame = 0.5 * (lo + hi);
+    }
+    centre = &frame;
+    co.place = [&result, centre](const int* ids, int count, const Eigen::Vector3d& x) {
+      const Eigen::Vector3d p = x + *centre;
+      const Proxy& a = result.regions[ids[0]].proxy;
+      const Eigen::Vector3d y = count >= 2 ? onto_both(a, result.regions[ids[1]].proxy, p) : project(a, p);
+      return Eigen::Vector3d(y - *centre);
+    };
+  }
+  const std::size_t start_faces = source.num_faces();
+  const std::size_t goal = std::min(options.target_faces, start_faces);
+  if (options.progress)
+    co.progress = [&](std::size_t faces) {
+      const double span = double(start_faces - goal);
+      options.progress({"collapse", span > 0 ? std::clamp(double(start_faces - faces) / span, 0.0, 1.0) : 1.0});
+    };
+  detail::CollapseResult c = detail::collapse_edges(source, co);
+
+  RemeshResult out;
+  out.anchors = c.anchors;
+  out.collapses = c.collapses;
+  out.target_reached = c.target_reached;
+  out.structure_relaxed = c.structure_relaxed;
+  detail::CoarseMesh coarse{std::move(c.positions), std::move(c.triangles), std::move(c.regions)};
+  if (options.fit_rounds > 0) {
+    detail::FitToInputOptions fo;
+    fo.rounds = options.fit_rounds;
+    if (options.progress) fo.progress = [&](double f) { options.progress({"fit", f}); };
+    // Against the input itself, whichever mesh was decimated.
+    out.fit_rounds = detail::fit_to_input(coarse, mesh, result.labels, c.quadrics, c.centre, fo);
+  }
+  out.mesh.positions = std::move(coarse.positions);
+  out.mesh.triangles = std::move(coarse.triangles);
+  out.face_region = std::move(coarse.regions);
+  return out;
+}
+
+Mesh simplify_qem(const Mesh& mesh, std::size_t target_faces, const std::function<void(double)>& progress) {
+  detail::CollapseOptions co;
+  co.target_faces = target_faces;
+  const std::size_t start_faces = mesh.num_faces();
+  const std::size_t goal = std::min(target_faces, start_faces);
+  if (progress)
+    co.progress = [&](std::size_t faces) {
+      const double span = double(start_faces - goal);
+      progress(span > 0 ? std::clamp(double(start_faces - faces) / span, 0.0, 1.0) : 1.0);
+    };
+  detail::CollapseResult c = detail::collapse_edges(mesh, co);
+  Mesh out;
+  out.positions = std::move(c.positions);
+  out.triangles = std::move(c.triangles);
+  return out;
+}
+
+}  // namespace hvsa
