@@ -83,6 +83,7 @@ struct Plan {
   double factor = 1;  // F: cost = factor × quadric error
   bool free = false;  // the position may be anywhere (not a fixed end)
   double tie = 0;     // small cost added by edge length (plan())
+  bool keep_end = false;  // the fallback is the kept end only (a boundary end)
 };
 
 class Decimator {
@@ -350,13 +351,21 @@ Plan Decimator::plan(int a, int b) {
     if (count_a_[b] != 2) edge.add(kFeature);
   }
 
-  auto free_position = [&](const Labels* where) {
+  // `around`: where the minimiser starts from, and stays in the directions
+  // the quadric leaves free (the edge midpoint, or the end that must stay on
+  // a region boundary: on a plane a boundary vertex would otherwise wander
+  // into the region).
+  auto free_position = [&](const Labels* where, const Eigen::Vector3d* around = nullptr) {
     const Eigen::Vector3d mid = 0.5 * (pa + pb);
-    Eigen::Vector3d x = q.minimiser(mid);
+    Eigen::Vector3d x = q.minimiser(around ? *around : mid);
     // Safeguard: the truncated solve may land worse than an end.
     double best = q(x);
-    for (const Eigen::Vector3d& y : {pa, pb, mid})
-      if (const double e = q(y); e < best) best = e, x = y;
+    if (around) {
+      if (const double e = q(*around); e < best) best = e, x = *around;
+    } else {
+      for (const Eigen::Vector3d& y : {pa, pb, mid})
+        if (const double e = q(y); e < best) best = e, x = y;
+    }
     if (options_.place && where) {
       int ids[2];
       int n = 0;
@@ -405,7 +414,8 @@ Plan Decimator::plan(int a, int b) {
       p.position = position_[p.kept];
     } else {
       p.free = true;
-      p.position = free_position(&staying);
+      p.keep_end = true;
+      p.position = free_position(&staying, &position_[p.kept]);
     }
   }
   if (structure_ && options_.factor_of_either_vertex) p.factor = std::max(factor(sa), factor(sb));
@@ -492,9 +502,11 @@ bool Decimator::fallback(Plan& p) {
   const Eigen::Vector3d ends[3] = {position_[p.kept], position_[p.removed],
                                    0.5 * (position_[p.kept] + position_[p.removed])};
   std::array<std::pair<double, int>, 3> order;
-  for (int i = 0; i < 3; ++i) order[i] = {q(ends[i]), i};
-  std::sort(order.begin(), order.end());
-  for (const auto& [error, i] : order) {
+  const int count = p.keep_end ? 1 : 3;
+  for (int i = 0; i < count; ++i) order[i] = {q(ends[i]), i};
+  std::sort(order.begin(), order.begin() + count);
+  for (int k = 0; k < count; ++k) {
+    const auto [error, i] = order[k];
     Plan alt = p;
     alt.position = ends[i];
     alt.cost = error * p.factor + p.tie;

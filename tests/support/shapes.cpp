@@ -1,5 +1,9 @@
 #include "support/shapes.h"
 
+#include <cmath>
+#include <map>
+#include <set>
+
 #include <fstream>
 #include <cmath>
 #include <iomanip>
@@ -37,6 +41,53 @@ Mesh concatenate(const Mesh& a, const Mesh& b) {
 Mesh translated(Mesh m, const Eigen::Vector3d& offset) {
   for (auto& p : m.positions) p += offset;
   return m;
+}
+
+Mesh voxel_solid(const std::vector<std::array<int, 3>>& cells, int n) {
+  using V = Eigen::Vector3d;
+  std::set<std::array<int, 3>> occupied(cells.begin(), cells.end());
+  // Each side of a unit cell as a grid whose u × v points outwards, with the
+  // neighbour it faces.
+  struct Side {
+    V origin, u, v;
+    std::array<int, 3> step;
+  };
+  const Side sides[6] = {
+      {V(0, 0, 0), V(0, 1, 0), V(1, 0, 0), {0, 0, -1}}, {V(0, 0, 1), V(1, 0, 0), V(0, 1, 0), {0, 0, 1}},
+      {V(0, 0, 0), V(1, 0, 0), V(0, 0, 1), {0, -1, 0}}, {V(0, 1, 0), V(0, 0, 1), V(1, 0, 0), {0, 1, 0}},
+      {V(0, 0, 0), V(0, 0, 1), V(0, 1, 0), {-1, 0, 0}}, {V(1, 0, 0), V(0, 1, 0), V(0, 0, 1), {1, 0, 0}},
+  };
+  Mesh m;
+  for (const auto& c : cells)
+    for (const Side& side : sides) {
+      const std::array<int, 3> next{c[0] + side.step[0], c[1] + side.step[1], c[2] + side.step[2]};
+      if (occupied.count(next)) continue;
+      const V corner(c[0], c[1], c[2]);
+      m = concatenate(m, plane_grid(n, corner + side.origin, side.u, side.v));
+    }
+  // Weld: grid points have coordinates in multiples of 1/n.
+  std::map<std::array<long long, 3>, int> index;
+  std::vector<int> remap(m.positions.size());
+  std::vector<V> unique;
+  for (std::size_t i = 0; i < m.positions.size(); ++i) {
+    const V& p = m.positions[i];
+    const std::array<long long, 3> key{std::llround(p.x() * n), std::llround(p.y() * n), std::llround(p.z() * n)};
+    auto [it, added] = index.emplace(key, int(unique.size()));
+    if (added) unique.push_back(p);
+    remap[i] = it->second;
+  }
+  for (auto& t : m.triangles)
+    for (int& v : t) v = remap[v];
+  m.positions = unique;
+  return m;
+}
+
+Mesh slab_with_holes(int holes, int n) {
+  std::vector<std::array<int, 3>> cells;
+  for (int i = 0; i < 2 * holes + 1; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (!(j == 1 && i % 2 == 1)) cells.push_back({i, j, 0});
+  return voxel_solid(cells, n);
 }
 
 Mesh cube(int n, bool open_top) {

@@ -1,6 +1,8 @@
 // Generated test meshes with known answers.
 #pragma once
+#include <array>
 #include <string>
+#include <vector>
 
 #include "hvsa/mesh.h"
 
@@ -9,6 +11,16 @@ namespace hvsa::test {
 /// Axis-aligned cube [0,1]^3 cut into n×n quads per side, two triangles each,
 /// oriented outwards; `open_top` leaves out the z = 1 side.
 Mesh cube(int n = 1, bool open_top = false);
+
+/// The closed surface of a union of unit cells (integer corners `cells`),
+/// each exposed cell side cut into n×n quads, oriented outwards, welded.
+/// Cells must not touch along an edge or corner only (the surface would not
+/// be manifold there).
+Mesh voxel_solid(const std::vector<std::array<int, 3>>& cells, int n);
+
+/// A (2·holes + 1) × 3 × 1 slab of cells with `holes` square holes through
+/// it: a closed surface of genus `holes`, Euler characteristic 2 − 2·holes.
+Mesh slab_with_holes(int holes, int n);
 
 /// A regular grid of n×n quads (2 triangles each) spanning the plane through
 /// `origin` with spanning directions u and v (lengths = side lengths).
