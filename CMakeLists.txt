@@ -54,6 +54,7 @@ add_library(hvsa
   src/approximation/edge_collapse.cpp
   src/approximation/fit_to_input.cpp
   src/approximation/remesh.cpp
+  src/approximation/self_intersection.cpp
   src/distance.cpp
 )
 target_include_directories(hvsa PUBLIC

@@ -239,6 +239,18 @@ int run_approximate(const ApproximateArgs& a) {
     for (const char* name : names) fs::remove(fs::path(a.outdir) / name, ec);
     throw;
   }
+  if (!a.quiet) {
+    const hvsa::RemeshResult& rm = derived.remeshed;
+    if (!rm.target_reached)
+      std::fprintf(stderr, "hvsa: remeshed.ply has %zu triangles: no allowed collapse was left before %zu\n",
+                   rm.mesh.num_faces(), derived.remesh_options.target_faces);
+    if (rm.structure_relaxed)
+      std::fprintf(stderr, "hvsa: remeshed.ply: the structure allowed no fewer triangles; its rules gave "
+                           "way to reach %zu (region boundaries may be cut)\n",
+                   derived.remesh_options.target_faces);
+    if (rm.self_intersecting)
+      std::fprintf(stderr, "hvsa: remeshed.ply: %zu triangles cross another one\n", rm.self_intersecting);
+  }
   if (!a.quiet)
     std::fprintf(stderr, "hvsa: %zu regions, energy %.6g, %d iterations, %.3f s -> %s\n",
                  result.regions.size(), result.energy, result.iterations, since(start),
@@ -315,6 +327,7 @@ void write_outputs(const ApproximateArgs& a, const hvsa::Options& opt, const hvs
                     {"target_reached", derived.remeshed.target_reached},
                     {"anchors", derived.remeshed.anchors},
                     {"structure_relaxed", derived.remeshed.structure_relaxed},
+                    {"self_intersecting_triangles", derived.remeshed.self_intersecting},
                     {"variant", a.remesh_variant},
                     {"source", a.remesh_from},
                     {"placement", derived.remesh_options.placement == hvsa::RemeshPlacement::OnProxies

@@ -75,6 +75,10 @@ struct RemeshResult {
   /// allowed no further collapse): boundaries may then be cut.
   bool structure_relaxed = false;
   int fit_rounds = 0;            ///< fitting rounds run
+  /// Triangles that cross another one (CGAL's test; the fit undoes its own,
+  /// a collapse can still make one far from where it checks folds): 0 is
+  /// the rule, and the report says when it is not.
+  std::size_t self_intersecting = 0;
 };
 
 /// Structure-preserving remeshing of `mesh` partitioned by `result` (paper

@@ -9,6 +9,7 @@
 
 #include "approximation/edge_collapse.h"
 #include "approximation/fit_to_input.h"
+#include "approximation/self_intersection.h"
 #include "hvsa/errors.h"
 #include "hvsa/projection.h"
 #include "hvsa/proxy.h"
@@ -107,9 +108,20 @@ RemeshResult remesh(const Mesh& mesh, const Result& result, const RemeshOptions&
     detail::FitToInputOptions fo;
     fo.rounds = options.fit_rounds;
     if (options.progress) fo.progress = [&](double f) { options.progress({"fit", f}); };
+    const std::vector<Eigen::Vector3d> decimated = coarse.positions;
     // Against the input itself, whichever mesh was decimated.
     out.fit_rounds = detail::fit_to_input(coarse, mesh, result.labels, c.quadrics, c.centre, fo);
+    // The fit checks folds locally; where it made two triangles cross, their
+    // vertices go back to where the decimation put them.
+    for (int pass = 0; pass < 8; ++pass) {
+      bool moved_back = false;
+      for (int t : detail::self_intersecting_triangles(coarse.positions, coarse.triangles))
+        for (int v : coarse.triangles[t])
+          if (coarse.positions[v] != decimated[v]) coarse.positions[v] = decimated[v], moved_back = true;
+      if (!moved_back) break;
+    }
   }
+  out.self_intersecting = detail::self_intersecting_triangles(coarse.positions, coarse.triangles).size();
   out.mesh.positions = std::move(coarse.positions);
   out.mesh.triangles = std::move(coarse.triangles);
   out.face_region = std::move(coarse.regions);
