@@ -122,6 +122,10 @@ class RegionTrees {
       trees_[r]->accelerate_distance_queries();
     }
     all_ = region_count > 1 ? region_count : 0;
+    if (region_count == 1) {
+      local_of_.assign(triangles.size(), -1);
+      for (std::size_t i = 0; i < ids_[0].size(); ++i) local_of_[ids_[0][i]] = int(i);
+    }
   }
 
   /// The closest point and its triangle (-1 when there is none).
@@ -133,10 +137,24 @@ class RegionTrees {
     return {to_eigen(hit.first), ids_[r][local]};
   }
 
+  /// The same, starting from a known point `near` of triangle `near_triangle`
+  /// (the last answer): a much shorter search when the answer has barely
+  /// moved. Only with one region.
+  std::pair<Eigen::Vector3d, int> closest(const Eigen::Vector3d& p, int region, const Eigen::Vector3d& near,
+                                          int near_triangle) const {
+    if (local_of_.empty() || near_triangle < 0 || local_of_[near_triangle] < 0 || !trees_[0])
+      return closest(p, region);
+    const auto start = std::make_pair(to_point(near), triangles_[0].cbegin() + local_of_[near_triangle]);
+    const auto hit = trees_[0]->closest_point_and_primitive(to_point(p), start);
+    const int local = int(hit.second - triangles_[0].begin());
+    return {to_eigen(hit.first), ids_[0][local]};
+  }
+
  private:
   std::vector<std::vector<Triangle>> triangles_;
   std::vector<std::vector<int>> ids_;
   std::vector<std::unique_ptr<Tree>> trees_;
+  std::vector<int> local_of_;  // triangle -> index in the tree, with one region
   int all_ = 0;
 };
 
@@ -144,6 +162,7 @@ class RegionTrees {
 /// coarse triangle `triangle` should be at `target`.
 struct Correspondence {
   int triangle = -1;
+  int input_triangle = -1;  // for a coarse point: the input triangle of target
   Eigen::Vector3d bary = Eigen::Vector3d::Zero();
   Eigen::Vector3d target = Eigen::Vector3d::Zero();
   double weight = 0;
@@ -189,7 +208,13 @@ int fit_to_input(CoarseMesh& coarse, const Mesh& input, const std::vector<int>& 
                         for (std::size_t i = range.begin(); i != range.end(); ++i) {
                           Correspondence& c = terms[i];
                           if (i < ni) {
-                            const auto [q, t] = coarse_trees.closest(samples.point[i], samples.region[i]);
+                            // Start from where this point's match was (moved with the mesh).
+                            Eigen::Vector3d near = Eigen::Vector3d::Zero();
+                            if (c.triangle >= 0) {
+                              const auto& old = coarse.triangles[c.triangle];
+                              near = c.bary(0) * pos[old[0]] + c.bary(1) * pos[old[1]] + c.bary(2) * pos[old[2]];
+                            }
+                            const auto [q, t] = coarse_trees.closest(samples.point[i], samples.region[i], near, c.triangle);
                             c.triangle = t;
                             c.target = samples.point[i];
                             c.weight = samples.weight[i];
@@ -206,9 +231,10 @@ int fit_to_input(CoarseMesh& coarse, const Mesh& input, const std::vector<int>& 
                                 c.bary(0) * pos[tri[0]] + c.bary(1) * pos[tri[1]] + c.bary(2) * pos[tri[2]];
                             const double area =
                                 0.5 * (pos[tri[1]] - pos[tri[0]]).cross(pos[tri[2]] - pos[tri[0]]).norm();
-                            const auto [q, hit] =
-                                input_trees.closest(p, coarse_regions.empty() ? 0 : coarse_regions[t]);
+                            const int region = coarse_regions.empty() ? 0 : coarse_regions[t];
+                            const auto [q, hit] = input_trees.closest(p, region, c.target, c.input_triangle);
                             c.target = q;
+                            c.input_triangle = hit;
                             c.weight = hit >= 0 ? area / kCoarseSamples : 0.0;
                           }
                         }
