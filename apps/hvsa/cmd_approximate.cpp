@@ -90,6 +90,7 @@ Derived derive(const ApproximateArgs& a, const hvsa::Mesh& mesh, const hvsa::Res
   if (!a.quiet)
     d.remesh_options.progress = [&, start = Clock::now()](const hvsa::RemeshProgress& p) {
       if (since(last) < 0.5 && p.fraction < 1) return;
+      if (!d.progress_shown && since(start) < 1) return;  // short runs stay silent
       last = Clock::now();
       std::fprintf(stderr, "\r[remesh %s] %3.0f %%  %.1f s   ", p.phase.c_str(), 100 * p.fraction,
                    since(start));

@@ -1,6 +1,8 @@
-// `hvsa simplify`: plain Garland–Heckbert QEM decimation, the baseline the
-// structure-weighted remesher is compared with.
+// `hvsa simplify`: classic Garland–Heckbert QEM decimation, the baseline the
+// structure-preserving remesher is compared with.
+#include <chrono>
 #include <cstdio>
+#include <functional>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -27,7 +29,23 @@ int run_simplify(const SimplifyArgs& a) {
   if (std::filesystem::is_directory(a.output))
     throw InputError(a.output + ": is a directory");
   const Mesh mesh = read_mesh(a.mesh);
-  const Mesh coarse = simplify_qem(mesh, static_cast<std::size_t>(a.faces));
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  auto last = start;
+  bool shown = false;
+  std::function<void(double)> progress;
+  if (!a.quiet)
+    progress = [&](double fraction) {
+      const auto now = Clock::now();
+      if (now - last < std::chrono::milliseconds(500) && fraction < 1) return;
+      if (!shown && now - start < std::chrono::seconds(1)) return;  // short runs stay silent
+      last = now;
+      shown = true;
+      std::fprintf(stderr, "\r[simplify] %3.0f %%  %.1f s   ", 100 * fraction,
+                   std::chrono::duration<double>(now - start).count());
+    };
+  const Mesh coarse = simplify_qem(mesh, static_cast<std::size_t>(a.faces), progress);
+  if (shown) std::fprintf(stderr, "\r%79s\r", "");
   write_colored_ply(a.output, coarse, {});
   if (!a.quiet)
     std::fprintf(stderr, "hvsa: %zu -> %zu triangles%s -> %s\n", mesh.num_faces(), coarse.num_faces(),
@@ -41,7 +59,7 @@ int run_simplify(const SimplifyArgs& a) {
 Command add_simplify_command(CLI::App& parent) {
   auto args = std::make_shared<SimplifyArgs>();
   auto* cmd = parent.add_subcommand(
-      "simplify", "Decimate MESH by plain Garland-Heckbert QEM edge collapse (CGAL) to at most "
+      "simplify", "Decimate MESH by classic Garland-Heckbert QEM edge collapse to at most "
                   "--faces triangles and write it as PLY");
   cmd->add_option("MESH", args->mesh, "Input mesh: .off, .obj, .ply or .stl")->required();
   cmd->add_option("--faces", args->faces, "Target number of triangles")

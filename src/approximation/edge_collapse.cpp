@@ -15,6 +15,11 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
+
 #include "detail/quaternary_heap.h"
 
 #include "approximation/quadric.h"
@@ -116,7 +121,19 @@ class Decimator {
   Labels labels_of(int v);
 
   // ---- one collapse -------------------------------------------------------
-  Plan plan(int a, int b);
+  /// Scratch of the neighbourhood scans: per-vertex marks and counts, and
+  /// two rings; one per thread.
+  struct Scratch {
+    std::vector<std::uint32_t> mark_a, mark_b;
+    std::vector<int> count_a, count_b;
+    std::vector<int> ring_a, ring_b;
+    std::uint32_t tag = 0;
+    explicit Scratch(std::size_t vertices = 0)
+        : mark_a(vertices, 0), mark_b(vertices, 0), count_a(vertices, 0), count_b(vertices, 0) {}
+  };
+  Plan plan(int a, int b, Scratch& s) const;
+  Plan plan(int a, int b) { return plan(a, b, scratch_); }
+  void push_all_edges();
   bool legal(const Plan& p);
   bool fallback(Plan& p);
   void apply(const Plan& p);
@@ -155,12 +172,10 @@ class Decimator {
   std::uint32_t stamp_of(int a, int b) const { return stamp_[a] * 0x9e3779b1u ^ stamp_[b]; }
 
   // Scratch, reused by every collapse.
-  std::vector<std::uint32_t> mark_a_, mark_b_;
-  std::vector<int> count_a_, count_b_;
-  std::vector<int> ring_a_, ring_b_, neighbours_, neighbours_after_;
+  Scratch scratch_;
+  std::vector<int> neighbours_, neighbours_after_;
   std::vector<std::uint8_t> blocked_;  // has an edge refused since it last changed
   int last_kept_ = -1;
-  std::uint32_t tag_ = 0;
 };
 
 // ---------------------------------------------------------------------------
@@ -221,10 +236,7 @@ void Decimator::build(const Mesh& mesh) {
     for (int v : t) vertex_alive_[v] = 1;
   stamp_.assign(nv, 0);
   blocked_.assign(nv, 0);
-  mark_a_.assign(nv, 0);
-  mark_b_.assign(nv, 0);
-  count_a_.assign(nv, 0);
-  count_b_.assign(nv, 0);
+  scratch_ = Scratch(nv);
 
   // Face quadrics, weighted by area (a face of zero area adds nothing).
   quadric_.assign(nv, Quadric{});
@@ -325,15 +337,15 @@ Labels Decimator::scan(int v, std::vector<int>& ring, std::vector<std::uint32_t>
 }
 
 Labels Decimator::labels_of(int v) {
-  return scan(v, ring_b_, mark_b_, count_b_, ++tag_);
+  return scan(v, scratch_.ring_b, scratch_.mark_b, scratch_.count_b, ++scratch_.tag);
 }
 
-Plan Decimator::plan(int a, int b) {
+Plan Decimator::plan(int a, int b, Scratch& s) const {
   Plan p;
-  const std::uint32_t tag = ++tag_;
-  const Labels la = scan(a, ring_a_, mark_a_, count_a_, tag);
-  const Labels lb = scan(b, ring_b_, mark_b_, count_b_, tag);
-  if (mark_a_[b] != tag) return p;  // no longer an edge
+  const std::uint32_t tag = ++s.tag;
+  const Labels la = scan(a, s.ring_a, s.mark_a, s.count_a, tag);
+  const Labels lb = scan(b, s.ring_b, s.mark_b, s.count_b, tag);
+  if (s.mark_a[b] != tag) return p;  // no longer an edge
   const Quadric q = quadric_[a] + quadric_[b];
   const Eigen::Vector3d& pa = position_[a];
   const Eigen::Vector3d& pb = position_[b];
@@ -348,7 +360,7 @@ Plan Decimator::plan(int a, int b) {
       const auto& t = tri_[f];
       if (t[0] == b || t[1] == b || t[2] == b) edge.add(region_[f]);
     });
-    if (count_a_[b] != 2) edge.add(kFeature);
+    if (s.count_a[b] != 2) edge.add(kFeature);
   }
 
   // `around`: where the minimiser starts from, and stays in the directions
@@ -429,23 +441,23 @@ Plan Decimator::plan(int a, int b) {
 
 bool Decimator::legal(const Plan& p) {
   const int u = p.removed, v = p.kept;
-  const std::uint32_t tag = ++tag_;
-  scan(u, ring_a_, mark_a_, count_a_, tag);
-  scan(v, ring_b_, mark_b_, count_b_, tag);
-  if (mark_a_[v] != tag) return false;
-  const int shared = count_a_[v];  // triangles on the edge
+  const std::uint32_t tag = ++scratch_.tag;
+  scan(u, scratch_.ring_a, scratch_.mark_a, scratch_.count_a, tag);
+  scan(v, scratch_.ring_b, scratch_.mark_b, scratch_.count_b, tag);
+  if (scratch_.mark_a[v] != tag) return false;
+  const int shared = scratch_.count_a[v];  // triangles on the edge
 
   // Link condition: the common neighbours are exactly the opposite corners
   // of the edge's triangles, else the collapse glues two sheets together.
   int common = 0;
-  for (int w : ring_b_)
-    if (w != u && mark_a_[w] == tag) ++common;
+  for (int w : scratch_.ring_b)
+    if (w != u && scratch_.mark_a[w] == tag) ++common;
   if (common != shared) return false;
   // Two borders joined by an inner edge would pinch into a non-manifold vertex.
   if (shared == 2) {
     bool u_border = false, v_border = false;
-    for (int w : ring_a_) u_border = u_border || count_a_[w] != 2;
-    for (int w : ring_b_) v_border = v_border || count_b_[w] != 2;
+    for (int w : scratch_.ring_a) u_border = u_border || scratch_.count_a[w] != 2;
+    for (int w : scratch_.ring_b) v_border = v_border || scratch_.count_b[w] != 2;
     if (u_border && v_border) return false;
   }
 
@@ -479,7 +491,7 @@ bool Decimator::legal(const Plan& p) {
       // already (a tetrahedron would close onto a double triangle).
       int other[2], n = 0;
       for (int w : t)
-        if (w != u && mark_b_[w] == tag && n < 2) other[n++] = w;
+        if (w != u && scratch_.mark_b[w] == tag && n < 2) other[n++] = w;
       if (n == 2)
         for_each_face(v, [&](int g) {
           const auto& s = tri_[g];
@@ -553,13 +565,46 @@ void Decimator::push(int a, int b) {
 }
 
 void Decimator::push_edges_of(int v) {
-  // ring_b_ is overwritten by plan(); copy v's neighbours first.
-  const std::uint32_t tag = ++tag_;
-  std::vector<int>& ring = ring_a_;
-  scan(v, ring, mark_a_, count_a_, tag);
+  // scratch_.ring_b is overwritten by plan(); copy v's neighbours first.
+  const std::uint32_t tag = ++scratch_.tag;
+  std::vector<int>& ring = scratch_.ring_a;
+  scan(v, ring, scratch_.mark_a, scratch_.count_a, tag);
   neighbours_.assign(ring.begin(), ring.end());
   for (int w : neighbours_) push(v, w);
   if (v == last_kept_) neighbours_after_.assign(neighbours_.begin(), neighbours_.end());
+}
+
+void Decimator::push_all_edges() {
+  heap_.clear();
+  std::vector<std::pair<int, int>> edges;
+  for (std::size_t v = 0; v < position_.size(); ++v) {
+    if (!vertex_alive_[v]) continue;
+    scan(int(v), scratch_.ring_a, scratch_.mark_a, scratch_.count_a, ++scratch_.tag);
+    for (int w : scratch_.ring_a)
+      if (int(v) < w) edges.push_back({int(v), w});
+  }
+  // Planning is read-only: in parallel, each thread with its own scratch;
+  // the entries are then sorted into one order whatever the thread count.
+  std::vector<HeapEntry> entries(edges.size());
+  std::vector<std::uint8_t> allowed(edges.size(), 0);
+  tbb::enumerable_thread_specific<Scratch> scratch([&] { return Scratch(position_.size()); });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, edges.size(), 2048),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+                      Scratch& local = scratch.local();
+                      for (std::size_t i = range.begin(); i != range.end(); ++i) {
+                        const auto [a, b] = edges[i];
+                        const Plan p = plan(a, b, local);
+                        allowed[i] = p.allowed;
+                        entries[i] = {key(p.cost), stamp_of(a, b), a, b};
+                      }
+                    });
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < entries.size(); ++i)
+    if (allowed[i]) entries[n++] = entries[i];
+  entries.resize(n);
+  tbb::parallel_sort(entries.begin(), entries.end(), HeapBefore{});
+  heap_.reserve(entries.size() + 8 * alive_faces_);
+  for (const HeapEntry& e : entries) heap_.push(e);  // in order: no sifting
 }
 
 void Decimator::compact_refs() {
@@ -587,15 +632,7 @@ CollapseResult Decimator::run() {
   const std::size_t report_step = std::max<std::size_t>(1, (alive_faces_ - std::min(alive_faces_, target)) / 100);
   while (alive_faces_ > target) {
     // A pass: every edge once, then collapses until the heap runs dry.
-    heap_.clear();
-    for (std::size_t v = 0; v < position_.size(); ++v) {
-      if (!vertex_alive_[v]) continue;
-      const std::uint32_t tag = ++tag_;
-      scan(int(v), ring_a_, mark_a_, count_a_, tag);
-      neighbours_.assign(ring_a_.begin(), ring_a_.end());
-      for (int w : neighbours_)
-        if (int(v) < w) push(int(v), w);
-    }
+    push_all_edges();
     std::size_t collapsed = 0;
     while (!heap_.empty() && alive_faces_ > target) {
       const HeapEntry e = heap_.pop();
