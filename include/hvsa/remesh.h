@@ -57,6 +57,9 @@ struct RemeshOptions {
   /// coarse triangles of the same region; a step that would fold a triangle
   /// or raise the largest distance is damped or refused. 0: none.
   int fit_rounds = 8;
+  /// The fit minimises the sum of distance^fit_power (2: least squares;
+  /// higher weighs the largest distances more, by reweighting). >= 2.
+  double fit_power = 4;
   /// Called now and then; may be empty. The library never prints.
   std::function<void(const RemeshProgress&)> progress;
 

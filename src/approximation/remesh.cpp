@@ -59,8 +59,10 @@ RemeshResult remesh(const Mesh& mesh, const Result& result, const RemeshOptions&
     if (r < 0 || r >= int(result.regions.size()))
       throw InputError("remesh: label " + std::to_string(r) + " names no region");
   if (!(options.boundary_factor > 0) || !(options.anchor_factor > 0) || !(options.boundary_weight >= 0) ||
-      options.fit_rounds < 0)
-    throw UsageError("remesh: factors must be positive, the boundary weight and fit rounds non-negative");
+      options.fit_rounds < 0 || !(options.fit_power >= 2 && options.fit_power <= 64))
+    throw UsageError(
+        "remesh: factors must be positive, the boundary weight and fit rounds non-negative, the fit "
+        "power in [2, 64]");
   const Mesh source = options.source == RemeshSource::Projected ? project_vertices(mesh, result) : mesh;
 
   detail::CollapseOptions co;
@@ -107,6 +109,7 @@ RemeshResult remesh(const Mesh& mesh, const Result& result, const RemeshOptions&
   if (options.fit_rounds > 0) {
     detail::FitToInputOptions fo;
     fo.rounds = options.fit_rounds;
+    fo.power = options.fit_power;
     if (options.progress) fo.progress = [&](double f) { options.progress({"fit", f}); };
     const std::vector<Eigen::Vector3d> decimated = coarse.positions;
     // Against the input itself, whichever mesh was decimated.
