@@ -73,61 +73,38 @@ double geo_mean(const std::vector<double>& v) {
 
 const char* met(bool ok) { return ok ? "met" : "not met"; }
 
-// The remesher's option fields, read and set only where RemeshOptions still
-// has them (it is being rewritten): a missing field drops its variant rows
-// instead of breaking the build. The enum values are taken in their current
-// order (RemeshSource: Input, Projected; RemeshPlacement: Quadric,
-// OnProxies; RemeshCost: Quadric, ProxyDeviation, Combined).
-#define BENCH_OPTION_FIELD(field)                                                        \
-  template <class O>                                                                     \
-  constexpr bool has_##field = requires(O o) { o.field; };                               \
-  template <class O>                                                                     \
-  double get_##field(const O& o) {                                                       \
-    if constexpr (has_##field<O>) {                                                      \
-      using T = std::remove_cvref_t<decltype(o.field)>;                                  \
-      if constexpr (std::is_enum_v<T>) return double(static_cast<std::underlying_type_t<T>>(o.field)); \
-      else return double(o.field);                                                       \
-    } else {                                                                             \
-      return std::nan("");                                                               \
-    }                                                                                    \
-  }                                                                                      \
-  template <class O>                                                                     \
-  void set_##field(O& o, double v) {                                                     \
-    if constexpr (has_##field<O>) {                                                      \
-      using T = std::remove_cvref_t<decltype(o.field)>;                                  \
-      if constexpr (std::is_enum_v<T>) o.field = static_cast<T>(int(v));                 \
-      else o.field = static_cast<T>(v);                                                  \
-    }                                                                                    \
-  }
-BENCH_OPTION_FIELD(source)
-BENCH_OPTION_FIELD(placement)
-BENCH_OPTION_FIELD(cost)
-BENCH_OPTION_FIELD(boundary_factor)
-#undef BENCH_OPTION_FIELD
-
-std::string source_name(double s) { return std::isnan(s) ? "n/a" : s == 0 ? "input" : "projected"; }
-std::string placement_name(double p) { return std::isnan(p) ? "n/a" : p == 0 ? "quadric" : "proxies"; }
-std::string cost_name(double c) {
-  return std::isnan(c) ? "n/a" : c == 0 ? "quadric" : c == 1 ? "proxy deviation" : "combined";
-}
-
-/// The remesher's defaults, as far as the fields above still exist.
+/// The remesher's defaults in words.
 std::string defaults_note(const hvsa::RemeshOptions& o) {
-  using O = hvsa::RemeshOptions;
-  std::vector<std::string> parts;
-  if (has_source<O>) parts.push_back("decimate the " + source_name(get_source(o)) + " mesh");
-  if (has_placement<O>) parts.push_back(placement_name(get_placement(o)) + " placement");
-  if (has_cost<O>) parts.push_back(cost_name(get_cost(o)) + " cost");
-  if (has_boundary_factor<O>) parts.push_back("F = " + fmt(get_boundary_factor(o)) + " on boundaries");
-  std::string s;
-  for (const auto& p : parts) s += (s.empty() ? ": " : ", ") + p;
-  return s;
+  std::ostringstream n;
+  n << ": decimate the " << (o.source == hvsa::RemeshSource::Input ? "input" : "projected") << " mesh, "
+    << (o.placement == hvsa::RemeshPlacement::Quadric ? "quadric" : "on-proxy") << " placement, F = "
+    << o.boundary_factor << " on boundaries, boundary planes weight " << o.boundary_weight << ", anchors "
+    << (o.pin_anchors ? "pinned" : "free") << ", boundary vertices " << (o.pin_boundaries ? "pinned" : "free")
+    << ", " << o.fit_rounds << " fit rounds of power " << o.fit_power;
+  return n.str();
 }
 
-/// The values a variant loop runs over: all of them when the field exists,
-/// one placeholder (NaN, nothing set) when it does not.
-std::vector<double> values_if(bool has, std::vector<double> all) {
-  return has ? all : std::vector<double>{std::nan("")};
+/// The remesher's choices compared by `--variants`: each one change from the
+/// defaults, and the paper's setting.
+std::vector<std::pair<std::string, hvsa::RemeshOptions>> remesh_variants(std::size_t faces) {
+  std::vector<std::pair<std::string, hvsa::RemeshOptions>> v;
+  auto add = [&](std::string name, auto change) {
+    hvsa::RemeshOptions o;
+    o.target_faces = faces;
+    change(o);
+    v.emplace_back(std::move(name), o);
+  };
+  add("defaults", [](hvsa::RemeshOptions&) {});
+  add("no fit", [](hvsa::RemeshOptions& o) { o.fit_rounds = 0; });
+  add("fit by least squares (power 2)", [](hvsa::RemeshOptions& o) { o.fit_power = 2; });
+  add("boundary planes, weight 1", [](hvsa::RemeshOptions& o) { o.boundary_weight = 1; });
+  add("anchors free", [](hvsa::RemeshOptions& o) { o.pin_anchors = false; });
+  add("boundary vertices pinned", [](hvsa::RemeshOptions& o) { o.pin_boundaries = true; });
+  add("placement on the proxies", [](hvsa::RemeshOptions& o) { o.placement = hvsa::RemeshPlacement::OnProxies; });
+  add("decimate the projected mesh", [](hvsa::RemeshOptions& o) { o.source = hvsa::RemeshSource::Projected; });
+  add("F = 100 on boundaries", [](hvsa::RemeshOptions& o) { o.boundary_factor = 100; });
+  v.emplace_back("the paper's (F 1/100/1000 of either end, pinned, no fit)", hvsa::RemeshOptions::paper(faces));
+  return v;
 }
 
 hvsa::Result segment(const hvsa::Mesh& mesh, bool hybrid, int k, hvsa::Metric metric, double& seconds) {
@@ -286,11 +263,9 @@ std::string main_table(bool variants, bool crosscheck) {
      << defaults_note(defaults)
      << "). Goal per row: H ratio ≤ 1.0, RMS ratio ≤ 1.25, time ratio ≤ 2.\n\n"
      << header_columns();
-  // A column per option field that still exists.
-  constexpr bool with_cost = has_cost<hvsa::RemeshOptions>;
-  var << "| mesh | proxies | source | placement |" << (with_cost ? " cost |" : "")
-      << " F boundary | triangles | H % | RMS % |\n"
-      << "|---|---|---|---|" << (with_cost ? "---|" : "") << "---:|---:|---:|---:|\n";
+  var << "Each variant changes one choice of the defaults (the last is the paper's setting); errors in % "
+         "of the diagonal from `hvsa::measure_distance`, L2,1 segmentations.\n\n"
+      << "| mesh | proxies | variant | triangles | H % | RMS % | remesh s |\n|---|---|---|---:|---:|---:|---:|\n";
   cgal << "| mesh | method | k | triangles | H % | RMS % | seconds |\n|---|---|---:|---:|---:|---:|---:|\n";
   std::vector<double> h_ratios, rms_ratios;
   int goal_rows = 0, goal_met = 0;
@@ -325,24 +300,15 @@ std::string main_table(bool variants, bool crosscheck) {
         if (!variants) continue;
         // The variants matter where the proxies fit; L2,1 as in the paper.
         if ((!hybrid && k != 150) || metric != hvsa::Metric::L21) continue;
-        using O = hvsa::RemeshOptions;
-        for (double src : values_if(has_source<O>, {0, 1}))
-          for (double pl : values_if(has_placement<O>, {0, 1}))
-            for (double cost : values_if(has_cost<O>, {0, 1, 2}))
-              for (double bf : values_if(has_boundary_factor<O>, {100.0, 1.0})) {
-                O vo;
-                vo.target_faces = c.faces;
-                set_source(vo, src);
-                set_placement(vo, pl);
-                set_cost(vo, cost);
-                set_boundary_factor(vo, bf);
-                const hvsa::RemeshResult v = hvsa::remesh(mesh, r, vo);
-                const hvsa::DistanceReport ve = hvsa::measure_distance(mesh, v.mesh);
-                var << "| " << c.file << " | " << (hybrid ? "hybrid " : "planar ") << k << " | "
-                    << source_name(src) << " | " << placement_name(pl) << " | "
-                    << (with_cost ? cost_name(cost) + " | " : "") << fmt(bf) << " | " << v.mesh.num_faces() << " | "
-                    << pct(100 * ve.hausdorff / diag) << " | " << pct(100 * ve.rms / diag) << " |\n";
-              }
+        for (const auto& [name, vo] : remesh_variants(c.faces)) {
+          const auto tv = Clock::now();
+          const hvsa::RemeshResult v = hvsa::remesh(mesh, r, vo);
+          const double vs = since(tv);
+          const hvsa::DistanceReport ve = hvsa::measure_distance(mesh, v.mesh);
+          var << "| " << c.file << " | " << (hybrid ? "hybrid " : "planar ") << k << " | " << name << " | "
+              << v.mesh.num_faces() << " | " << pct(100 * ve.hausdorff / diag) << " | " << pct(100 * ve.rms / diag)
+              << " | " << fmt(vs, "%.2f") << " |\n";
+        }
       }
     // CGAL's planar VSA mesh at the smallest k of the case, the smallest-k
     // L2,1 segmentations remeshed to its count, and the best QEM there.
