@@ -29,7 +29,9 @@ if [ "$main" = 1 ]; then
     "Remeshing and vertex projection against the best plain QEM (paper §4)" "bash bench/run_remesh.sh"
 fi
 if [ "${HELDOUT:-0}" = 1 ]; then
-  build/bench/bench/remesh_compare --heldout --output "$tmp/heldout.md"
+  # Sampled Hausdorff only: CGAL's bounded-error distance did not finish in
+  # 10 minutes (5 GB) on blade, whose QEM is exact (0 error).
+  build/bench/bench/remesh_compare --heldout --no-crosscheck --output "$tmp/heldout.md"
   replace_section remesh-heldout "$tmp/heldout.md" \
     "Remeshing against the best plain QEM: held-out meshes" "HELDOUT=1 bash bench/run_remesh.sh"
 fi
