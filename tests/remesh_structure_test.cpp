@@ -18,6 +18,7 @@
 #include "hvsa/io.h"
 #include "hvsa/remesh.h"
 #include "support/cad_shapes.h"
+#include "support/region_anchors.h"
 #include "support/shapes.h"
 
 namespace hvsa {
@@ -77,17 +78,6 @@ std::set<std::pair<int, int>> adjacency(const Mesh& m, const std::vector<int>& r
         const int r = region[fs[i]], s = region[fs[j]];
         if (r != s) out.insert({std::min(r, s), std::max(r, s)});
       }
-  return out;
-}
-
-/// Vertices around which three or more regions meet.
-std::vector<Vector3d> anchors(const Mesh& m, const std::vector<int>& region) {
-  std::vector<std::set<int>> around(m.num_vertices());
-  for (std::size_t f = 0; f < m.num_faces(); ++f)
-    for (int v : m.triangles[f]) around[v].insert(region[f]);
-  std::vector<Vector3d> out;
-  for (std::size_t v = 0; v < m.num_vertices(); ++v)
-    if (around[v].size() >= 3) out.push_back(m.positions[v]);
   return out;
 }
 
@@ -152,7 +142,7 @@ void expect_structure_kept(const Case& c) {
   // Anchors are vertices: as many as in the input, each near its input
   // anchor (the fit may move it along the surface by a fraction of the
   // error), and no other vertex where three regions meet.
-  const auto in = anchors(c.mesh, r.labels), out = anchors(rm.mesh, rm.face_region);
+  const auto in = test::anchors_of(c.mesh, r.labels), out = test::anchors_of(rm.mesh, rm.face_region);
   EXPECT_EQ(out.size(), in.size());
   const double h = hausdorff(c.mesh, rm.mesh);
   for (const Vector3d& a : in) {

@@ -11,6 +11,7 @@
 #include "hvsa/projection.h"
 #include "hvsa/remesh.h"
 #include "support/cad_shapes.h"
+#include "support/region_anchors.h"
 #include "support/shapes.h"
 
 namespace hvsa {
@@ -111,16 +112,7 @@ TEST(Projection, MismatchedLabelsAreAnError) {
   EXPECT_THROW(project_vertices(cube, r), InputError);
 }
 
-/// Positions of the vertices on three or more regions.
-std::vector<Vector3d> anchors_of(const Mesh& m, const std::vector<int>& labels) {
-  std::vector<std::set<int>> around(m.num_vertices());
-  for (std::size_t f = 0; f < m.num_faces(); ++f)
-    for (int v : m.triangles[f]) around[v].insert(labels[f]);
-  std::vector<Vector3d> out;
-  for (std::size_t v = 0; v < m.num_vertices(); ++v)
-    if (around[v].size() >= 3) out.push_back(m.positions[v]);
-  return out;
-}
+using test::anchors_of;
 
 bool has_vertex_at(const Mesh& m, const Vector3d& p, double tol) {
   return std::any_of(m.positions.begin(), m.positions.end(),

@@ -4,11 +4,11 @@
 // a quadric, a stamp (bumped whenever the vertex changes) and a list of its
 // triangles kept in one flat array (`refs_`), rewritten at its tail when a
 // collapse merges two lists and compacted when the dead part grows. Edges
-// wait in a binary heap with the stamps of their ends; an entry whose stamps
+// wait in a heap with the stamps of their ends; an entry whose stamps
 // are stale is dropped when it comes up, and its edge comes back with the
-// vertex that changed. An edge refused when it comes up (its neighbourhood
-// would fold) is tried again in a later pass over all edges, once the heap is
-// empty. No allocation per collapse.
+// vertex that changed. The heap is 4-ary. An edge refused when it comes up (its neighbourhood
+// would fold) is tried again when a neighbour changes, and in a later pass
+// over all edges once the heap is empty. No allocation per collapse.
 #include "approximation/edge_collapse.h"
 
 #include <algorithm>
@@ -130,6 +130,15 @@ class Decimator {
     std::uint32_t tag = 0;
     explicit Scratch(std::size_t vertices = 0)
         : mark_a(vertices, 0), mark_b(vertices, 0), count_a(vertices, 0), count_b(vertices, 0) {}
+    /// A tag no mark holds yet (the marks are cleared when it wraps).
+    std::uint32_t next_tag() {
+      if (++tag == 0) {
+        std::fill(mark_a.begin(), mark_a.end(), 0u);
+        std::fill(mark_b.begin(), mark_b.end(), 0u);
+        tag = 1;
+      }
+      return tag;
+    }
   };
   Plan plan(int a, int b, Scratch& s) const;
   Plan plan(int a, int b) { return plan(a, b, scratch_); }
@@ -167,12 +176,16 @@ class Decimator {
   QuaternaryHeap<HeapEntry, HeapBefore> heap_;
   // Costs as floats in the heap, relative to the mesh's scale so that tiny
   // or huge models keep their digits.
-  float key(double cost) const { return float(cost * inverse_cost_scale_); }
+  float key(double cost) const {
+    return float(std::min(cost * inverse_cost_scale_, double(std::numeric_limits<float>::max())));
+  }
   double inverse_cost_scale_ = 1;
   std::uint32_t stamp_of(int a, int b) const { return stamp_[a] * 0x9e3779b1u ^ stamp_[b]; }
 
   // Scratch, reused by every collapse.
   Scratch scratch_;
+  // One per thread for the parallel planning, kept across passes.
+  tbb::enumerable_thread_specific<Scratch> thread_scratch_{[this] { return Scratch(position_.size()); }};
   std::vector<int> neighbours_, neighbours_after_;
   std::vector<std::uint8_t> blocked_;  // has an edge refused since it last changed
   int last_kept_ = -1;
@@ -337,12 +350,12 @@ Labels Decimator::scan(int v, std::vector<int>& ring, std::vector<std::uint32_t>
 }
 
 Labels Decimator::labels_of(int v) {
-  return scan(v, scratch_.ring_b, scratch_.mark_b, scratch_.count_b, ++scratch_.tag);
+  return scan(v, scratch_.ring_b, scratch_.mark_b, scratch_.count_b, scratch_.next_tag());
 }
 
 Plan Decimator::plan(int a, int b, Scratch& s) const {
   Plan p;
-  const std::uint32_t tag = ++s.tag;
+  const std::uint32_t tag = s.next_tag();
   const Labels la = scan(a, s.ring_a, s.mark_a, s.count_a, tag);
   const Labels lb = scan(b, s.ring_b, s.mark_b, s.count_b, tag);
   if (s.mark_a[b] != tag) return p;  // no longer an edge
@@ -441,7 +454,7 @@ Plan Decimator::plan(int a, int b, Scratch& s) const {
 
 bool Decimator::legal(const Plan& p) {
   const int u = p.removed, v = p.kept;
-  const std::uint32_t tag = ++scratch_.tag;
+  const std::uint32_t tag = scratch_.next_tag();
   scan(u, scratch_.ring_a, scratch_.mark_a, scratch_.count_a, tag);
   scan(v, scratch_.ring_b, scratch_.mark_b, scratch_.count_b, tag);
   if (scratch_.mark_a[v] != tag) return false;
@@ -470,7 +483,8 @@ bool Decimator::legal(const Plan& p) {
   auto check = [&](int f, int moved) {
     if (!ok) return;
     const auto& t = tri_[f];
-    if (t[0] == u + v - moved || t[1] == u + v - moved || t[2] == u + v - moved) return;  // on the edge
+    const int other = moved == u ? v : u;
+    if (t[0] == other || t[1] == other || t[2] == other) return;  // on the edge
     ++survivors;
     std::array<Eigen::Vector3d, 3> c{position_[t[0]], position_[t[1]], position_[t[2]]};
     const Eigen::Vector3d before = (c[1] - c[0]).cross(c[2] - c[0]);
@@ -489,14 +503,14 @@ bool Decimator::legal(const Plan& p) {
     if (moved == u) {
       // (u, a, b) becomes (v, a, b): refused when that triangle exists
       // already (a tetrahedron would close onto a double triangle).
-      int other[2], n = 0;
+      int corner[2], n = 0;
       for (int w : t)
-        if (w != u && scratch_.mark_b[w] == tag && n < 2) other[n++] = w;
+        if (w != u && scratch_.mark_b[w] == tag && n < 2) corner[n++] = w;
       if (n == 2)
         for_each_face(v, [&](int g) {
           const auto& s = tri_[g];
-          const bool has_a = s[0] == other[0] || s[1] == other[0] || s[2] == other[0];
-          const bool has_b = s[0] == other[1] || s[1] == other[1] || s[2] == other[1];
+          const bool has_a = s[0] == corner[0] || s[1] == corner[0] || s[2] == corner[0];
+          const bool has_b = s[0] == corner[1] || s[1] == corner[1] || s[2] == corner[1];
           if (has_a && has_b) ok = false;
         });
     }
@@ -566,7 +580,7 @@ void Decimator::push(int a, int b) {
 
 void Decimator::push_edges_of(int v) {
   // scratch_.ring_b is overwritten by plan(); copy v's neighbours first.
-  const std::uint32_t tag = ++scratch_.tag;
+  const std::uint32_t tag = scratch_.next_tag();
   std::vector<int>& ring = scratch_.ring_a;
   scan(v, ring, scratch_.mark_a, scratch_.count_a, tag);
   neighbours_.assign(ring.begin(), ring.end());
@@ -579,7 +593,7 @@ void Decimator::push_all_edges() {
   std::vector<std::pair<int, int>> edges;
   for (std::size_t v = 0; v < position_.size(); ++v) {
     if (!vertex_alive_[v]) continue;
-    scan(int(v), scratch_.ring_a, scratch_.mark_a, scratch_.count_a, ++scratch_.tag);
+    scan(int(v), scratch_.ring_a, scratch_.mark_a, scratch_.count_a, scratch_.next_tag());
     for (int w : scratch_.ring_a)
       if (int(v) < w) edges.push_back({int(v), w});
   }
@@ -587,7 +601,7 @@ void Decimator::push_all_edges() {
   // the entries are then sorted into one order whatever the thread count.
   std::vector<HeapEntry> entries(edges.size());
   std::vector<std::uint8_t> allowed(edges.size(), 0);
-  tbb::enumerable_thread_specific<Scratch> scratch([&] { return Scratch(position_.size()); });
+  tbb::enumerable_thread_specific<Scratch>& scratch = thread_scratch_;
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, edges.size(), 2048),
                     [&](const tbb::blocked_range<std::size_t>& range) {
                       Scratch& local = scratch.local();
@@ -628,6 +642,7 @@ CollapseResult Decimator::run() {
       if (vertex_alive_[v] && status_of(labels_of(int(v))) == kAnchor) ++out.anchors;
 
   const std::size_t target = options_.target_faces;
+  const bool structure_wanted = structure_;
   std::size_t next_report = alive_faces_;
   const std::size_t report_step = std::max<std::size_t>(1, (alive_faces_ - std::min(alive_faces_, target)) / 100);
   while (alive_faces_ > target) {
@@ -680,12 +695,13 @@ CollapseResult Decimator::run() {
         options_.progress(alive_faces_);
       }
     }
+    if (collapsed > 0 && !structure_ && structure_wanted) relaxed_ = true;
     if (collapsed == 0) {
-      if (!structure_) break;
-      // No collapse is left that keeps the structure: the target is the
-      // user's, so the rules give way (and the result says so).
+      // No collapse is left that keeps the structure: a target the user set
+      // is theirs, so the rules give way (and the result says so when that
+      // made a difference). Without a target the rules decide where to stop.
+      if (!structure_ || target == 0) break;
       structure_ = false;
-      relaxed_ = true;
     }
   }
   if (options_.progress) options_.progress(alive_faces_);

@@ -23,8 +23,9 @@ struct CollapseOptions {
   /// quadrics, which give small faces, where tessellators put detail, more say).
   bool area_weights = false;
   /// Weight of the constraint planes through mesh-border and non-manifold
-  /// edges (perpendicular to their faces), times the squared edge length:
-  /// how strongly a border keeps its place [GH97 §6.1].
+  /// edges (perpendicular to their faces), against a face plane's (times
+  /// the squared edge length with area_weights): how strongly a border
+  /// keeps its place [GH97 §6.1].
   double border_weight = 100;
   /// The same through region-boundary edges, so that a boundary vertex stays
   /// on the curve where its regions meet. Only with regions.
@@ -43,7 +44,8 @@ struct CollapseOptions {
   /// of the vertex that moves.
   bool factor_of_either_vertex = false;
   /// Optional: moves a free collapse's optimum, given the regions (1, or 2 on
-  /// a region boundary) of the vertex it makes. Kept only when it does not
+  /// a region boundary) of the vertex it makes. Called from several threads
+  /// at once: it must not modify shared state. Kept only when it does not
   /// raise the quadric error by more than `placement_slack` times.
   std::function<Eigen::Vector3d(const int* regions, int count, const Eigen::Vector3d& x)> place;
   double placement_slack = 4;
@@ -60,8 +62,9 @@ struct CollapseResult {
   std::vector<int> regions;  ///< per triangle (empty without structure)
   std::size_t collapses = 0;
   bool target_reached = false;
-  /// The structure rules had to be dropped to reach the target (only when no
-  /// allowed collapse was left while the rules held).
+  /// The structure rules were dropped to reach the target, and collapses
+  /// were made without them (only when no allowed collapse was left while
+  /// the rules held, and the target is not 0).
   bool structure_relaxed = false;
   std::size_t anchors = 0;  ///< anchor vertices of the input under the rules
   /// Per output vertex: the sum of the quadrics of the input vertices merged
@@ -72,7 +75,7 @@ struct CollapseResult {
 };
 
 /// Decimates `mesh` by edge collapse in order of least quadric error (face
-/// planes weighted by area, plus border constraint planes), each new vertex
+/// planes, plus border constraint planes), each new vertex
 /// at the quadric's minimiser nearest to the edge midpoint. Refused: collapses
 /// that would make the surface non-manifold, pinch a border, close a
 /// tetrahedron, remove a component's last triangle, turn a triangle by more

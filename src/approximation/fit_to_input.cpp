@@ -201,7 +201,9 @@ int fit_to_input(CoarseMesh& coarse, const Mesh& input, const std::vector<int>& 
   // Both directions of the distance, as correspondences at positions `pos`.
   const std::size_t ni = samples.point.size();
   std::vector<Correspondence> terms(ni + kCoarseSamples * nt);
-  auto correspond = [&](const std::vector<Eigen::Vector3d>& pos) {
+  // `area_pos`: the positions the coarse points' weights (their triangle's
+  // area) come from, the round's start, so that trials are weighed alike.
+  auto correspond = [&](const std::vector<Eigen::Vector3d>& pos, const std::vector<Eigen::Vector3d>& area_pos) {
     const RegionTrees coarse_trees(pos, coarse.triangles, coarse_regions, regions, Eigen::Vector3d::Zero());
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, terms.size(), 512),
                       [&](const tbb::blocked_range<std::size_t>& range) {
@@ -229,8 +231,9 @@ int fit_to_input(CoarseMesh& coarse, const Mesh& input, const std::vector<int>& 
                             c.bary = kCoarseBary[(i - ni) % kCoarseSamples];
                             const Eigen::Vector3d p =
                                 c.bary(0) * pos[tri[0]] + c.bary(1) * pos[tri[1]] + c.bary(2) * pos[tri[2]];
-                            const double area =
-                                0.5 * (pos[tri[1]] - pos[tri[0]]).cross(pos[tri[2]] - pos[tri[0]]).norm();
+                            const double area = 0.5 * (area_pos[tri[1]] - area_pos[tri[0]])
+                                                          .cross(area_pos[tri[2]] - area_pos[tri[0]])
+                                                          .norm();
                             const int region = coarse_regions.empty() ? 0 : coarse_regions[t];
                             const auto [q, hit] = input_trees.closest(p, region, c.target, c.input_triangle);
                             c.target = q;
@@ -245,11 +248,15 @@ int fit_to_input(CoarseMesh& coarse, const Mesh& input, const std::vector<int>& 
     const Eigen::Vector3d p = c.bary(0) * pos[tri[0]] + c.bary(1) * pos[tri[1]] + c.bary(2) * pos[tri[2]];
     return (p - c.target).squaredNorm();
   };
+  // Residuals in units of `scale2` (the mean squared residual at the start),
+  // clamped, so that |r|^power neither overflows nor vanishes.
+  double scale2 = 1;
+  auto relative = [&](double r2) { return std::min(r2 / scale2, 1e6); };
   auto energy = [&](const std::vector<Eigen::Vector3d>& pos) {
     double e = 0;
     for (const Correspondence& c : terms)
-      if (c.triangle >= 0 && c.weight > 0) e += c.weight * std::pow(residual2(pos, c), 0.5 * power);
-    for (std::size_t v = 0; v < n; ++v) e += mu * quadrics[v](pos[v]);
+      if (c.triangle >= 0 && c.weight > 0) e += c.weight * std::pow(relative(residual2(pos, c)), 0.5 * power);
+    for (std::size_t v = 0; v < n; ++v) e += mu * quadrics[v](pos[v]) / scale2;
     return e;
   };
   // The largest residual: a step may not raise it (the Hausdorff distance
@@ -265,22 +272,25 @@ int fit_to_input(CoarseMesh& coarse, const Mesh& input, const std::vector<int>& 
   };
 
   int kept = 0;
-  correspond(x);
+  correspond(x, x);
+  {
+    double sum = 0, total = 0;
+    for (const Correspondence& c : terms)
+      if (c.triangle >= 0 && c.weight > 0) sum += c.weight * residual2(x, c), total += c.weight;
+    if (!(total > 0) || !(sum > 0)) return 0;  // nothing to match, or exact already
+    scale2 = sum / total;
+  }
   double current = energy(x), worst = largest(x);
   const std::vector<Eigen::Vector3d> start = x;  // the fold test compares with the decimated mesh
   for (int round = 0; round < options.rounds; ++round) {
     // Iteratively reweighted least squares towards the L^power norm:
     // weights |r|^(power - 2), relative to the RMS residual.
-    double mean2 = 0, total = 0;
-    for (const Correspondence& c : terms)
-      if (c.triangle >= 0 && c.weight > 0) mean2 += c.weight * residual2(x, c), total += c.weight;
-    mean2 = total > 0 ? mean2 / total : 0;
     std::vector<Eigen::Matrix3d> bb(nt, Eigen::Matrix3d::Zero());  // Σ w b bᵀ
     std::vector<Eigen::Matrix3d> bp(nt, Eigen::Matrix3d::Zero());  // Σ w b targetᵀ
     for (const Correspondence& c : terms) {
       if (c.triangle < 0 || !(c.weight > 0)) continue;
       double w = c.weight;
-      if (power != 2 && mean2 > 0) w *= std::pow((residual2(x, c) + 1e-6 * mean2) / mean2, 0.5 * (power - 2));
+      if (power != 2) w *= std::pow(relative(residual2(x, c)) + 1e-6, 0.5 * (power - 2));
       bb[c.triangle] += w * c.bary * c.bary.transpose();
       bp[c.triangle] += w * c.bary * c.target.transpose();
     }
@@ -318,34 +328,44 @@ int fit_to_input(CoarseMesh& coarse, const Mesh& input, const std::vector<int>& 
     std::vector<Eigen::Vector3d> y(n);
     for (std::size_t v = 0; v < n; ++v) y[v] = solution.segment<3>(3 * Eigen::Index(v));
     // No triangle may fold or collapse: vertices of one that would stay put.
-    for (int pass = 0; pass < 20; ++pass) {
-      bool changed = false;
-      for (const auto& tri : coarse.triangles) {
-        const Eigen::Vector3d before = normal(start, tri), after = normal(y, tri);
-        double longest2 = 0;
-        for (int i = 0; i < 3; ++i) longest2 = std::max(longest2, (y[tri[(i + 1) % 3]] - y[tri[i]]).squaredNorm());
-        const double an = after.norm(), bn = before.norm();
-        const bool bad = !(an > 1e-8 * longest2) || (bn > 0 && before.dot(after) < 0.5 * bn * an);
-        if (!bad) continue;
-        for (int v : tri)
-          if (y[v] != x[v]) y[v] = x[v], changed = true;
+    auto keep_unfolded = [&](std::vector<Eigen::Vector3d>& trial) {
+      for (int pass = 0; pass < 100; ++pass) {
+        bool changed = false;
+        for (const auto& tri : coarse.triangles) {
+          const Eigen::Vector3d before = normal(start, tri), after = normal(trial, tri);
+          double longest2 = 0;
+          for (int i = 0; i < 3; ++i)
+            longest2 = std::max(longest2, (trial[tri[(i + 1) % 3]] - trial[tri[i]]).squaredNorm());
+          const double an = after.norm(), bn = before.norm();
+          const bool bad = !(an > 1e-8 * longest2) || (bn > 0 && before.dot(after) < 0.5 * bn * an);
+          if (!bad) continue;
+          for (int v : tri)
+            if (trial[v] != x[v]) trial[v] = x[v], changed = true;
+        }
+        if (!changed) return;
       }
-      if (!changed) break;
-    }
+      trial = x;  // did not settle: no move this round
+    };
+    keep_unfolded(y);
     // A reweighted step need not lower the energy in full: halve it until it
     // does (the correspondences are found again at each trial).
-    correspond(y);
+    correspond(y, x);
     double next = energy(y), next_worst = largest(y);
     for (int half = 0; half < 4 && !(next < current && next_worst <= worst); ++half) {
       for (std::size_t v = 0; v < n; ++v) y[v] = 0.5 * (x[v] + y[v]);
-      correspond(y);
+      keep_unfolded(y);
+      correspond(y, x);
       next = energy(y);
       next_worst = largest(y);
     }
     if (!(next < current && next_worst <= worst)) {
-      correspond(x);
+      correspond(x, x);
       break;
     }
+    // The next round weighs its trials from here.
+    correspond(y, y);
+    next = energy(y);
+    next_worst = largest(y);
     current = next;
     worst = next_worst;
     x.swap(y);

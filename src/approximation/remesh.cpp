@@ -51,7 +51,19 @@ RemeshOptions RemeshOptions::paper(std::size_t target_faces) {
   return o;
 }
 
+namespace {
+
+/// The decimator's flat arrays index triangles' corners with 32 bits.
+void check_size(const Mesh& mesh, const char* what) {
+  validate(mesh, what);
+  if (mesh.num_faces() > 500'000'000 || mesh.num_vertices() > 500'000'000)
+    throw InputError(std::string(what) + ": more than 500 million triangles or vertices");
+}
+
+}  // namespace
+
 RemeshResult remesh(const Mesh& mesh, const Result& result, const RemeshOptions& options) {
+  check_size(mesh, "remesh");
   if (result.labels.size() != mesh.num_faces())
     throw InputError("remesh: " + std::to_string(result.labels.size()) + " labels for " +
                      std::to_string(mesh.num_faces()) + " triangles");
@@ -132,6 +144,7 @@ RemeshResult remesh(const Mesh& mesh, const Result& result, const RemeshOptions&
 }
 
 Mesh simplify_qem(const Mesh& mesh, std::size_t target_faces, const std::function<void(double)>& progress) {
+  check_size(mesh, "simplify");
   detail::CollapseOptions co;
   co.target_faces = target_faces;
   const std::size_t start_faces = mesh.num_faces();
