@@ -49,6 +49,7 @@ struct ApproximateArgs {
   double boundary_factor = hvsa::RemeshOptions{}.boundary_factor;
   double boundary_weight = hvsa::RemeshOptions{}.boundary_weight;
   int fit_rounds = hvsa::RemeshOptions{}.fit_rounds;
+  double fit_power = hvsa::RemeshOptions{}.fit_power;
   long long error_samples = static_cast<long long>(hvsa::DistanceOptions{}.samples);
   bool quiet = false;
 };
@@ -83,6 +84,7 @@ Derived derive(const ApproximateArgs& a, const hvsa::Mesh& mesh, const hvsa::Res
     d.remesh_options.boundary_factor = a.boundary_factor;
     d.remesh_options.boundary_weight = a.boundary_weight;
     d.remesh_options.fit_rounds = a.fit_rounds;
+    d.remesh_options.fit_power = a.fit_power;
   }
   d.remesh_options.source =
       a.remesh_from == "input" ? hvsa::RemeshSource::Input : hvsa::RemeshSource::Projected;
@@ -337,6 +339,7 @@ void write_outputs(const ApproximateArgs& a, const hvsa::Options& opt, const hvs
                     {"anchor_factor", derived.remesh_options.anchor_factor},
                     {"boundary_weight", derived.remesh_options.boundary_weight},
                     {"fit_rounds", derived.remeshed.fit_rounds},
+                    {"fit_power", derived.remesh_options.fit_power},
                     {"error", error_json(derived.remeshed_error)}}},
       {"seconds", {{"read", read_seconds},
                    {"setup", result.seconds_setup},
@@ -359,7 +362,7 @@ Command add_approximate_command(CLI::App& parent) {
   auto* approx = parent.add_subcommand(
       "approximate", "Partition MESH into k regions, each fitted by a proxy, and write to OUTDIR "
                      "labels.txt, proxies.json, segmentation.ply, projected.ply (vertices on "
-                     "their proxies), remeshed.ply (structure-weighted QEM) and report.json "
+                     "their proxies), remeshed.ply (structure-preserving remesh) and report.json "
                      "(energies, timings, Hausdorff and RMS errors)");
   approx->add_option("MESH", a.mesh, "Input mesh: .off, .obj, .ply or .stl (ASCII or binary)")
       ->required();
@@ -448,7 +451,7 @@ Command add_approximate_command(CLI::App& parent) {
       ->check(CLI::IsMember({"region", "type"}))
       ->capture_default_str();
   approx->add_option("--faces", a.faces,
-                     "Triangles of remeshed.ply, the structure-weighted QEM remeshing (0: 16 "
+                     "Triangles of remeshed.ply, the structure-preserving remesh (0: 16 "
                      "per proxy)")
       ->check(at_least(0, std::numeric_limits<long long>::max()))
       ->capture_default_str();
@@ -467,17 +470,23 @@ Command add_approximate_command(CLI::App& parent) {
       ->check(finite_above(0))
       ->capture_default_str();
   approx->add_option("--boundary-weight", a.boundary_weight,
-                     "Weight of the planes holding region-boundary vertices on their curve, per "
-                     "squared edge length (0: none)")
+                     "Weight of the planes holding region-boundary vertices on their curve, "
+                     "against 1 for a face plane (0: none)")
       ->check(finite_non_negative())
       ->capture_default_str();
   approx->add_option("--fit-rounds", a.fit_rounds,
                      "Rounds of fitting the remeshed vertices to the input after decimation (0: none)")
       ->check(between(0, 100))
       ->capture_default_str();
+  approx->add_option("--fit-power", a.fit_power,
+                     "The fit minimises the sum of distance^p: 2 least squares, higher weighs the "
+                     "largest distances more")
+      ->check(finite_above(2, 64, true))
+      ->capture_default_str();
   approx->add_option("--remesh-variant", a.remesh_variant,
                      "default, or paper (F = 1/100/1000 of either end, QEM placement, no boundary "
-                     "planes, no fitting; overrides the four options above)")
+                     "planes, no fitting; overrides --remesh-placement, --boundary-factor, --boundary-weight, "
+                     "--fit-rounds and --fit-power)")
       ->check(CLI::IsMember({"default", "paper"}))
       ->capture_default_str();
   approx->add_option("--error-samples", a.error_samples,
