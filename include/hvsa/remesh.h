@@ -43,7 +43,9 @@ struct RemeshOptions {
   /// instead of the vertex that moves.
   bool factor_of_either_vertex = false;
   /// Weight of the constraint planes that hold region-boundary vertices on
-  /// the curve where their regions meet, per squared edge length (0: none).
+  /// the curve where their regions meet, against 1 for a face plane (0:
+  /// none; without them a boundary vertex moves only where its quadric pins
+  /// it, from its own place).
   double boundary_weight = 0;
   /// A collapse into an anchor leaves the anchor where it is (the paper);
   /// the fit after decimation may still move it along the surface.
@@ -91,19 +93,23 @@ struct RemeshResult {
 /// triangle lies in one region; anchors (vertices of three or more regions,
 /// or where a region boundary meets the mesh border) never move; a vertex
 /// inside a region may move anywhere, a boundary vertex only along its
-/// boundary; a collapse into a vertex of higher status leaves that vertex
-/// where it is. Collapses that fold a triangle, make one of zero area or
+/// boundary; a collapse into a vertex of higher status keeps that vertex's
+/// status (an anchor stays where it is, see pin_anchors, pin_boundaries). Collapses that fold a triangle, make one of zero area or
 /// break the manifold are refused. Then `fit_rounds` rounds fit the vertices
-/// to the input. \throw InputError when result does not match mesh.
+/// to the input. With target_faces 0 the rules decide where to stop; with a
+/// target they give way (structure_relaxed) only when nothing they allow is
+/// left above it. \throw InputError when result does not match mesh or the
+/// mesh is invalid; UsageError for options out of range.
 RemeshResult remesh(const Mesh& mesh, const Result& result, const RemeshOptions& options);
 
 /// Classic Garland–Heckbert QEM [GH97] (the baseline): face-plane quadrics
-/// weighted by area, constraint planes at borders (weight 100 per squared
-/// edge length), each vertex at the quadric's minimiser nearest to the edge
-/// midpoint (the best of the ends and the midpoint when that is worse),
+/// of weight 1, constraint planes at borders (weight 100), each vertex at
+/// the quadric's minimiser nearest to the edge midpoint (the best of the
+/// ends and the midpoint when that is worse),
 /// collapses that fold a triangle or break the manifold refused. Stops at or
 /// below `target_faces` triangles, or when no allowed collapse is left.
-/// `progress` (may be empty) is told the fraction done.
+/// `progress` (may be empty) is told the fraction done. \throw InputError
+/// when the mesh is invalid (see validate).
 Mesh simplify_qem(const Mesh& mesh, std::size_t target_faces,
                   const std::function<void(double)>& progress = {});
 
