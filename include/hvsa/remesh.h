@@ -91,11 +91,12 @@ struct RemeshResult {
 /// against the input's face planes (times F), so that the input, not the
 /// proxies, decides where vertices go. The structure holds: every coarse
 /// triangle lies in one region; anchors (vertices of three or more regions,
-/// or where a region boundary meets the mesh border) never move; a vertex
+/// or where a region boundary meets the mesh border) stay vertices; a vertex
 /// inside a region may move anywhere, a boundary vertex only along its
 /// boundary; a collapse into a vertex of higher status keeps that vertex's
-/// status (an anchor stays where it is, see pin_anchors, pin_boundaries). Collapses that fold a triangle, make one of zero area or
-/// break the manifold are refused. Then `fit_rounds` rounds fit the vertices
+/// status (an anchor stays where it is: pin_anchors, pin_boundaries).
+/// Collapses that fold a triangle, make one of zero area or break the
+/// manifold are refused. Then `fit_rounds` rounds fit the vertices
 /// to the input. With target_faces 0 the rules decide where to stop; with a
 /// target they give way (structure_relaxed) only when nothing they allow is
 /// left above it. \throw InputError when result does not match mesh or the
