@@ -159,6 +159,7 @@ class Decimator {
   bool structure_ = false;  // the region rules hold (dropped when relaxed)
   bool relaxed_ = false;
   Eigen::Vector3d centre_ = Eigen::Vector3d::Zero();
+  double diag2_ = 0;  // squared bounding-box diagonal
 
   std::vector<Eigen::Vector3d> position_;
   std::vector<Quadric> quadric_;
@@ -199,6 +200,7 @@ void Decimator::build(const Mesh& mesh) {
     Eigen::Vector3d lo = mesh.positions[0], hi = lo;
     for (const auto& p : mesh.positions) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
     centre_ = 0.5 * (lo + hi);
+    diag2_ = (hi - lo).squaredNorm();
   }
   position_.resize(nv);
   for (std::size_t v = 0; v < nv; ++v) position_[v] = mesh.positions[v] - centre_;
@@ -264,14 +266,9 @@ void Decimator::build(const Mesh& mesh) {
   }
   add_constraint_quadrics();
   // The scale of a cost: the diagonal squared times a vertex's plane weight.
-  double diag2 = 0, weight = 0;
-  if (nv) {
-    Eigen::Vector3d lo = position_[0], hi = lo;
-    for (const auto& p : position_) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-    diag2 = (hi - lo).squaredNorm();
-  }
+  double weight = 0;
   for (const Quadric& q : quadric_) weight += q.weight();
-  const double scale = diag2 * weight / std::max<std::size_t>(1, nv);
+  const double scale = diag2_ * weight / std::max<std::size_t>(1, nv);
   inverse_cost_scale_ = scale > 0 && std::isfinite(scale) ? 1.0 / scale : 1.0;
 }
 
@@ -397,7 +394,7 @@ Plan Decimator::plan(int a, int b, Scratch& s) const {
       for (int i = 0; i < where->count && n < 2; ++i)
         if (where->id[i] != kFeature) ids[n++] = where->id[i];
       if (n > 0) {
-        const Eigen::Vector3d y = options_.place(ids, n, x);
+        const Eigen::Vector3d y = options_.place(ids, n, x + centre_) - centre_;
         if (y.allFinite() && q(y) <= options_.placement_slack * best + 1e-300) x = y;
       }
     }

@@ -44,7 +44,8 @@ struct CollapseOptions {
   /// of the vertex that moves.
   bool factor_of_either_vertex = false;
   /// Optional: moves a free collapse's optimum, given the regions (1, or 2 on
-  /// a region boundary) of the vertex it makes. Called from several threads
+  /// a region boundary) of the vertex it makes, in the mesh's coordinates.
+  /// Called from several threads
   /// at once: it must not modify shared state. Kept only when it does not
   /// raise the quadric error by more than `placement_slack` times.
   std::function<Eigen::Vector3d(const int* regions, int count, const Eigen::Vector3d& x)> place;

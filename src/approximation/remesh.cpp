@@ -60,6 +60,16 @@ void check_size(const Mesh& mesh, const char* what) {
     throw InputError(std::string(what) + ": more than 500 million triangles or vertices");
 }
 
+/// The decimator's triangle count as the fraction of the way to the target.
+std::function<void(std::size_t)> collapse_progress(std::size_t start, std::size_t target,
+                                                   std::function<void(double)> report) {
+  const std::size_t goal = std::min(target, start);
+  return [=](std::size_t faces) {
+    const double span = double(start - goal);
+    report(span > 0 ? std::clamp(double(start - faces) / span, 0.0, 1.0) : 1.0);
+  };
+}
+
 }  // namespace
 
 RemeshResult remesh(const Mesh& mesh, const Result& result, const RemeshOptions& options) {
@@ -86,30 +96,14 @@ RemeshResult remesh(const Mesh& mesh, const Result& result, const RemeshOptions&
   co.factor_of_either_vertex = options.factor_of_either_vertex;
   co.pin_anchors = options.pin_anchors;
   co.pin_boundaries = options.pin_boundaries;
-  const Eigen::Vector3d* centre = nullptr;  // set below: proxies live in input coordinates
-  Eigen::Vector3d frame = Eigen::Vector3d::Zero();
-  if (options.placement == RemeshPlacement::OnProxies) {
-    // The collapse works relative to the bounding-box centre.
-    if (!source.positions.empty()) {
-      Eigen::Vector3d lo = source.positions[0], hi = lo;
-      for (const auto& p : source.positions) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-      frame = 0.5 * (lo + hi);
-    }
-    centre = &frame;
-    co.place = [&result, centre](const int* ids, int count, const Eigen::Vector3d& x) {
-      const Eigen::Vector3d p = x + *centre;
+  if (options.placement == RemeshPlacement::OnProxies)
+    co.place = [&result](const int* ids, int count, const Eigen::Vector3d& x) {
       const Proxy& a = result.regions[ids[0]].proxy;
-      const Eigen::Vector3d y = count >= 2 ? onto_both(a, result.regions[ids[1]].proxy, p) : project(a, p);
-      return Eigen::Vector3d(y - *centre);
+      return count >= 2 ? onto_both(a, result.regions[ids[1]].proxy, x) : project(a, x);
     };
-  }
-  const std::size_t start_faces = source.num_faces();
-  const std::size_t goal = std::min(options.target_faces, start_faces);
   if (options.progress)
-    co.progress = [&](std::size_t faces) {
-      const double span = double(start_faces - goal);
-      options.progress({"collapse", span > 0 ? std::clamp(double(start_faces - faces) / span, 0.0, 1.0) : 1.0});
-    };
+    co.progress = collapse_progress(source.num_faces(), options.target_faces,
+                                    [&](double f) { options.progress({"collapse", f}); });
   detail::CollapseResult c = detail::collapse_edges(source, co);
 
   RemeshResult out;
@@ -147,13 +141,7 @@ Mesh simplify_qem(const Mesh& mesh, std::size_t target_faces, const std::functio
   check_size(mesh, "simplify");
   detail::CollapseOptions co;
   co.target_faces = target_faces;
-  const std::size_t start_faces = mesh.num_faces();
-  const std::size_t goal = std::min(target_faces, start_faces);
-  if (progress)
-    co.progress = [&](std::size_t faces) {
-      const double span = double(start_faces - goal);
-      progress(span > 0 ? std::clamp(double(start_faces - faces) / span, 0.0, 1.0) : 1.0);
-    };
+  if (progress) co.progress = collapse_progress(mesh.num_faces(), target_faces, progress);
   detail::CollapseResult c = detail::collapse_edges(mesh, co);
   Mesh out;
   out.positions = std::move(c.positions);
