@@ -32,30 +32,36 @@ endif()
 # CGAL is confined to the translation units that need it (I/O, distances,
 # simplification); the engine itself sees only Eigen.
 add_library(hvsa
-  src/mesh.cpp
-  src/face_data.cpp
-  src/proxy.cpp
-  src/bspline.cpp
-  src/curvature.cpp
-  src/metric.cpp
-  src/fit.cpp
-  src/fit_sphere.cpp
-  src/fit_cylinder.cpp
-  src/fit_blend.cpp
-  src/adjacency.cpp
-  src/partition.cpp
-  src/region_fitting.cpp
-  src/seeding.cpp
-  src/hybrid_vsa.cpp
-  src/approximate.cpp
+  # The mesh and its per-face data
+  src/mesh/mesh.cpp
+  src/mesh/face_data.cpp
+  src/mesh/face_adjacency.cpp
+  src/mesh/curvature.cpp
+  # Reading and writing meshes
   src/io_read.cpp
   src/io_write.cpp
-  src/projection.cpp
+  # Proxy types (paper §2, §3.1-3.3): geometry, metrics, fits
+  src/proxies/proxy.cpp
+  src/proxies/metric.cpp
+  src/proxies/plane.cpp
+  src/proxies/sphere.cpp
+  src/proxies/cylinder.cpp
+  src/proxies/bspline.cpp
+  src/proxies/blend.cpp
+  # The variational partition (paper §2): seeding, flooding, fitting, Lloyd, teleports
+  src/vsa/flooding.cpp
+  src/vsa/region_fitting.cpp
+  src/vsa/seeding.cpp
+  src/vsa/hybrid_vsa.cpp
+  src/vsa/approximate.cpp
+  # Approximation (paper §4): vertex projection, structure-preserving remesh
+  src/approximation/projection.cpp
   src/approximation/edge_collapse.cpp
   src/approximation/fit_to_input.cpp
   src/approximation/remesh.cpp
   src/approximation/self_intersection.cpp
-  src/distance.cpp
+  # Measurement: Hausdorff and RMS distances
+  src/measure/distance.cpp
 )
 target_include_directories(hvsa PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>

@@ -11,6 +11,8 @@ set(HVSA_BENCH_SHARED_MESHES "${PROJECT_SOURCE_DIR}/../shared/data/meshes" CACHE
 add_executable(vsa_compare vsa_compare.cpp)
 target_link_libraries(vsa_compare PRIVATE hvsa CGAL::CGAL)
 target_compile_options(vsa_compare PRIVATE ${HVSA_WARNINGS})
+# It measures the energy of CGAL's labels with hvsa's own plane moments (src/proxies).
+target_include_directories(vsa_compare PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(vsa_compare PRIVATE
   HVSA_BENCH_CGAL_MESHES="${HVSA_BENCH_CGAL_MESHES}"
   HVSA_BENCH_SHARED_MESHES="${HVSA_BENCH_SHARED_MESHES}"

@@ -11,7 +11,6 @@
 #include <vector>
 
 #include "hvsa/approximate.h"
-#include "hvsa/face_data.h"
 #include "hvsa/io.h"
 
 int main(int argc, char** argv) {
@@ -36,7 +35,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "%s: %zu labels for %zu faces\n", labels.c_str(), patch.size(), mesh.num_faces());
     return 1;
   }
-  const hvsa::FaceData faces = hvsa::compute_face_data(mesh);
+  const std::vector<double> area = hvsa::face_areas(mesh);
   const int patches = static_cast<int>(patch_type.size());
   std::printf("ABC 00000006_0: %zu faces, %d ground-truth patches\n\n", mesh.num_faces(), patches);
   for (int k : {patches, 10}) {
@@ -49,8 +48,8 @@ int main(int argc, char** argv) {
       std::map<std::pair<int, int>, double> overlap;
       std::map<int, double> patch_area;
       for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
-        overlap[{patch[f], r.labels[f]}] += faces.area[f];
-        patch_area[patch[f]] += faces.area[f];
+        overlap[{patch[f], r.labels[f]}] += area[f];
+        patch_area[patch[f]] += area[f];
       }
       std::printf("### k = %d, metric %s (energy %.6g)\n\n", k,
                   metric == hvsa::Metric::L21 ? "L2,1" : "L2", r.energy);

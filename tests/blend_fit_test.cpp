@@ -6,9 +6,10 @@
 #include <optional>
 #include <random>
 
-#include "detail/bspline.h"
-#include "hvsa/face_data.h"
-#include "hvsa/fit.h"
+#include "proxies/bspline.h"
+#include "mesh/face_data.h"
+#include "proxies/blend.h"
+#include "proxies/metric.h"
 #include "hvsa/proxy.h"
 #include "support/shapes.h"
 

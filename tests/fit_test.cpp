@@ -5,9 +5,9 @@
 #include <numeric>
 #include <random>
 
-#include "hvsa/face_data.h"
-#include "hvsa/fit.h"
-#include "hvsa/metric.h"
+#include "mesh/face_data.h"
+#include "proxies/plane.h"
+#include "proxies/metric.h"
 #include "support/shapes.h"
 
 using namespace hvsa;

@@ -3,8 +3,8 @@
 
 #include <random>
 
-#include "hvsa/face_data.h"
-#include "hvsa/metric.h"
+#include "mesh/face_data.h"
+#include "proxies/metric.h"
 
 using namespace hvsa;
 using Eigen::Vector3d;

@@ -9,8 +9,9 @@
 
 #include "hvsa/approximate.h"
 #include "hvsa/errors.h"
-#include "hvsa/face_data.h"
-#include "hvsa/fit.h"
+#include "mesh/face_data.h"
+#include "proxies/plane.h"
+#include "proxies/metric.h"
 #include "hvsa/io.h"
 #include "support/meshes.h"
 #include "support/shapes.h"

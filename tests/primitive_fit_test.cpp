@@ -4,9 +4,11 @@
 
 #include <numeric>
 
-#include "hvsa/curvature.h"
-#include "hvsa/face_data.h"
-#include "hvsa/fit.h"
+#include "mesh/curvature.h"
+#include "mesh/face_data.h"
+#include "proxies/sphere.h"
+#include "proxies/cylinder.h"
+#include "proxies/metric.h"
 #include "support/shapes.h"
 
 using namespace hvsa;

@@ -25,10 +25,13 @@
 #include <vector>
 
 #include "hvsa/approximate.h"
-#include "hvsa/curvature.h"
-#include "hvsa/face_data.h"
-#include "hvsa/fit.h"
-#include "hvsa/metric.h"
+#include "mesh/curvature.h"
+#include "mesh/face_data.h"
+#include "proxies/plane.h"
+#include "proxies/sphere.h"
+#include "proxies/cylinder.h"
+#include "proxies/blend.h"
+#include "proxies/metric.h"
 #include "support/cad_shapes.h"
 
 using namespace hvsa;

@@ -264,7 +264,7 @@ int run_approximate(const ApproximateArgs& a) {
 void write_outputs(const ApproximateArgs& a, const hvsa::Options& opt, const hvsa::Mesh& mesh,
                    const hvsa::Result& result, const Derived& derived, double read_seconds,
                    Clock::time_point start, Clock::time_point write_start) {
-  const std::vector<int> labels = hvsa::cli::input_face_labels(mesh, result);
+  const std::vector<int> labels = hvsa::input_face_labels(mesh, result);
   hvsa::cli::write_labels((fs::path(a.outdir) / "labels.txt").string(), labels);
   hvsa::cli::write_json((fs::path(a.outdir) / "proxies.json").string(),
                         hvsa::cli::proxies_json(result, labels, opt));

@@ -11,7 +11,6 @@
 #include "commands.h"
 #include "hvsa/distance.h"
 #include "hvsa/errors.h"
-#include "hvsa/face_data.h"
 #include "hvsa/io.h"
 
 namespace hvsa::cli {
@@ -32,8 +31,7 @@ struct DistanceArgs {
 /// the message names the file.
 Mesh read_surface(const std::string& path) {
   Mesh mesh = read_mesh(path);
-  const FaceData data = compute_face_data(mesh);
-  for (double area : data.area)
+  for (double area : face_areas(mesh))
     if (area > 0) return mesh;
   throw InputError(path + ": mesh has no face of positive area");
 }

@@ -3,22 +3,9 @@
 #include <cmath>
 #include <sstream>
 
-#include "hvsa/face_data.h"
 #include "hvsa/io.h"
 
 namespace hvsa::cli {
-
-std::vector<int> input_face_labels(const Mesh& mesh, const Result& result) {
-  if (mesh.source_face.empty()) return result.labels;
-  const FaceData faces = compute_face_data(mesh);
-  std::vector<int> labels(mesh.num_input_faces(), -1);
-  std::vector<double> best(mesh.num_input_faces(), -1.0);
-  for (std::size_t t = 0; t < mesh.num_faces(); ++t) {
-    const int s = mesh.source_face[t];
-    if (faces.area[t] > best[s]) best[s] = faces.area[t], labels[s] = result.labels[t];
-  }
-  return labels;
-}
 
 std::array<std::uint8_t, 3> region_color(int id) {
   // Hues spaced by the golden angle, saturation and value cycling a little so

@@ -9,10 +9,6 @@
 
 namespace hvsa::cli {
 
-/// Region id per input face (a polygon cut into several triangles takes the
-/// region of its largest triangle).
-std::vector<int> input_face_labels(const Mesh& mesh, const Result& result);
-
 /// A distinct, deterministic colour per region id.
 std::array<std::uint8_t, 3> region_color(int id);
 

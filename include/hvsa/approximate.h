@@ -8,12 +8,44 @@
 #include <string>
 #include <vector>
 
-#include "hvsa/fit.h"
 #include "hvsa/mesh.h"
-#include "hvsa/metric.h"
 #include "hvsa/proxy.h"
 
 namespace hvsa {
+
+/// Error metrics of a face against a proxy (paper eq. 1 and 2).
+enum class Metric {
+  L21,  ///< ∫ ||n_T - N||² dA: normal deviation (eq. 2), the default
+  L2,   ///< ∫ d(x, P)² dA: squared distance (eq. 1)
+};
+
+/// Parameters of the sphere, cylinder and blend fits.
+struct FitOptions {
+  /// A sphere, cylinder or blend whose radius exceeds this many times the RMS
+  /// distance of the region's barycentres to their centroid is rejected: the
+  /// region is (nearly) flat and a plane serves it (paper §3.1: A → 0).
+  double max_radius_ratio = 50.0;
+  /// Cylinder axis from curvature: rejected as isotropic when the spread of the
+  /// least-curvature directions, 1 − λ_max/trace of Σ w γγᵀ, exceeds this.
+  double max_axis_spread = 0.25;
+  /// Refine spheres and cylinders by Levenberg–Marquardt on the geometric distance.
+  bool refine = true;
+  /// Blends (paper §3.3): at most this many control points of h(t) and c(t)...
+  int blend_max_control_points = 15;
+  /// ... circles fitted to windows of this many barycentres ...
+  int blend_window = 30;
+  /// ... and rejected when std(radius)/mean(radius) exceeds this.
+  double blend_max_radius_deviation = 0.1;
+  /// Weight ω of the end linearity constraints, relative to the data weights.
+  double blend_end_weight = 100.0;
+  /// At most this many accepted Levenberg–Marquardt steps (and twice as many
+  /// trials) on the corners' geometric distance after the paper's three steps
+  /// (beyond the paper; 0 = none); it usually stops earlier, on a relative
+  /// gain below 1e-6 (inexact data) or a vanishing residual (an exact blend,
+  /// reached in about 20 steps). Each trial costs a closest-point query per
+  /// corner.
+  int blend_refine_iterations = 20;
+};
 
 enum class Seeding {
   Hierarchical,  ///< proxies doubled each round, handed out in proportion to region error (default)
@@ -97,6 +129,10 @@ struct Result {
 /// Number of connected components (through shared edges) that have positive
 /// area: the smallest k `approximate` accepts.
 int count_components(const Mesh& mesh);
+
+/// Region id per input face of `mesh` (Mesh::source_face): a polygon cut into
+/// several triangles takes the region of its largest triangle.
+std::vector<int> input_face_labels(const Mesh& mesh, const Result& result);
 
 /// Runs seeding, Lloyd iteration to convergence and teleportation.
 /// \throw UsageError when options are out of range (k < 1, max_iterations < 1, tolerance < 0)

@@ -32,6 +32,9 @@ struct Mesh {
 /// 1e-60 .. 1e60); throws InputError naming `what` otherwise.
 void validate(const Mesh& mesh, const std::string& what = "mesh");
 
+/// Area of each triangle (0 for a degenerate one), as the engine computes it.
+std::vector<double> face_areas(const Mesh& mesh);
+
 /// Length of the diagonal of the axis-aligned bounding box (0 for no vertices).
 double bounding_box_diagonal(const Mesh& mesh);
 

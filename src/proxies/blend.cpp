@@ -5,10 +5,10 @@
 #include <numeric>
 #include <vector>
 
-#include "detail/bspline.h"
-#include "detail/pratt.h"
-#include "detail/refine.h"
-#include "hvsa/fit.h"
+#include "proxies/bspline.h"
+#include "proxies/pratt.h"
+#include "proxies/blend.h"
+#include "proxies/metric.h"
 
 namespace hvsa {
 namespace {

@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <limits>
 
-#include "detail/vsa_state.h"
-#include "hvsa/metric.h"
+#include "vsa/vsa_state.h"
+#include "proxies/metric.h"
 
 namespace hvsa::detail {
 

@@ -1,7 +1,7 @@
 #include <algorithm>
 #include <cstdint>
 
-#include "detail/adjacency.h"
+#include "mesh/face_adjacency.h"
 
 namespace hvsa::detail {
 

@@ -1,4 +1,4 @@
-#include "detail/bspline.h"
+#include "proxies/bspline.h"
 
 #include <algorithm>
 #include <cmath>

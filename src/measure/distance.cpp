@@ -37,7 +37,7 @@
 #include <vector>
 
 #include "hvsa/errors.h"
-#include "hvsa/face_data.h"
+#include "mesh/face_data.h"
 
 namespace hvsa {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "detail/bspline.h"
+#include "proxies/bspline.h"
 
 namespace hvsa {
 namespace {

@@ -12,7 +12,7 @@
 #include <span>
 #include <vector>
 
-#include "hvsa/face_data.h"
+#include "mesh/face_data.h"
 
 namespace hvsa::detail {
 

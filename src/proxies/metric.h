@@ -2,14 +2,12 @@
 #pragma once
 #include <Eigen/Core>
 
+#include <span>
+
 #include "hvsa/proxy.h"
+#include "mesh/face_data.h"
 
 namespace hvsa {
-
-enum class Metric {
-  L21,  ///< ∫ ||n_T - N||² dA: normal deviation (eq. 2), the default
-  L2,   ///< ∫ d(x, P)² dA: squared distance (eq. 1)
-};
 
 /// Eq. (1): (d1²+d2²+d3²+d1d2+d1d3+d2d3)|T|/6 with *signed* distances d_i of
 /// the corners. For a plane this is the exact integral of d² over the
@@ -26,5 +24,8 @@ inline double l2_error_from_distances(double d1, double d2, double d3, double ar
 /// when `flip` (the region's majority of faces disagrees with N).
 double l21_error(const Proxy& proxy, const Eigen::Vector3d& face_normal,
                  const Eigen::Vector3d& barycenter, double area, bool flip = false);
+
+/// L2 energy Σ eq.(1) of the faces against a proxy.
+double l2_energy(const FaceData& faces, std::span<const int> face_ids, const Proxy& proxy);
 
 }  // namespace hvsa

@@ -5,12 +5,13 @@
 #include <span>
 #include <vector>
 
-#include "detail/adjacency.h"
-#include "detail/flood_queue.h"
+#include "mesh/face_adjacency.h"
+#include "vsa/flood_queue.h"
 #include "detail/random.h"
 #include "hvsa/approximate.h"
-#include "hvsa/face_data.h"
-#include "hvsa/fit.h"
+#include "mesh/face_data.h"
+#include "proxies/plane.h"
+#include "proxies/metric.h"
 
 namespace hvsa::detail {
 

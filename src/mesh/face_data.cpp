@@ -1,4 +1,4 @@
-#include "hvsa/face_data.h"
+#include "mesh/face_data.h"
 
 #include <Eigen/Geometry>
 
@@ -47,6 +47,11 @@ FaceData compute_face_data(const Mesh& mesh) {
     d.second_moment[f] = triangle_second_moment(a, b, c);
   }
   return d;
+}
+
+std::vector<double> face_areas(const Mesh& mesh) {
+  // Computed in the engine's centred frame, so that they match its own.
+  return compute_face_data(mesh).area;
 }
 
 }  // namespace hvsa

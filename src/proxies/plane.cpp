@@ -1,4 +1,5 @@
-#include "hvsa/fit.h"
+#include "proxies/plane.h"
+#include "proxies/metric.h"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>

@@ -6,7 +6,7 @@
 #include <queue>
 #include <tuple>
 
-#include "detail/vsa_state.h"
+#include "vsa/vsa_state.h"
 
 namespace hvsa::detail {
 namespace {

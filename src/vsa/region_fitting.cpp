@@ -7,9 +7,12 @@
 
 #include <tbb/parallel_for.h>
 
-#include "detail/refine.h"
-#include "detail/vsa_state.h"
-#include "hvsa/metric.h"
+#include "proxies/plane.h"
+#include "proxies/sphere.h"
+#include "proxies/cylinder.h"
+#include "proxies/blend.h"
+#include "vsa/vsa_state.h"
+#include "proxies/metric.h"
 
 namespace hvsa::detail {
 namespace {

@@ -1,23 +1,13 @@
 #include <cmath>
 #include <vector>
 
-#include "detail/l2_residuals.h"
-#include "detail/levenberg_marquardt.h"
-#include "detail/pratt.h"
-#include "detail/refine.h"
-#include "hvsa/fit.h"
-#include "hvsa/metric.h"
+#include "proxies/l2_residuals.h"
+#include "proxies/levenberg_marquardt.h"
+#include "proxies/pratt.h"
+#include "proxies/sphere.h"
+#include "proxies/metric.h"
 
 namespace hvsa {
-
-double l2_energy(const FaceData& d, std::span<const int> face_ids, const Proxy& proxy) {
-  double e = 0;
-  for (int f : face_ids) {
-    const auto& t = d.triangles[f];
-    e += l2_error(proxy, d.positions[t[0]], d.positions[t[1]], d.positions[t[2]], d.area[f]);
-  }
-  return e;
-}
 
 std::optional<Sphere> fit_sphere(const FaceData& d, std::span<const int> face_ids,
                                  const FitOptions& options) {

@@ -1,4 +1,4 @@
-#include "hvsa/curvature.h"
+#include "mesh/curvature.h"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>

@@ -7,9 +7,9 @@
 
 #include <tbb/parallel_for.h>
 
-#include "detail/vsa_state.h"
+#include "vsa/vsa_state.h"
 #include "hvsa/approximate.h"
-#include "hvsa/curvature.h"
+#include "mesh/curvature.h"
 #include "hvsa/errors.h"
 
 namespace hvsa {

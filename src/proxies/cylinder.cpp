@@ -2,11 +2,11 @@
 #include <cmath>
 #include <vector>
 
-#include "detail/l2_residuals.h"
-#include "detail/levenberg_marquardt.h"
-#include "detail/pratt.h"
-#include "detail/refine.h"
-#include "hvsa/fit.h"
+#include "proxies/l2_residuals.h"
+#include "proxies/levenberg_marquardt.h"
+#include "proxies/pratt.h"
+#include "proxies/cylinder.h"
+#include "proxies/metric.h"
 
 namespace hvsa {
 namespace {

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <chrono>
 
-#include "detail/adjacency.h"
-#include "hvsa/face_data.h"
+#include "mesh/face_adjacency.h"
+#include "mesh/face_data.h"
 
 namespace hvsa {
 
@@ -87,6 +87,18 @@ Result approximate(const Mesh& mesh, const Options& options) {
   r.seconds_teleport = teleport;
   (void)t3;
   return r;
+}
+
+std::vector<int> input_face_labels(const Mesh& mesh, const Result& result) {
+  if (mesh.source_face.empty()) return result.labels;
+  const FaceData faces = compute_face_data(mesh);
+  std::vector<int> labels(mesh.num_input_faces(), -1);
+  std::vector<double> best(mesh.num_input_faces(), -1.0);
+  for (std::size_t t = 0; t < mesh.num_faces(); ++t) {
+    const int s = mesh.source_face[t];
+    if (faces.area[t] > best[s]) best[s] = faces.area[t], labels[s] = result.labels[t];
+  }
+  return labels;
 }
 
 }  // namespace hvsa

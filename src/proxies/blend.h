@@ -1,0 +1,42 @@
+// Rolling-ball blend proxies (paper §3.3).
+// The refinement is callable on a fit made without it: fit_region compares
+// the types unrefined and refines the winner from that very fit, instead of
+// fitting it again; fit_X(options with refine) == refine_X(fit_X(options
+// without refine)).
+#pragma once
+#include <optional>
+#include <span>
+
+#include "hvsa/approximate.h"
+#include "hvsa/proxy.h"
+#include "mesh/face_data.h"
+
+namespace hvsa {
+
+/// Rolling-ball blend (paper §3.3): (1) a clamped uniform quadratic B-spline
+/// h(t) with at most options.blend_max_control_points control points through
+/// the barycentres, parameters from the projection on their least-squares line
+/// (or, for ring-shaped regions, their angle around the centroid, whichever
+/// fits better), with the end linearity constraints ω(p0 − 2p1 + p2) = 0 and
+/// ω(pn−2 − 2pn−1 + pn) = 0; (2) parameters corrected so that g − h(t) ⟂ h′(t),
+/// barycentres sorted by t and windows of options.blend_window of them
+/// projected on the plane through h(t_mid) ⟂ h′(t_mid), a Pratt circle in each;
+/// (3) rejected when std/mean of the radii exceeds
+/// options.blend_max_radius_deviation, else the centre trajectory c(t) fitted
+/// as another B-spline to the circle centres and r = their mean radius.
+/// Empty when the region has fewer than two windows of faces or a step fails.
+std::optional<Blend> fit_blend(const FaceData& faces, std::span<const int> face_ids,
+                               const FitOptions& options = {});
+
+namespace detail {
+
+/// Levenberg–Marquardt on the corners (at most options.blend_refine_iterations
+/// steps; exact blends are recovered to rounding);
+/// `start` is kept when the refined path is not admissible; empty when the
+/// refinement diverged.
+std::optional<Blend> refine_blend(const FaceData& d, std::span<const int> face_ids, const Blend& start,
+                                  const FitOptions& options);
+
+}  // namespace detail
+
+}  // namespace hvsa
