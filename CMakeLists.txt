@@ -49,9 +49,14 @@ add_library(hvsa
   src/proxies/bspline.cpp
   src/proxies/blend.cpp
   # The variational partition (paper §2): seeding, flooding, fitting, Lloyd, teleports
+  src/vsa/options.cpp
+  src/vsa/vsa_state.cpp
+  src/vsa/regions.cpp
+  src/vsa/seeding.cpp
   src/vsa/flooding.cpp
   src/vsa/region_fitting.cpp
-  src/vsa/seeding.cpp
+  src/vsa/lloyd.cpp
+  src/vsa/teleport.cpp
   src/vsa/hybrid_vsa.cpp
   src/vsa/approximate.cpp
   # Approximation (paper §4): vertex projection, structure-preserving remesh

@@ -152,7 +152,7 @@ TEST_F(Cli, DataErrorsExitOneWithOneLineNamingTheFile) {
                                  hvsa::test::translated(hvsa::test::cube(1), Eigen::Vector3d(3, 0, 0))));
   const std::vector<Case> cases = {
       {"approximate MESH -k 49 -o OUT", "exceeds the number of faces (48)"},
-      {"approximate TWO -k 1 -o OUT", "connected components (2): use -k 2 or more"},
+      {"approximate TWO -k 1 -o OUT", "connected components (2): k must be at least 2"},
       {"approximate DIR/none.off -k 3 -o OUT", "none.off"},
   };
   expect_errors(cases, 1, {{"MESH", mesh}, {"TWO", two}, {"DIR", dir_.string()}, {"OUT", out}}, out);

@@ -126,6 +126,10 @@ struct Result {
   double seconds_setup = 0, seconds_seeding = 0, seconds_lloyd = 0, seconds_teleport = 0;
 };
 
+/// Checks every option's range.
+/// \throw UsageError naming the option and the value it got.
+void validate(const Options& options);
+
 /// Number of connected components (through shared edges) that have positive
 /// area: the smallest k `approximate` accepts.
 int count_components(const Mesh& mesh);
@@ -141,6 +145,8 @@ std::vector<int> input_face_labels(const Mesh& mesh, const Result& result);
 Result approximate(const Mesh& mesh, const Options& options);
 
 /// The stepwise engine behind approximate(), for tests and interactive use.
+/// Every step (and result()) needs the seeds: calling one before
+/// initialize_seeds(), or initialize_seeds() twice, throws std::logic_error.
 class HybridVsa {
  public:
   HybridVsa(const Mesh& mesh, const Options& options);

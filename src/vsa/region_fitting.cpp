@@ -11,7 +11,8 @@
 #include "proxies/sphere.h"
 #include "proxies/cylinder.h"
 #include "proxies/blend.h"
-#include "vsa/vsa_state.h"
+#include "vsa/region_fitting.h"
+#include "vsa/regions.h"
 #include "proxies/metric.h"
 
 namespace hvsa::detail {

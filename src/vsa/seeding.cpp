@@ -6,7 +6,10 @@
 #include <queue>
 #include <tuple>
 
-#include "vsa/vsa_state.h"
+#include "vsa/seeding.h"
+#include "vsa/flooding.h"
+#include "vsa/region_fitting.h"
+#include "vsa/regions.h"
 
 namespace hvsa::detail {
 namespace {

@@ -1,5 +1,6 @@
-// The state of a variational partition, shared by the flooding, the seeding
-// and the stepwise engine. All per-face data are flat arrays indexed by face.
+// The state of a variational partition, shared by the flooding, the fitting,
+// the seeding and the stepwise engine. All per-face data are flat arrays
+// indexed by face. Each step that works on it has its own header.
 #pragma once
 #include <cstdint>
 #include <span>
@@ -104,44 +105,8 @@ struct VsaState {
   }
 };
 
-// partition.cpp
-/// Seed face of each region: its face of smallest error density against its
-/// proxy; `forced` entries >= 0 fix the seed of a proxy (new proxies).
-void choose_seeds(VsaState& s, const std::vector<int>& forced);
-/// CSAD04 flooding from s.seeds with a single priority queue; fills s.label.
-void flood(VsaState& s);
-/// Refits every proxy to its region: the allowed type of least energy.
-void fit_proxies(VsaState& s);
-/// Best allowed proxy for a set of faces and its energy under the metric;
-/// `refine` = false gives a quick estimate for merge costs: no
-/// Levenberg–Marquardt refinement and no blend. `previous`: the region's
-/// proxy fitted to nearly the same faces, a start for the refinement.
-struct RegionFit {
-  RegionProxy proxy;
-  double energy;
-};
-RegionFit fit_region(const VsaState& s, std::span<const int> faces, const PlaneMoments& moments,
-                     bool refine, const RegionProxy* previous = nullptr);
-/// Per-face errors, region energies and the total energy.
-void evaluate_energy(VsaState& s);
-/// Closed-form energy of a region's faces against the best plane.
-double fitted_energy(const VsaState& s, const PlaneMoments& m);
-/// Faces of each region in compressed rows (a bucket sort by label): the
-/// faces of region i are faces[offsets[i] .. offsets[i+1]), ascending.
-void faces_by_region(const VsaState& s, std::vector<int>& offsets, std::vector<int>& faces);
-/// Number of input polygons in each region.
-std::vector<int> polygons_per_region(const VsaState& s);
-/// Accumulates s.moments per region.
-void accumulate_moments(VsaState& s);
-/// The face of largest error in `region` (where a new proxy goes). Near-ties,
-/// common on exact CAD faces, go to the face farthest from the region's best
-/// face, so that the new seed does not start next to the old one.
-int worst_face(const VsaState& s, std::span<const int> region_faces);
-int worst_face(const VsaState& s, int region);
-
-// seeding.cpp
-void seed_hierarchical(VsaState& s);
-void seed_farthest(VsaState& s);
-void seed_random(VsaState& s);
+/// Fills the state for a mesh: face data, adjacency, components, polygons.
+/// \throw InputError when k does not fit the mesh (see approximate()).
+void initialize(VsaState& s, const Mesh& mesh, const Options& options);
 
 }  // namespace hvsa::detail

@@ -1,0 +1,69 @@
+// The stepwise engine's state (paper §2): the partition, Lloyd iteration
+// with undo, and what teleportation remembers between attempts.
+#pragma once
+#include <cstdint>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "vsa/vsa_state.h"
+
+namespace hvsa::detail {
+
+struct Engine {
+  VsaState s;
+  int teleports = 0, teleports_tried = 0;
+  std::vector<std::pair<int, int>> rejected;  // merge pairs whose teleport failed
+  // Merge costs beyond the planar phase fit the union of two regions; the
+  // fit depends only on the two face sets (in this order) and the phase, so
+  // it is kept by the regions' fingerprints (RegionProxy::fitted_to): a
+  // rejected teleport restores the partition, and most pairs survive a kept
+  // one unchanged.
+  struct PairHash {
+    std::size_t operator()(const std::pair<std::uint64_t, std::uint64_t>& p) const {
+      return std::hash<std::uint64_t>()(p.first * 0x9e3779b97f4a7c15ull ^ p.second);
+    }
+  };
+  std::unordered_map<std::pair<std::uint64_t, std::uint64_t>, double, PairHash> merged_fit;
+
+  // What a step or a teleport may have to undo.
+  struct Snapshot {
+    std::vector<int> label;
+    std::vector<RegionProxy> proxies;
+    std::vector<double> face_error, region_energy;
+    double energy;
+  };
+  Snapshot snapshot() const { return {s.label, s.proxies, s.face_error, s.region_energy, s.energy}; }
+  void restore(Snapshot&& snap) {
+    s.label = std::move(snap.label);
+    s.proxies = std::move(snap.proxies);
+    s.face_error = std::move(snap.face_error);
+    s.region_energy = std::move(snap.region_energy);
+    s.energy = snap.energy;
+    s.fit_label = s.label;  // the snapshot's proxies were fitted to its labels
+    s.face_error_valid = true;  // snapshots are taken right after an evaluation
+  }
+  bool hybrid() const { return s.allowed.sphere || s.allowed.cylinder || s.allowed.blend; }
+  double tolerance() const { return hybrid() ? s.options.hybrid_tolerance : s.options.tolerance; }
+  int patience() const { return hybrid() ? s.options.hybrid_patience : s.options.patience; }
+  int teleport_iterations() const {
+    return hybrid() ? s.options.hybrid_teleport_iterations : s.options.teleport_iterations;
+  }
+  void report(const char* phase) const {
+    if (s.options.progress) s.options.progress({phase, s.iterations, s.num_proxies(), s.energy});
+  }
+  /// One Lloyd iteration: seeds, flooding, fitting, energy.
+  double step();
+  // Returns whether it converged; records accepted energies when `record`.
+  // Flooding is greedy, so a step may raise the energy and a later one lower
+  // it again: up to `patience` steps without a new best are tried, then the
+  // best partition seen is restored. Only new bests are recorded, so the
+  // recorded energies never increase.
+  bool converge(int max_iterations, bool record);
+};
+
+/// Up to `count` teleports at once (see HybridVsa::teleport); returns how
+/// many were kept (0 or all of them).
+int teleport(Engine& e, int count);
+
+}  // namespace hvsa::detail

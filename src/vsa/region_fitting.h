@@ -1,0 +1,26 @@
+// Fitting (paper §3, "New Elements Embedding"): each region gets the
+// allowed proxy type of least energy.
+#pragma once
+#include <span>
+
+#include "proxies/plane.h"
+#include "vsa/vsa_state.h"
+
+namespace hvsa::detail {
+
+/// Refits every proxy to its region: the allowed type of least energy.
+void fit_proxies(VsaState& s);
+
+struct RegionFit {
+  RegionProxy proxy;
+  double energy;
+};
+
+/// Best allowed proxy for a set of faces and its energy under the metric;
+/// `refine` = false gives a quick estimate for merge costs: no
+/// Levenberg–Marquardt refinement and no blend. `previous`: the region's
+/// proxy fitted to nearly the same faces, a start for the refinement.
+RegionFit fit_region(const VsaState& s, std::span<const int> faces, const PlaneMoments& moments,
+                     bool refine, const RegionProxy* previous = nullptr);
+
+}  // namespace hvsa::detail

@@ -1,0 +1,100 @@
+// Per-region quantities and the error of a face against a proxy.
+#include "vsa/regions.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <limits>
+
+#include "proxies/metric.h"
+
+namespace hvsa::detail {
+
+double VsaState::error(int f, const RegionProxy& proxy) const {
+  if (options.metric == Metric::L21)
+    return l21_error(proxy.shape, faces.normal[f], faces.barycenter[f], faces.area[f], proxy.flip);
+  const auto& t = faces.triangles[f];
+  return l2_error(proxy.shape, faces.positions[t[0]], faces.positions[t[1]], faces.positions[t[2]],
+                  faces.area[f]);
+}
+
+double VsaState::cached_error(int f, int i) {
+  const RegionProxy& proxy = proxies[i];
+  const std::uint64_t key = proxy.id;
+  if (key == 0) return error(f, proxy);
+  if (error_key.size() != std::size_t(kErrorSlots) * faces.size()) clear_error_cache();
+  std::uint64_t* k = error_key.data() + std::size_t(kErrorSlots) * f;
+  double* v = error_value.data() + std::size_t(kErrorSlots) * f;
+  for (int j = 0; j < kErrorSlots; ++j)
+    if (k[j] == key) return v[j];
+  const double e = error(f, proxy);
+  for (int j = kErrorSlots - 1; j > 0; --j) k[j] = k[j - 1], v[j] = v[j - 1];
+  k[0] = key, v[0] = e;
+  return e;
+}
+
+std::vector<int> polygons_per_region(const VsaState& s) {
+  std::vector<int> count(s.num_proxies(), 0);
+  for (int p = 0; p < s.num_polygons; ++p) ++count[s.label[s.polygon_faces[s.polygon_offsets[p]]]];
+  return count;
+}
+
+void faces_by_region(const VsaState& s, std::vector<int>& offsets, std::vector<int>& faces) {
+  const int k = s.num_proxies();
+  offsets.assign(k + 1, 0);
+  for (int l : s.label) ++offsets[l + 1];
+  for (int i = 0; i < k; ++i) offsets[i + 1] += offsets[i];
+  faces.resize(s.label.size());
+  std::vector<int> fill(offsets.begin(), offsets.end() - 1);
+  for (int f = 0; f < s.num_faces(); ++f) faces[fill[s.label[f]]++] = f;
+}
+
+void accumulate_moments(VsaState& s) {
+  s.moments.assign(s.num_proxies(), PlaneMoments{});
+  for (int f = 0; f < s.num_faces(); ++f) s.moments[s.label[f]].add_face(s.faces, f);
+}
+
+void evaluate_energy(VsaState& s) {
+  const int nf = s.num_faces();
+  s.face_error_valid = true;
+  s.face_error.resize(nf);
+  s.region_energy.assign(s.num_proxies(), 0.0);
+  for (int f = 0; f < nf; ++f) {
+    const double e = s.cached_error(f, s.label[f]);
+    s.face_error[f] = e;
+    s.region_energy[s.label[f]] += e;
+  }
+  double total = 0;
+  for (double e : s.region_energy) total += e;
+  s.energy = total;
+}
+
+int worst_face(const VsaState& s, std::span<const int> region_faces) {
+  int best = -1, worst = -1;
+  double best_density = std::numeric_limits<double>::infinity(), max_error = -1;
+  for (int f : region_faces) {
+    const double a = s.faces.area[f];
+    if (a > 0 && s.face_error[f] / a < best_density) best_density = s.face_error[f] / a, best = f;
+    max_error = std::max(max_error, s.face_error[f]);
+  }
+  if (best < 0) best = region_faces.empty() ? -1 : region_faces[0];
+  double far = -1;
+  for (int f : region_faces) {
+    if (s.face_error[f] < max_error * (1 - 1e-9)) continue;
+    const double d = (s.faces.barycenter[f] - s.faces.barycenter[best]).squaredNorm();
+    if (d > far) far = d, worst = f;
+  }
+  return worst;
+}
+
+int worst_face(const VsaState& s, int region) {
+  std::vector<int> faces;
+  for (int f = 0; f < s.num_faces(); ++f)
+    if (s.label[f] == region) faces.push_back(f);
+  return worst_face(s, faces);
+}
+
+double fitted_energy(const VsaState& s, const PlaneMoments& m) {
+  return s.options.metric == Metric::L21 ? plane_fit_energy_l21(m) : plane_fit_energy_l2(m);
+}
+
+}  // namespace hvsa::detail

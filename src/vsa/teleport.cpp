@@ -1,0 +1,189 @@
+// Teleportation (CSAD04 §3.5): proxies are taken from the cheapest merges of
+// two adjacent regions and re-seeded at the worst faces of the worst
+// regions; the moves are kept only when the energy falls after a
+// re-convergence that judges them together.
+#include <algorithm>
+#include <cmath>
+
+#include <tbb/parallel_for.h>
+
+#include "vsa/engine.h"
+#include "vsa/flooding.h"
+#include "vsa/region_fitting.h"
+#include "vsa/regions.h"
+
+namespace hvsa::detail {
+namespace {
+
+/// A merge of `freed` into `keep` whose proxy goes to `worst_face`.
+struct Move {
+  int keep, freed, worst_face;
+};
+
+/// The `count` worst regions (with at least two input faces), worst first.
+std::vector<int> worst_regions(const VsaState& s, int count) {
+  const std::vector<int> faces_in = polygons_per_region(s);
+  std::vector<int> worst;
+  for (int i = 0; i < s.num_proxies(); ++i)
+    if (faces_in[i] >= 2 && s.region_energy[i] > 0) worst.push_back(i);
+  const std::size_t n = std::min<std::size_t>(worst.size(), count);
+  std::partial_sort(worst.begin(), worst.begin() + n, worst.end(), [&](int a, int b) {
+    return s.region_energy[a] > s.region_energy[b] || (s.region_energy[a] == s.region_energy[b] && a < b);
+  });
+  worst.resize(n);
+  return worst;
+}
+
+/// Adjacent region pairs (a < b), the worst regions and the pairs whose
+/// teleport failed since the last change excluded.
+std::vector<std::pair<int, int>> merge_candidates(const Engine& e, const std::vector<int>& worst) {
+  const VsaState& s = e.s;
+  std::vector<char> is_worst(s.num_proxies(), 0);
+  for (int w : worst) is_worst[w] = 1;
+  std::vector<std::pair<int, int>> pairs;
+  for (int f = 0; f < s.num_faces(); ++f)
+    for (int g : s.adjacency.of(f)) {
+      const int a = s.label[f], b = s.label[g];
+      if (a < b) pairs.emplace_back(a, b);
+    }
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  std::vector<std::pair<int, int>> candidates;
+  for (auto [a, b] : pairs) {
+    if (is_worst[a] || is_worst[b]) continue;
+    if (std::find(e.rejected.begin(), e.rejected.end(), std::make_pair(a, b)) != e.rejected.end())
+      continue;
+    candidates.emplace_back(a, b);
+  }
+  return candidates;
+}
+
+/// Energy of each candidate union's best fit. Beyond the planar phase that
+/// needs a fit of the union (unrefined: it ranks pairs, the teleport itself
+/// is then measured), remembered by the two regions' fingerprints.
+std::vector<double> merged_energies(Engine& e, const std::vector<std::pair<int, int>>& candidates) {
+  VsaState& s = e.s;
+  std::vector<double> merged(candidates.size());
+  for (std::size_t j = 0; j < candidates.size(); ++j) {
+    const auto [a, b] = candidates[j];
+    PlaneMoments m = s.moments[a];
+    m += s.moments[b];
+    merged[j] = fitted_energy(s, m);
+  }
+  if (!e.hybrid()) return merged;
+  std::vector<int> offsets, region_faces;
+  faces_by_region(s, offsets, region_faces);
+  if (e.merged_fit.size() > (std::size_t(1) << 16)) e.merged_fit.clear();
+  std::vector<std::size_t> todo;
+  for (std::size_t j = 0; j < candidates.size(); ++j) {
+    const auto [a, b] = candidates[j];
+    const auto it = e.merged_fit.find({s.proxies[a].fitted_to, s.proxies[b].fitted_to});
+    if (it != e.merged_fit.end()) merged[j] = std::min(merged[j], it->second);
+    else todo.push_back(j);
+  }
+  // Each union is fitted independently: the same result on any thread count.
+  std::vector<double> fitted(todo.size());
+  tbb::parallel_for(std::size_t(0), todo.size(), [&](std::size_t t) {
+    const auto [a, b] = candidates[todo[t]];
+    std::vector<int> both(region_faces.begin() + offsets[a], region_faces.begin() + offsets[a + 1]);
+    both.insert(both.end(), region_faces.begin() + offsets[b], region_faces.begin() + offsets[b + 1]);
+    PlaneMoments m = s.moments[a];
+    m += s.moments[b];
+    fitted[t] = fit_region(s, both, m, false).energy;
+  });
+  for (std::size_t t = 0; t < todo.size(); ++t) {
+    const auto [a, b] = candidates[todo[t]];
+    const std::uint64_t fa = s.proxies[a].fitted_to, fb = s.proxies[b].fitted_to;
+    if (fa != 0 && fb != 0) e.merged_fit.emplace(std::make_pair(fa, fb), fitted[t]);
+    merged[todo[t]] = std::min(merged[todo[t]], fitted[t]);
+  }
+  return merged;
+}
+
+/// Cheapest disjoint merges, matched with the worst regions in order; a
+/// merge is used only while it costs less than the region it frees a proxy
+/// for holds (else nothing is to win).
+std::vector<Move> plan_moves(const VsaState& s, const std::vector<std::pair<int, int>>& candidates,
+                             const std::vector<double>& merged, const std::vector<int>& worst) {
+  std::vector<std::size_t> order(candidates.size());
+  for (std::size_t j = 0; j < order.size(); ++j) order[j] = j;
+  // A failed fit may leave a non-finite cost: never a candidate (and never
+  // inside the sort, whose order it would break).
+  order.erase(std::remove_if(order.begin(), order.end(),
+                             [&](std::size_t j) { return !std::isfinite(merged[j]); }),
+              order.end());
+  auto cost = [&](std::size_t j) {
+    return merged[j] - s.region_energy[candidates[j].first] - s.region_energy[candidates[j].second];
+  };
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return cost(x) < cost(y); });
+  std::vector<char> used(s.num_proxies(), 0);
+  std::vector<Move> moves;
+  for (std::size_t j : order) {
+    if (moves.size() == worst.size()) break;
+    const auto [a, b] = candidates[j];
+    if (used[a] || used[b]) continue;
+    if (cost(j) >= s.region_energy[worst[moves.size()]]) break;
+    used[a] = used[b] = 1;
+    moves.push_back({a, b, -1});
+  }
+  for (std::size_t m = 0; m < moves.size(); ++m) moves[m].worst_face = worst_face(s, worst[m]);
+  return moves;
+}
+
+/// Merges, re-seeds each freed proxy as the plane of its worst face, and
+/// runs one Lloyd iteration from there.
+void apply_moves(VsaState& s, const std::vector<Move>& moves) {
+  const int k = s.num_proxies();
+  std::vector<int> into(k);
+  for (int i = 0; i < k; ++i) into[i] = i;
+  for (const Move& m : moves) into[m.freed] = m.keep;
+  for (int& l : s.label) l = into[l];
+  s.face_error_valid = false;
+  fit_proxies(s);
+  std::vector<int> forced(k, -1);
+  for (const Move& m : moves) {
+    forced[m.freed] = m.worst_face;
+    Plane p;
+    p.point = s.faces.barycenter[m.worst_face];
+    p.normal = s.faces.normal[m.worst_face].squaredNorm() > 0 ? s.faces.normal[m.worst_face]
+                                                               : Eigen::Vector3d::UnitZ();
+    s.proxies[m.freed] = {p, false};
+  }
+  choose_seeds(s, forced);
+  flood(s);
+  fit_proxies(s);
+  evaluate_energy(s);
+  ++s.iterations;
+}
+
+}  // namespace
+
+int teleport(Engine& e, int count) {
+  VsaState& s = e.s;
+  if (s.num_proxies() < 2 || count < 1) return 0;
+  accumulate_moments(s);
+  const std::vector<int> worst = worst_regions(s, count);
+  if (worst.empty()) return 0;
+  const std::vector<std::pair<int, int>> candidates = merge_candidates(e, worst);
+  const std::vector<double> merged = merged_energies(e, candidates);
+  const std::vector<Move> moves = plan_moves(s, candidates, merged, worst);
+  if (moves.empty()) return 0;
+
+  e.teleports_tried += static_cast<int>(moves.size());
+  Engine::Snapshot before = e.snapshot();
+  apply_moves(s, moves);
+  e.converge(e.teleport_iterations(), false);
+  if (s.energy < before.energy * (1.0 - 1e-12)) {
+    e.teleports += static_cast<int>(moves.size());
+    s.history.push_back(s.energy);
+    e.rejected.clear();
+    e.report("teleport");
+    return static_cast<int>(moves.size());
+  }
+  e.restore(std::move(before));
+  // A single move that failed is not tried again until something changes.
+  if (moves.size() == 1) e.rejected.emplace_back(moves[0].keep, moves[0].freed);
+  return 0;
+}
+
+}  // namespace hvsa::detail
