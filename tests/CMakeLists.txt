@@ -42,6 +42,8 @@ target_link_libraries(remesh_structure_test PRIVATE CGAL::CGAL)
 target_link_libraries(distance_test PRIVATE TBB::tbb)
 hvsa_test(cli_test support/shapes.cpp)
 hvsa_test(structure_test support/shapes.cpp support/cad_shapes.cpp)
+hvsa_test(regression_test support/shapes.cpp support/cad_shapes.cpp support/meshes.cpp)
+hvsa_test(golden_test support/meshes.cpp LABELS slow)
 target_link_libraries(cli_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(cli_test hvsa_cli)
 # The renderer is part of the CLI, not of the library: its sources are

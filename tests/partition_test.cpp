@@ -9,80 +9,17 @@
 
 #include "hvsa/approximate.h"
 #include "hvsa/errors.h"
-#include "hvsa/face_data.h"
-#include "hvsa/fit.h"
 #include "hvsa/io.h"
+#include "hvsa/metric.h"
 #include "support/meshes.h"
+#include "support/partition_invariants.h"
 #include "support/shapes.h"
 
 using namespace hvsa;
 using Eigen::Vector3d;
+using test::expect_partition_invariants;
 
 namespace {
-
-// Independent check of the energy from the labels alone: refit each region
-// and sum eq. (2) / eq. (1) face by face.
-double energy_of_labels(const Mesh& mesh, const std::vector<int>& labels, Metric metric) {
-  const FaceData d = compute_face_data(mesh);
-  const int k = *std::max_element(labels.begin(), labels.end()) + 1;
-  std::vector<std::vector<int>> regions(k);
-  for (std::size_t f = 0; f < labels.size(); ++f) regions[labels[f]].push_back(int(f));
-  double total = 0;
-  for (const auto& r : regions) {
-    const PlaneMoments m = plane_moments(d, r);
-    const Plane p = metric == Metric::L21 ? fit_plane_l21(m) : fit_plane_l2(m);
-    for (int f : r) {
-      if (metric == Metric::L21) {
-        total += l21_error(p, d.normal[f], d.barycenter[f], d.area[f]);
-      } else {
-        const auto& t = d.triangles[f];
-        total += l2_error(p, d.positions[t[0]], d.positions[t[1]], d.positions[t[2]], d.area[f]);
-      }
-    }
-  }
-  return total;
-}
-
-// Edge-connected, by a union-find over shared edges within each region.
-bool regions_connected(const Mesh& mesh, const std::vector<int>& labels) {
-  std::vector<int> parent(mesh.num_faces());
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
-  std::map<std::pair<int, int>, std::vector<int>> edges;
-  for (std::size_t f = 0; f < mesh.num_faces(); ++f)
-    for (int k = 0; k < 3; ++k) {
-      int u = mesh.triangles[f][k], v = mesh.triangles[f][(k + 1) % 3];
-      if (u != v) edges[{std::min(u, v), std::max(u, v)}].push_back(int(f));
-    }
-  for (const auto& [e, fs] : edges)
-    for (std::size_t i = 1; i < fs.size(); ++i)
-      if (labels[fs[0]] == labels[fs[i]]) parent[find(fs[0])] = find(fs[i]);
-  std::map<int, int> root_of_region;
-  for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
-    auto [it, inserted] = root_of_region.emplace(labels[f], find(int(f)));
-    if (!inserted && it->second != find(int(f))) return false;
-  }
-  return true;
-}
-
-void expect_valid_partition(const Mesh& mesh, const Result& r, int k, Metric metric) {
-  ASSERT_EQ(r.labels.size(), mesh.num_faces());
-  ASSERT_EQ(int(r.regions.size()), k);
-  std::set<int> ids(r.labels.begin(), r.labels.end());
-  EXPECT_EQ(int(ids.size()), k) << "exactly k non-empty regions";
-  EXPECT_EQ(*ids.begin(), 0);
-  EXPECT_EQ(*ids.rbegin(), k - 1) << "ids contiguous";
-  for (int i = 0; i < k; ++i) EXPECT_EQ(r.regions[i].id, i);
-  EXPECT_TRUE(regions_connected(mesh, r.labels));
-  for (std::size_t i = 1; i < r.energy_history.size(); ++i)
-    EXPECT_LE(r.energy_history[i], r.energy_history[i - 1]) << "iteration " << i;
-  const double check = energy_of_labels(mesh, r.labels, metric);
-  EXPECT_NEAR(r.energy, check, 1e-9 * std::max(1.0, check));
-  EXPECT_TRUE(std::isfinite(r.energy));
-}
 
 // The planar engine of CSAD04: every region a plane.
 Options planar(int k) {
@@ -106,7 +43,7 @@ TEST(Partition, CubeGivesSixPlanes) {
     Options o = planar(6);
     o.seeding = seeding;
     const Result r = approximate(m, o);
-    expect_valid_partition(m, r, 6, Metric::L21);
+    expect_partition_invariants(m, r, o);
     EXPECT_NEAR(r.energy, 0.0, 1e-9) << "seeding " << int(seeding);
     for (const auto& g : r.regions) EXPECT_NEAR(g.area, 1.0, 1e-9);
   }
@@ -117,7 +54,7 @@ TEST(Partition, TwelveTriangleCubeGivesSixPlanes) {
   const Mesh m = test::cube(1);
   Options o = planar(6);
   const Result r = approximate(m, o);
-  expect_valid_partition(m, r, 6, Metric::L21);
+  expect_partition_invariants(m, r, o);
   EXPECT_NEAR(r.energy, 0.0, 1e-12);
 }
 
@@ -127,7 +64,7 @@ TEST(Partition, OpenCubeGivesFivePlanes) {
     Options o = planar(5);
     o.metric = metric;
     const Result r = approximate(m, o);
-    expect_valid_partition(m, r, 5, metric);
+    expect_partition_invariants(m, r, o);
     EXPECT_NEAR(r.energy, 0.0, 1e-9);
   }
 }
@@ -137,7 +74,7 @@ TEST(Partition, CgalCubeMeshes) {
     const Mesh m = load(name);
     Options o = planar(6);
     const Result r = approximate(m, o);
-    expect_valid_partition(m, r, 6, Metric::L21);
+    expect_partition_invariants(m, r, o);
     EXPECT_NEAR(r.energy, 0.0, 1e-9) << name;
   }
 }
@@ -153,7 +90,7 @@ TEST(Partition, EveryComponentGetsARegion) {
   }
   o.proxies = 12;
   const Result r = approximate(m, o);
-  expect_valid_partition(m, r, 12, Metric::L21);
+  expect_partition_invariants(m, r, o);
   EXPECT_NEAR(r.energy, 0.0, 1e-9);
 }
 
@@ -165,7 +102,7 @@ TEST(Partition, RejectsBadK) {
   EXPECT_THROW(approximate(m, o), InputError);
   o.proxies = 12;
   const Result r = approximate(m, o);
-  expect_valid_partition(m, r, 12, Metric::L21);
+  expect_partition_invariants(m, r, o);
   Mesh empty;
   o.proxies = 1;
   EXPECT_THROW(approximate(empty, o), InputError);
@@ -200,11 +137,8 @@ TEST(Partition, DegenerateFacesAndNonManifoldEdges) {
   m.triangles.push_back({lone, lone, lone});                   // isolated, no area
   Options o = planar(7);
   const Result r = approximate(m, o);
-  ASSERT_EQ(r.labels.size(), m.num_faces());
+  expect_partition_invariants(m, r, o);
   EXPECT_EQ(r.components, 1);
-  std::set<int> ids(r.labels.begin(), r.labels.end());
-  EXPECT_EQ(int(ids.size()), 7);
-  EXPECT_TRUE(std::isfinite(r.energy));
   EXPECT_NEAR(r.energy, 0.0, 1e-9) << "6 sides + the fin are planes";
 }
 
@@ -213,7 +147,7 @@ TEST(Partition, HugeCoordinatesKeepPrecision) {
   Options o = planar(6);
   o.metric = Metric::L2;
   const Result r = approximate(m, o);
-  expect_valid_partition(m, r, 6, Metric::L2);
+  expect_partition_invariants(m, r, o);
   EXPECT_NEAR(r.energy, 0.0, 1e-6);
   for (const auto& g : r.regions) EXPECT_NEAR(g.area, 1.0, 1e-6);
 }
@@ -235,30 +169,40 @@ struct RealCase {
   int k;
   Metric metric;
   Seeding seeding;
+  /// Required E(after seeding) / E(final): half the measured gain,
+  /// 1 + (measured - 1) / 2, the measured ratio (at a6f5732) in the comment.
+  double gain;
 };
 
 class RealMeshPartition : public ::testing::TestWithParam<RealCase> {};
 
-TEST_P(RealMeshPartition, Invariants) {
+TEST_P(RealMeshPartition, InvariantsAndImprovementOverSeeding) {
   const RealCase c = GetParam();
   const Mesh m = load(c.mesh);
   Options o = planar(c.k);
   o.metric = c.metric;
   o.seeding = c.seeding;
   const Result r = approximate(m, o);
-  expect_valid_partition(m, r, c.k, c.metric);
-  // Lloyd iteration and teleports improved on the seeding.
-  ASSERT_FALSE(r.energy_history.empty());
+  expect_partition_invariants(m, r, o);
+  // Lloyd iteration and teleports improved on the seeding: the energy right
+  // after seeding (the same seeding approximate() starts from: same options,
+  // deterministic) is at least c.gain x the final one (see RealCase::gain).
+  HybridVsa seeded(m, o);
+  seeded.initialize_seeds();
+  const double after_seeding = seeded.energy();
+  EXPECT_LT(r.energy * c.gain, after_seeding)
+      << c.mesh << " k " << c.k << ": final " << r.energy << " after seeding " << after_seeding
+      << " (ratio " << after_seeding / r.energy << ")";
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Meshes, RealMeshPartition,
-    ::testing::Values(RealCase{"fandisk.off", 24, Metric::L21, Seeding::Hierarchical},
-                      RealCase{"fandisk.off", 150, Metric::L21, Seeding::Hierarchical},
-                      RealCase{"fandisk.off", 24, Metric::L2, Seeding::Farthest},
-                      RealCase{"mech-holes-shark.off", 30, Metric::L21, Seeding::Random},
-                      RealCase{"couplingdown.off", 40, Metric::L2, Seeding::Hierarchical},
-                      RealCase{"anchor_dense.off", 30, Metric::L21, Seeding::Farthest}));
+    ::testing::Values(RealCase{"fandisk.off", 24, Metric::L21, Seeding::Hierarchical, 2.6},  // 4.20
+                      RealCase{"fandisk.off", 150, Metric::L21, Seeding::Hierarchical, 1.34},  // 1.686
+                      RealCase{"fandisk.off", 24, Metric::L2, Seeding::Farthest, 1.27},  // 1.553
+                      RealCase{"mech-holes-shark.off", 30, Metric::L21, Seeding::Random, 1.16},  // 1.322
+                      RealCase{"couplingdown.off", 40, Metric::L2, Seeding::Hierarchical, 1.6},  // 2.223
+                      RealCase{"anchor_dense.off", 30, Metric::L21, Seeding::Farthest, 1.015}));  // 1.030
 
 TEST(Partition, BatchedTeleportsKeepAllOrNothing) {
   // teleport(count) either lowers the energy with every move kept, or leaves
@@ -280,7 +224,7 @@ TEST(Partition, BatchedTeleportsKeepAllOrNothing) {
       EXPECT_EQ(vsa.energy(), before) << count;
       EXPECT_EQ(vsa.labels(), labels) << count;
     }
-    expect_valid_partition(m, vsa.result(), 150, o.metric);
+    expect_partition_invariants(m, vsa.result(), o);
   }
   // Through approximate(), batches first then single teleports.
   for (const Metric metric : {Metric::L21, Metric::L2}) {
@@ -288,7 +232,7 @@ TEST(Partition, BatchedTeleportsKeepAllOrNothing) {
     o.metric = metric;
     o.teleport_batch = 8;
     const Result r = approximate(m, o);
-    expect_valid_partition(m, r, 150, metric);
+    expect_partition_invariants(m, r, o);
     EXPECT_GT(r.teleports, 0);
   }
 }
@@ -306,9 +250,163 @@ TEST(Partition, PolygonsStayWholeAndCountAsOneFace) {
       Options o = planar(k);
       o.seeding = seeding;
       const Result r = approximate(m, o);
-      expect_valid_partition(m, r, k, Metric::L21);
+      expect_partition_invariants(m, r, o);
       for (std::size_t t = 0; t < m.num_faces(); t += 2) EXPECT_EQ(r.labels[t], r.labels[t + 1]);
     }
   }
   EXPECT_THROW(approximate(m, planar(25)), InputError);
+}
+
+namespace {
+
+// What run_to_convergence() promises (hvsa/approximate.h, Options): steps
+// until a new lowest energy gains <= tolerance of the one before, or more
+// than `patience` steps in a row bring no new lowest energy, or
+// `max_iterations`; the partition kept is the lowest seen (a step that
+// raises the energy is undone). Given the energies E0 (before) and e_1..e_n
+// of the steps, returns the number of steps it takes and the energy it keeps.
+struct Expected {
+  int steps;
+  double kept;
+  bool by_patience;
+};
+Expected expected_convergence(double e0, const std::vector<double>& e, double tolerance, int patience) {
+  double best = e0;
+  int misses = 0;
+  for (std::size_t i = 0; i < e.size(); ++i) {
+    if (e[i] < best) {
+      const double gain = best - e[i], previous = best;
+      best = e[i];
+      misses = 0;
+      if (gain <= tolerance * previous) return {int(i) + 1, best, false};
+    } else if (++misses > patience) {
+      return {int(i) + 1, best, true};
+    }
+  }
+  return {int(e.size()), best, false};
+}
+
+}  // namespace
+
+TEST(Partition, StepEnergyMatchesItsPartitionAndConvergenceKeepsTheLowest) {
+  // Replaces "the recorded energies never rise", which held by construction
+  // (only new bests are recorded). Two engines with the same options run the
+  // same steps (deterministic): one through run_to_convergence(), one step by
+  // step. Every step's energy is that of its own partition, recomputed from
+  // labels and proxies (I5), with planes fitted to the step's labels (I6);
+  // run_to_convergence() takes exactly the steps its stopping rule allows and
+  // keeps the lowest energy seen (it may be before the last step).
+  int by_patience = 0, cases = 0;
+  for (const char* name : {"fandisk.off", "mech-holes-shark.off"})
+    for (const Metric metric : {Metric::L21, Metric::L2})
+      for (const Seeding seeding : {Seeding::Hierarchical, Seeding::Random}) {
+        const Mesh m = load(name);
+        Options o = planar(20);
+        o.metric = metric;
+        o.seeding = seeding;
+        o.seed = 7;
+        o.tolerance = 1e-6;  // long enough runs that a greedy step misses
+        SCOPED_TRACE(testing::Message() << name << " metric " << int(metric) << " seeding " << int(seeding));
+        HybridVsa converged(m, o), stepped(m, o);
+        converged.initialize_seeds();
+        stepped.initialize_seeds();
+        const double e0 = converged.energy();
+        ASSERT_EQ(stepped.energy(), e0);
+        const int it0 = converged.iterations();
+        const int cap = 60;
+        const bool stopped = converged.run_to_convergence(cap);
+        const int steps = converged.iterations() - it0;
+        std::vector<double> energies;
+        for (int i = 0; i < cap; ++i) {
+          const double e = stepped.step();
+          EXPECT_EQ(e, stepped.energy());
+          energies.push_back(e);
+          if (i < 3 || i + 1 == steps) expect_partition_invariants(m, stepped.result(), o);
+        }
+        const Expected want = expected_convergence(e0, energies, o.tolerance, o.patience);
+        EXPECT_EQ(steps, want.steps);
+        EXPECT_EQ(stopped, want.steps < cap || want.by_patience);
+        EXPECT_EQ(converged.energy(), want.kept) << "not the lowest energy seen";
+        expect_partition_invariants(m, converged.result(), o);
+        by_patience += want.by_patience && want.kept < energies[want.steps - 1];
+        ++cases;
+      }
+  // The undo was exercised: some run ended on steps above its lowest energy.
+  EXPECT_GT(by_patience, 0) << "of " << cases;
+}
+
+TEST(Partition, TeleportReseedsAtTheWorstFace) {
+  // HybridVsa::teleport(): the cheapest adjacent pair is merged and the freed
+  // proxy re-seeded at the worst face of the worst region. On a cube of six
+  // planes a random seeding that converged with two seeds on one side leaves
+  // a side without its own proxy; the worst region holds (part of) it, and
+  // its worst face (largest error, near-ties to the face farthest from the
+  // region's face of least error density) is on that side. Found from the
+  // public result: errors of the faces against the regions' proxies.
+  const Mesh m = test::cube(4);
+  int tried = 0;
+  for (std::uint64_t seed = 0; seed < 200 && tried < 3; ++seed) {
+    Options o = planar(6);
+    o.seeding = Seeding::Random;
+    o.seed = seed;
+    o.relaxations = 0;
+    HybridVsa vsa(m, o);
+    vsa.initialize_seeds();
+    vsa.run_to_convergence(o.max_iterations);
+    if (vsa.energy() < 1e-6) continue;
+    ++tried;
+    const Result before = vsa.result();
+    expect_partition_invariants(m, before, o);
+    // Per-face errors and the worst region (>= 2 faces).
+    std::vector<double> error(m.num_faces()), area(m.num_faces());
+    std::vector<Vector3d> centre(m.num_faces());
+    for (std::size_t f = 0; f < m.num_faces(); ++f) {
+      const auto& t = m.triangles[f];
+      const Vector3d a = m.positions[t[0]], b = m.positions[t[1]], c = m.positions[t[2]];
+      const Vector3d n = (b - a).cross(c - a);
+      area[f] = 0.5 * n.norm();
+      centre[f] = (a + b + c) / 3.0;
+      const Region& g = before.regions[before.labels[f]];
+      error[f] = l21_error(g.proxy, n.normalized(), centre[f], area[f], g.normal_flipped);
+    }
+    int worst = -1;
+    for (const Region& g : before.regions)
+      if (g.faces.size() >= 2 && (worst < 0 || g.energy > before.regions[worst].energy)) worst = g.id;
+    ASSERT_GE(worst, 0);
+    const auto& faces = before.regions[worst].faces;
+    int best_face = faces[0];
+    double max_error = 0;
+    for (int f : faces) {
+      if (error[f] / area[f] < error[best_face] / area[best_face]) best_face = f;
+      max_error = std::max(max_error, error[f]);
+    }
+    int w = -1;
+    for (int f : faces)
+      if (error[f] >= max_error * (1 - 1e-6) &&
+          (w < 0 || (centre[f] - centre[best_face]).squaredNorm() > (centre[w] - centre[best_face]).squaredNorm()))
+        w = f;
+    ASSERT_GT(error[w], 1e-6);
+    const Vector3d side = (m.positions[m.triangles[w][1]] - m.positions[m.triangles[w][0]])
+                              .cross(m.positions[m.triangles[w][2]] - m.positions[m.triangles[w][0]])
+                              .normalized();
+    SCOPED_TRACE(testing::Message() << "seed " << seed << " worst region " << worst << " worst face " << w);
+
+    ASSERT_TRUE(vsa.teleport()) << "a teleport from " << vsa.energy() << " was rejected";
+    const Result after = vsa.result();
+    expect_partition_invariants(m, after, o);
+    EXPECT_LT(after.energy, before.energy);
+    // w's region now is its whole side, fitted exactly: a new region (no
+    // region of before had these faces), grown from a seed at w.
+    const Region& g = after.regions[after.labels[w]];
+    std::vector<int> side_faces;
+    for (std::size_t f = 0; f < m.num_faces(); ++f) {
+      const auto& t = m.triangles[f];
+      const Vector3d n = (m.positions[t[1]] - m.positions[t[0]]).cross(m.positions[t[2]] - m.positions[t[0]]);
+      if (n.normalized().dot(side) > 1 - 1e-9) side_faces.push_back(int(f));
+    }
+    EXPECT_EQ(g.faces, side_faces);
+    EXPECT_NEAR(g.energy, 0.0, 1e-12);
+    for (const Region& old : before.regions) EXPECT_NE(old.faces, g.faces) << "region " << old.id;
+  }
+  EXPECT_EQ(tried, 3) << "seedings that leave a cube side without a proxy";
 }

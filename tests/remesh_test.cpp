@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -194,9 +195,18 @@ TEST(Remesh, RoundedBoxMeetsTargetAndStaysClosedWithEveryAnchor) {
         const Mesh src = source == RemeshSource::Projected ? project_vertices(shape.mesh, r) : shape.mesh;
         for (const Vector3d& a : anchors_of(src, r.labels))
           EXPECT_TRUE(has_vertex_at(rm.mesh, a, paper ? 1e-12 : 0.02)) << a.transpose();
-        // 400 triangles for a box with rounded edges of radius 0.15: the
-        // coarse mesh stays within a few % of the 1.44 diagonal.
-        EXPECT_LT(hausdorff(shape.mesh, rm.mesh), 0.05);
+        // 1128 -> 400 triangles for a box with edges rounded by r = 0.15,
+        // each quarter-circle fillet cut into 3 or 4 flat strips. A flat
+        // chamfer in place of a fillet misses the input's arc vertices by at
+        // least r (cos 15° - cos 45°) = 0.0388 (3 strips; r (1 - cos 45°) =
+        // 0.0439 with 4, and from the analytic arc). Measured at a6f5732:
+        // 7e-15 from the input source (the strips are decimated along their
+        // length only), 0.0084 (0.0131 paper) from the projected one. Bounds:
+        // a tenth of the chamfer's error from the input, half from the
+        // projection.
+        const double chamfer = 0.15 * (std::cos(M_PI / 12) - std::cos(M_PI / 4));
+        const double bound = (source == RemeshSource::Input ? 0.1 : 0.5) * chamfer;
+        EXPECT_LT(hausdorff(shape.mesh, rm.mesh), bound) << "a chamfered fillet gives " << chamfer;
       }
 }
 
@@ -215,14 +225,24 @@ TEST(Remesh, NonManifoldAndDegenerateInputIsHandled) {
         const auto& p = m.positions[v];
         if (auto it = at.find({p.x(), p.y(), p.z()}); it != at.end()) v = it->second;
       }
-  m.positions.push_back(Vector3d(0.5, 0.5, 0.5));
-  m.triangles.push_back({0, 1, int(m.positions.size()) - 1});
-  m.triangles.back() = {0, 0, 1};  // repeated vertex
+  const std::size_t welded_faces = m.num_faces();
+  // A zero-area triangle on the cube's edge 0-1 (its third corner the edge's
+  // midpoint), so that edge has three triangles; it was overwritten by the
+  // next one before, and never reached the remesher.
+  const int v0 = m.triangles[0][0], v1 = m.triangles[0][1];
+  m.positions.push_back(0.5 * (m.positions[v0] + m.positions[v1]));
+  m.triangles.push_back({v0, v1, int(m.positions.size()) - 1});  // zero area, attached
+  m.triangles.push_back({v0, v0, v1});                           // repeated vertex
   const int n = int(m.positions.size());
   m.positions.push_back(Vector3d(2, 2, 2));
   m.positions.push_back(Vector3d(3, 3, 3));
   m.positions.push_back(Vector3d(4, 4, 4));
-  m.triangles.push_back({n, n + 1, n + 2});  // zero area, collinear
+  m.triangles.push_back({n, n + 1, n + 2});  // zero area, collinear, isolated
+  ASSERT_EQ(m.num_faces(), welded_faces + 3);
+  {
+    const auto& t = m.triangles[welded_faces];
+    EXPECT_EQ((m.positions[t[1]] - m.positions[t[0]]).cross(m.positions[t[2]] - m.positions[t[0]]).norm(), 0.0);
+  }
   Options o;
   o.proxies = 14;
   const Result r = approximate(m, o);
@@ -230,14 +250,26 @@ TEST(Remesh, NonManifoldAndDegenerateInputIsHandled) {
   ro.target_faces = 24;
   const RemeshResult rm = remesh(m, r, ro);
   expect_finite(rm.mesh);
-  // Reached: a collapse of the shared edge removes its four triangles.
+  // Reached: a collapse of the shared edge removes its four triangles. The
+  // input has welded_faces + 3 = 219 triangles: the result is coarser, at
+  // the target (interior collapses go two triangles at a time, 20..24).
   EXPECT_TRUE(rm.target_reached);
   EXPECT_LE(rm.mesh.num_faces(), 24u);
   EXPECT_GE(rm.mesh.num_faces(), 20u);
   EXPECT_EQ(rm.face_region.size(), rm.mesh.num_faces());
+  EXPECT_GT(rm.collapses, 0u);
+  // Still near the two cubes (bounding-box diagonal 3): 0.15 of the diagonal
+  // for the remesh (measured 0.306 at a6f5732: the shared edge's
+  // neighbourhood), 0.25 for plain QEM (measured 0.550). Vertices sent far
+  // off, or the far isolated triangle kept, would be beyond that.
+  Mesh cubes = m;
+  cubes.triangles.resize(welded_faces);
+  EXPECT_LT(hausdorff(cubes, rm.mesh), 0.45);
   const Mesh q = simplify_qem(m, 24);
   expect_finite(q);
   EXPECT_LE(q.num_faces(), 26u);
+  EXPECT_GE(q.num_faces(), 20u);
+  EXPECT_LT(hausdorff(cubes, q), 0.75);
 }
 
 TEST(SimplifyQem, ClosedMeshReachesTargetAndStaysClosed) {
@@ -267,50 +299,8 @@ TEST(SimplifyQem, OpenGridKeepsItsBorderAndReachesTarget) {
 namespace hvsa {
 namespace {
 
-// Regression: quadrics in absolute coordinates lost their digits 1e5 and more
-// from the origin (a unit sphere's QEM error went from 2 % to 16–19 %).
-TEST(SimplifyQem, FarFromTheOriginAsGoodAsAtIt) {
-  const auto shape = test::capped_cylinder(0.5, 1.0, 20);
-  const double near = hausdorff(shape.mesh, simplify_qem(shape.mesh, 200));
-  for (double offset : {1e5, 1e9}) {
-    const Mesh far = test::translated(shape.mesh, Eigen::Vector3d(offset, -offset, offset));
-    const Mesh q = simplify_qem(far, 200);
-    EXPECT_LE(q.num_faces(), 200u);
-    EXPECT_LT(hausdorff(far, q), 1.5 * near + 1e-9) << offset;
-  }
-}
-
-TEST(Remesh, FarFromTheOriginAsGoodAsAtIt) {
-  const auto shape = test::rounded_box(1.0, 0.8, 0.6, 0.15, 14);
-  Options o;
-  o.proxies = shape.num_patches();
-  RemeshOptions ro;
-  ro.target_faces = 400;
-  const Result r = approximate(shape.mesh, o);
-  const double near = hausdorff(shape.mesh, remesh(shape.mesh, r, ro).mesh);
-  const Mesh far = test::translated(shape.mesh, Eigen::Vector3d(1e9, 1e9, -1e9));
-  const Result rf = approximate(far, o);
-  const RemeshResult rm = remesh(far, rf, ro);
-  EXPECT_TRUE(rm.target_reached);
-  EXPECT_LT(hausdorff(far, rm.mesh), 1.5 * near + 1e-9);
-}
-
-// Regression: the triangle count came from the collapsed edges' own faces,
-// so a mesh that was already small enough was still decimated (CGAL removes
-// degenerate edges first) and target_reached could be wrong either way.
-TEST(Remesh, AMeshAtOrBelowTheTargetIsLeftAlone) {
-  const Mesh cube = test::cube(2);
-  Options o;
-  o.proxies = 6;
-  const Result r = approximate(cube, o);
-  RemeshOptions ro;
-  ro.target_faces = 48;
-  const RemeshResult rm = remesh(cube, r, ro);
-  EXPECT_EQ(rm.mesh.num_faces(), 48u);
-  EXPECT_EQ(rm.collapses, 0u);
-  EXPECT_TRUE(rm.target_reached);
-  EXPECT_EQ(simplify_qem(cube, 100).num_faces(), 48u);
-}
+// The regression tests of a74c5df (far from the origin, a mesh at or below
+// the target left alone) are in regression_test.cpp.
 
 TEST(Remesh, TargetReachedSaysWhetherTheCountIsAtMostTheTarget) {
   const Mesh cube = test::cube(4);

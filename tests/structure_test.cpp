@@ -30,6 +30,7 @@
 #include "hvsa/fit.h"
 #include "hvsa/metric.h"
 #include "support/cad_shapes.h"
+#include "support/partition_invariants.h"
 
 using namespace hvsa;
 using test::LabelledMesh;
@@ -311,12 +312,8 @@ TEST_P(StructureRecovery, PatchesFoundWithTheirTypes) {
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  ASSERT_EQ(r.labels.size(), mesh.num_faces());
-  EXPECT_TRUE(std::isfinite(r.energy));
-  for (const auto& g : r.regions) {
-    EXPECT_TRUE(is_valid(g.proxy)) << "region " << g.id << " (" << type_name(g.proxy) << ")";
-    EXPECT_TRUE(std::isfinite(g.energy)) << "region " << g.id;
-  }
+  test::expect_partition_invariants(mesh, r, o);
+  if (::testing::Test::HasFatalFailure()) return;
   {
     std::ofstream out(output_dir() + "/" + c.shape + "." + metric_name + ".result.txt");
     for (int l : r.labels) out << l << '\n';

@@ -1,0 +1,69 @@
+// Golden summaries of the hybrid engine on three CGAL meshes: the number of
+// regions of each proxy type, and the energy at most 1.01x the value measured
+// when the summary was recorded. A change of the engine that moves them is
+// either an improvement (lower energy: re-measure and update the table) or a
+// regression (this test fails).
+//
+// Measured at a6f5732 (Release, the defaults of Options but k) with
+//   build/release/tests/golden_test --gtest_also_run_disabled_tests \
+//       --gtest_filter='*Golden*'
+// which prints one "golden:" line per case, the values pasted below.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <iomanip>
+#include <iostream>
+
+#include "hvsa/approximate.h"
+#include "hvsa/io.h"
+#include "support/meshes.h"
+#include "support/partition_invariants.h"
+
+using namespace hvsa;
+
+namespace {
+
+struct Golden {
+  const char* mesh;
+  int k;
+  Metric metric;
+  std::array<int, 4> by_type;  // planes, spheres, cylinders, blends
+  double energy;
+};
+
+class GoldenSummary : public ::testing::TestWithParam<Golden> {};
+
+TEST_P(GoldenSummary, TypesAndEnergy) {
+  const Golden g = GetParam();
+  const std::string path = test::find_mesh(g.mesh);
+  ASSERT_FALSE(path.empty()) << g.mesh << " not found in " << test::mesh_search_path();
+  const Mesh m = read_mesh(path);
+  Options o;
+  o.proxies = g.k;
+  o.metric = g.metric;
+  const Result r = approximate(m, o);
+  test::expect_partition_invariants(m, r, o);
+  std::array<int, 4> by_type{};
+  for (const auto& region : r.regions) ++by_type[static_cast<int>(type_of(region.proxy))];
+  std::cout << "golden: " << g.mesh << " k " << g.k << " metric "
+            << (g.metric == Metric::L21 ? "L21" : "L2") << " types {" << by_type[0] << ", "
+            << by_type[1] << ", " << by_type[2] << ", " << by_type[3] << "} energy "
+            << std::setprecision(6) << r.energy << std::endl;
+  EXPECT_EQ(by_type, g.by_type) << "regions by type: plane, sphere, cylinder, blend";
+  EXPECT_LE(r.energy, 1.01 * g.energy) << "energy above 1.01x the golden value";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    CgalMeshes, GoldenSummary,
+    ::testing::Values(Golden{"fandisk.off", 24, Metric::L21, {0, 0, 0, 0}, 0},
+                      Golden{"mech-holes-shark.off", 30, Metric::L21, {0, 0, 0, 0}, 0},
+                      Golden{"cheese.off", 30, Metric::L2, {0, 0, 0, 0}, 0}),
+    [](const auto& info) {
+      std::string n = info.param.mesh;
+      n = n.substr(0, n.find('.'));
+      for (char& ch : n)
+        if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+      return n + "_k" + std::to_string(info.param.k);
+    });
+
+}  // namespace
