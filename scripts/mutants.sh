@@ -59,19 +59,29 @@ mutant partition_test 'Partition.TeleportReseedsAtTheWorstFace' \
   '  for (std::size_t m = 0; m < moves.size(); ++m) { int b = -1; for (int f = 0; f < s.num_faces(); ++f) if (s.label[f] == worst[m] && s.faces.area[f] > 0 && (b < 0 || s.face_error[f] / s.faces.area[f] < s.face_error[b] / s.faces.area[b])) b = f; moves[m].worst_face = b; }' \
   'teleport re-seeds at the best face of the worst region'
 
-# 6. Fillets flattened: the remesh's fit to the input is skipped and the
-#    decimator never places a vertex off an edge's ends.
+# 6. The face quadrics lose their weight: every collapse inside a region
+#    costs nothing, so the decimator cuts across fillets (a chamfer) as
+#    readily as along them.
 mutant remesh_test 'Remesh.RoundedBoxMeetsTargetAndStaysClosedWithEveryAnchor' \
-  '@@MUTANT6_SNIPPET@@' \
-  '@@MUTANT6_REPLACEMENT@@' \
-  'remesh flattens fillets'
+  'const Quadric q = Quadric::plane(u, -u.dot(p0), options_.area_weights ? 0.5 * twice_area : 1.0);' \
+  'const Quadric q = Quadric::plane(u, -u.dot(p0), 0.0);' \
+  'face quadrics of weight 0'
 
-# 7. Zero-area triangles dropped from the remesher's input check: remesh of a
-#    mesh with degenerate triangles returns the input unchanged.
+# 7. A zero-area triangle attached to the mesh adds a quadric from its
+#    undefined (0/0) normal. Before the fix of the test its zero-area
+#    triangle was overwritten, and the repeated-vertex one is dropped before
+#    quadrics are built, so this path was never reached.
 mutant remesh_test 'Remesh.NonManifoldAndDegenerateInputIsHandled' \
-  '@@MUTANT7_SNIPPET@@' \
-  '@@MUTANT7_REPLACEMENT@@' \
-  'remesh returns a mesh with zero-area triangles unchanged'
+  '    if (!(twice_area > 0)) continue;' \
+  '' \
+  'zero-area faces add NaN quadrics'
+
+# 8. Plain QEM decimates to half its target: the old upper bound alone let
+#    any result at or below the target pass.
+mutant remesh_test 'Remesh.NonManifoldAndDegenerateInputIsHandled' \
+  '  co.target_faces = target_faces;' \
+  '  co.target_faces = target_faces / 2;' \
+  'simplify_qem overshoots its target'
 
 # ---------------------------------------------------------------------------
 ORIG_FILE="" ORIG_COPY=""

@@ -4,10 +4,13 @@
 // either an improvement (lower energy: re-measure and update the table) or a
 // regression (this test fails).
 //
-// Measured at a6f5732 (Release, the defaults of Options but k) with
-//   build/release/tests/golden_test --gtest_also_run_disabled_tests \
-//       --gtest_filter='*Golden*'
-// which prints one "golden:" line per case, the values pasted below.
+// Measured at a6f5732 (Release, GCC, the defaults of Options but k and the
+// metric; 1.0, 1.6 and 2.5 s) with
+//   build/release/tests/golden_test | grep golden:
+// which prints one "golden:" line per case; the values are pasted below.
+// Region counts are compared exactly (the engine is deterministic, also
+// across thread counts: determinism_test); another compiler or libm may
+// move a count, in which case re-measure here.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -31,6 +34,8 @@ struct Golden {
   double energy;
 };
 
+void PrintTo(const Golden& g, std::ostream* os) { *os << g.mesh << " k " << g.k; }
+
 class GoldenSummary : public ::testing::TestWithParam<Golden> {};
 
 TEST_P(GoldenSummary, TypesAndEnergy) {
@@ -48,16 +53,16 @@ TEST_P(GoldenSummary, TypesAndEnergy) {
   std::cout << "golden: " << g.mesh << " k " << g.k << " metric "
             << (g.metric == Metric::L21 ? "L21" : "L2") << " types {" << by_type[0] << ", "
             << by_type[1] << ", " << by_type[2] << ", " << by_type[3] << "} energy "
-            << std::setprecision(6) << r.energy << std::endl;
+            << std::setprecision(10) << r.energy << std::endl;
   EXPECT_EQ(by_type, g.by_type) << "regions by type: plane, sphere, cylinder, blend";
   EXPECT_LE(r.energy, 1.01 * g.energy) << "energy above 1.01x the golden value";
 }
 
 INSTANTIATE_TEST_SUITE_P(
     CgalMeshes, GoldenSummary,
-    ::testing::Values(Golden{"fandisk.off", 24, Metric::L21, {0, 0, 0, 0}, 0},
-                      Golden{"mech-holes-shark.off", 30, Metric::L21, {0, 0, 0, 0}, 0},
-                      Golden{"cheese.off", 30, Metric::L2, {0, 0, 0, 0}, 0}),
+    ::testing::Values(Golden{"fandisk.off", 24, Metric::L21, {10, 2, 10, 2}, 0.0006742621936},
+                      Golden{"mech-holes-shark.off", 30, Metric::L21, {2, 4, 24, 0}, 0.07125517892},
+                      Golden{"cheese.off", 30, Metric::L2, {13, 13, 4, 0}, 1.070404542e-06}),
     [](const auto& info) {
       std::string n = info.param.mesh;
       n = n.substr(0, n.find('.'));

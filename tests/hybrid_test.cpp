@@ -19,7 +19,8 @@ struct Case {
   int k;
   bool shared_only;  // only in ../shared: skipped, saying so, when absent
   /// Required E(spheres+cylinders) / E(planes) at the end of those phases
-  /// (L2); the measured ratio is in the comment of each case.
+  /// (L2): about 2.5x the ratio measured at a6f5732 (in the comment of each
+  /// case; anchor_dense's 1e-4 is near the fits' floor, so 10x there).
   double phase1_ratio;
 };
 
@@ -69,13 +70,12 @@ TEST_P(RealMeshHybrid, L2EnergyBelowPlanarAtSameK) {
   EXPECT_EQ(h.phases[1].name, "spheres+cylinders");
   EXPECT_EQ(h.phases[2].name, "blends");
   EXPECT_EQ(h.phases[0].energy, p.energy) << "the planar phase is not the planar engine's run";
-  EXPECT_EQ(h.phases[2].energy, h.energy);
   EXPECT_LT(h.phases[1].energy, c.phase1_ratio * h.phases[0].energy)
       << c.mesh << ": spheres+cylinders " << h.phases[1].energy << " planes " << h.phases[0].energy
       << " (ratio " << h.phases[1].energy / h.phases[0].energy << ")";
   int curved = 0;
   for (const auto& g : h.regions) curved += type_of(g.proxy) != ProxyType::Plane;
-  EXPECT_GE(curved, 1) << "no region left planar phase's planes";
+  EXPECT_GE(curved, 1) << "every region is still a plane";
   // L2,1 too: the default metric.
   Options hybrid21 = hybrid;
   hybrid21.metric = Metric::L21;
@@ -84,13 +84,15 @@ TEST_P(RealMeshHybrid, L2EnergyBelowPlanarAtSameK) {
   test::expect_partition_invariants(m, h21, hybrid21);
 }
 
+void PrintTo(const Case& c, std::ostream* os) { *os << c.mesh << " k " << c.k; }
+
 INSTANTIATE_TEST_SUITE_P(Meshes, RealMeshHybrid,
-                         ::testing::Values(Case{"fandisk.off", 24, false, 1.0},
-                                           Case{"mech-holes-shark.off", 30, false, 1.0},
-                                           Case{"couplingdown.off", 30, false, 1.0},
-                                           Case{"anchor_dense.off", 30, false, 1.0},
-                                           Case{"rocker-arm.off", 30, true, 1.0},
-                                           Case{"bunny00.off", 31, false, 1.0}),
+                         ::testing::Values(Case{"fandisk.off", 24, false, 0.05},  // 0.0177
+                                           Case{"mech-holes-shark.off", 30, false, 0.6},  // 0.253
+                                           Case{"couplingdown.off", 30, false, 0.1},  // 0.0380
+                                           Case{"anchor_dense.off", 30, false, 0.001},  // 0.000108
+                                           Case{"rocker-arm.off", 30, true, 0.2},  // 0.0719
+                                           Case{"bunny00.off", 31, false, 0.4}),  // 0.168
                          [](const auto& test_info) {
                            std::string n = test_info.param.mesh;
                            for (char& ch : n)

@@ -145,12 +145,13 @@ TEST(Regression, NearlyTangentProxiesKeepBoundaryVerticesNear_f3a631d) {
 // where to stop and are never dropped; structure_relaxed only when collapses
 // followed the relaxation.
 TEST(Regression, WithoutATargetTheStructureRulesHold_b77c857) {
-  const auto shape = test::rounded_box(1.0, 0.8, 0.6, 0.15, 10);
+  const auto shape = test::rounded_box(1.0, 0.8, 0.6, 0.15, 14);
   Options o;
   o.proxies = shape.num_patches();
   const Result r = approximate(shape.mesh, o);
   RemeshOptions ro;
   ro.target_faces = 0;
+  ro.fit_rounds = 0;  // the fit may move anchors along the surface
   const RemeshResult rm = remesh(shape.mesh, r, ro);
   EXPECT_FALSE(rm.structure_relaxed);
   EXPECT_GT(rm.collapses, 0u);
@@ -158,7 +159,7 @@ TEST(Regression, WithoutATargetTheStructureRulesHold_b77c857) {
   // Every anchor (a vertex of three or more regions) is still a vertex.
   for (const Vector3d& a : test::anchors_of(shape.mesh, r.labels)) {
     bool found = false;
-    for (const auto& p : rm.mesh.positions) found = found || (p - a).norm() < 0.02;
+    for (const auto& p : rm.mesh.positions) found = found || (p - a).norm() < 1e-12;
     EXPECT_TRUE(found) << a.transpose();
   }
   // A target the input already meets: nothing collapsed, nothing relaxed.
