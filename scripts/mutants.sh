@@ -67,14 +67,17 @@ mutant remesh_test 'Remesh.RoundedBoxMeetsTargetAndStaysClosedWithEveryAnchor' \
   'const Quadric q = Quadric::plane(u, -u.dot(p0), 0.0);' \
   'face quadrics of weight 0'
 
-# 7. A zero-area triangle attached to the mesh adds a quadric from its
-#    undefined (0/0) normal. Before the fix of the test its zero-area
-#    triangle was overwritten, and the repeated-vertex one is dropped before
-#    quadrics are built, so this path was never reached.
+# 7. The border planes of a zero-area triangle get a 0/0 normal (NaN
+#    quadrics at its corners): the attached zero-area triangle then survives
+#    the decimation. Before the fix of the test its zero-area triangle was
+#    overwritten, and the repeated-vertex one is dropped before the
+#    decimation, so no zero-area triangle reached the decimator. (Removing
+#    the skip of zero-area face quadrics, or the refusal of collapses to
+#    zero area, is not caught by this test: measured, both survive.)
 mutant remesh_test 'Remesh.NonManifoldAndDegenerateInputIsHandled' \
-  '    if (!(twice_area > 0)) continue;' \
+  '        if (!(norm > 0)) continue;' \
   '' \
-  'zero-area faces add NaN quadrics'
+  'border planes of zero-area triangles (0/0 normals) added'
 
 # 8. Plain QEM decimates to half its target: the old upper bound alone let
 #    any result at or below the target pass.
@@ -173,6 +176,9 @@ for ((i = 0; i < n; ++i)); do
     echo "$label: SURVIVED"; status=1
   else
     echo "$label: killed"
+    # Why: the first failed check (or the crash) of the run.
+    why=$(grep -m1 -A1 -E "Failure$|Segmentation|Aborted|terminate called|timeout" "$LOG" | tr '\n' ' ' | cut -c1-220)
+    echo "    ${why:-exit status non-zero}"
   fi
   restore
 done

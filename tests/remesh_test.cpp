@@ -258,6 +258,21 @@ TEST(Remesh, NonManifoldAndDegenerateInputIsHandled) {
   EXPECT_GE(rm.mesh.num_faces(), 20u);
   EXPECT_EQ(rm.face_region.size(), rm.mesh.num_faces());
   EXPECT_GT(rm.collapses, 0u);
+  // Collapses that leave a triangle of zero area are refused, and the
+  // attached zero-area triangle does not survive: every coarse triangle has
+  // area, but for the isolated collinear one (the last triangle of its
+  // component is never collapsed; it stays as it came).
+  const auto isolated = [&](const Vector3d& p) {
+    return p == m.positions[n] || p == m.positions[n + 1] || p == m.positions[n + 2];
+  };
+  int zero_area = 0;
+  for (const auto& t : rm.mesh.triangles) {
+    const Vector3d a = rm.mesh.positions[t[0]], b = rm.mesh.positions[t[1]], c = rm.mesh.positions[t[2]];
+    if ((b - a).cross(c - a).norm() > 1e-9) continue;
+    ++zero_area;
+    EXPECT_TRUE(isolated(a) && isolated(b) && isolated(c)) << a.transpose() << " | " << b.transpose() << " | " << c.transpose();
+  }
+  EXPECT_LE(zero_area, 1);
   // Still near the two cubes (bounding-box diagonal 3): 0.15 of the diagonal
   // for the remesh (measured 0.306 at a6f5732: the shared edge's
   // neighbourhood), 0.25 for plain QEM (measured 0.550). Vertices sent far
