@@ -269,6 +269,7 @@ struct Expected {
   int steps;
   double kept;
   bool by_patience;
+  bool converged;  // stopped by the tolerance or the patience, not the cap
 };
 Expected expected_convergence(double e0, const std::vector<double>& e, double tolerance, int patience) {
   double best = e0;
@@ -278,12 +279,12 @@ Expected expected_convergence(double e0, const std::vector<double>& e, double to
       const double gain = best - e[i], previous = best;
       best = e[i];
       misses = 0;
-      if (gain <= tolerance * previous) return {int(i) + 1, best, false};
+      if (gain <= tolerance * previous) return {int(i) + 1, best, false, true};
     } else if (++misses > patience) {
-      return {int(i) + 1, best, true};
+      return {int(i) + 1, best, true, true};
     }
   }
-  return {int(e.size()), best, false};
+  return {int(e.size()), best, false, false};
 }
 
 }  // namespace
@@ -325,7 +326,7 @@ TEST(Partition, StepEnergyMatchesItsPartitionAndConvergenceKeepsTheLowest) {
         }
         const Expected want = expected_convergence(e0, energies, o.tolerance, o.patience);
         EXPECT_EQ(steps, want.steps);
-        EXPECT_EQ(stopped, want.steps < cap || want.by_patience);
+        EXPECT_EQ(stopped, want.converged);
         EXPECT_EQ(converged.energy(), want.kept) << "not the lowest energy seen";
         expect_partition_invariants(m, converged.result(), o);
         by_patience += want.by_patience && want.kept < energies[want.steps - 1];
