@@ -86,6 +86,13 @@ mutant remesh_test 'Remesh.NonManifoldAndDegenerateInputIsHandled' \
   '  co.target_faces = target_faces / 2;' \
   'simplify_qem overshoots its target'
 
+# 9. A Lloyd step floods but does not refit: its energy is still that of its
+#    labels and proxies (I5), but the planes are not fitted to the labels (I6).
+mutant partition_test 'Partition.StepEnergyMatchesItsPartitionAndConvergenceKeepsTheLowest' \
+$'    detail::flood(s);\n    detail::fit_proxies(s);\n    detail::evaluate_energy(s);\n    ++s.iterations;' \
+$'    detail::flood(s);\n    detail::evaluate_energy(s);\n    ++s.iterations;' \
+  'step() does not refit the proxies'
+
 # ---------------------------------------------------------------------------
 ORIG_FILE="" ORIG_COPY=""
 restore() {
