@@ -1,0 +1,69 @@
+#include "proxies/proxy_types.h"
+
+#include "proxies/blend.h"
+#include "proxies/cylinder.h"
+#include "proxies/sphere.h"
+
+namespace hvsa::detail {
+namespace {
+
+// Each alternative of the variant, at its index.
+static_assert(std::is_same_v<std::variant_alternative_t<0, Proxy>, Plane>);
+static_assert(std::is_same_v<std::variant_alternative_t<1, Proxy>, Sphere>);
+static_assert(std::is_same_v<std::variant_alternative_t<2, Proxy>, Cylinder>);
+static_assert(std::is_same_v<std::variant_alternative_t<3, Proxy>, Blend>);
+static_assert(kProxyTypes == 4, "a new proxy type needs its entry in the table below");
+
+template <class T>
+std::optional<Proxy> wrap(std::optional<T> fitted) {
+  if (!fitted) return std::nullopt;
+  return Proxy(std::move(*fitted));
+}
+
+constexpr ProxyTypeTraits plane{.type = ProxyType::Plane, .name = "plane", .phase = 0,
+                                .colour = {160, 160, 160}};
+
+constexpr ProxyTypeTraits sphere{
+    .type = ProxyType::Sphere, .name = "sphere", .phase = 1, .colour = {220, 40, 40},
+    .fit = [](const FitInput& in, std::span<const int> faces, const FitOptions& o) {
+      return wrap(fit_sphere(in.faces, faces, o));
+    },
+    .refine = [](const FitInput& in, std::span<const int> faces, const Proxy& start,
+                 const FitOptions&) -> std::optional<Proxy> {
+      return refine_sphere(in.faces, faces, std::get<Sphere>(start));
+    }};
+
+constexpr ProxyTypeTraits cylinder{
+    .type = ProxyType::Cylinder, .name = "cylinder", .phase = 1, .colour = {40, 180, 60},
+    .needs_curvature = true,
+    .fit = [](const FitInput& in, std::span<const int> faces, const FitOptions& o) {
+      return wrap(fit_cylinder(in.faces, faces, in.least_curvature, o));
+    },
+    .refine = [](const FitInput& in, std::span<const int> faces, const Proxy& start,
+                 const FitOptions& o) -> std::optional<Proxy> {
+      return refine_cylinder(in.faces, faces, std::get<Cylinder>(start), o);
+    }};
+
+constexpr ProxyTypeTraits blend{
+    .type = ProxyType::Blend, .name = "blend", .phase = 2, .colour = {50, 80, 220},
+    .costly = true,
+    .fit = [](const FitInput& in, std::span<const int> faces, const FitOptions& o) {
+      return wrap(fit_blend(in.faces, faces, o));
+    },
+    .refine = [](const FitInput& in, std::span<const int> faces, const Proxy& start,
+                 const FitOptions& o) { return wrap(refine_blend(in.faces, faces, std::get<Blend>(start), o)); }};
+
+constexpr std::array<ProxyTypeTraits, kProxyTypes> table{plane, sphere, cylinder, blend};
+
+constexpr bool in_variant_order() {
+  for (int i = 0; i < kProxyTypes; ++i)
+    if (static_cast<int>(table[i].type) != i) return false;
+  return true;
+}
+static_assert(in_variant_order(), "the table's entries follow the variant's order");
+
+}  // namespace
+
+const std::array<ProxyTypeTraits, kProxyTypes>& proxy_types() { return table; }
+
+}  // namespace hvsa::detail

@@ -1,0 +1,57 @@
+// The table of proxy types: one entry per alternative of hvsa::Proxy, with
+// everything the partition and the outputs need to know of it. The partition
+// (src/vsa) is generic over this table and names no type; a new type is a new
+// file under src/proxies plus one entry here, and the static_asserts in
+// proxy_types.cpp flag an entry that is missing or out of order.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string_view>
+
+#include "hvsa/approximate.h"
+#include "hvsa/proxy.h"
+#include "mesh/face_data.h"
+
+namespace hvsa::detail {
+
+/// What a fit reads besides the faces.
+struct FitInput {
+  const FaceData& faces;
+  /// Per vertex of faces.positions: the least-curvature direction (zero where
+  /// unknown); empty until a type with `needs_curvature` is allowed.
+  std::span<const Eigen::Vector3d> least_curvature;
+};
+
+struct ProxyTypeTraits {
+  ProxyType type;
+  std::string_view name;               ///< in --primitives, proxies.json, reports
+  int phase;                           ///< progressive partitioning phase that brings it in
+  std::array<std::uint8_t, 3> colour;  ///< --color-by type
+  /// Its fit reads FitInput::least_curvature.
+  bool needs_curvature = false;
+  /// Its fit is expensive (blends): tried only when refining and on regions
+  /// whose normals bend; not tried again for a few fits after it lost; and,
+  /// when it lost unrefined by less than a factor, refined and compared
+  /// refined against refined.
+  bool costly = false;
+  /// Fit without refinement to the faces; empty when the type does not
+  /// apply. Null for the plane, whose closed-form fit comes from the
+  /// region's moments.
+  std::optional<Proxy> (*fit)(const FitInput& in, std::span<const int> faces,
+                              const FitOptions& options) = nullptr;
+  /// Refinement from `start` (of this type); empty when it fails. Null when
+  /// the fit is exact (the plane).
+  std::optional<Proxy> (*refine)(const FitInput& in, std::span<const int> faces, const Proxy& start,
+                                 const FitOptions& options) = nullptr;
+};
+
+constexpr int kProxyTypes = static_cast<int>(std::variant_size_v<Proxy>);
+
+/// Every type, in the order of the variant (the simplest first: a later type
+/// must fit strictly better to be chosen).
+const std::array<ProxyTypeTraits, kProxyTypes>& proxy_types();
+inline const ProxyTypeTraits& traits(ProxyType type) { return proxy_types()[static_cast<int>(type)]; }
+
+}  // namespace hvsa::detail
