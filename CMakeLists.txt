@@ -41,6 +41,7 @@ add_library(hvsa
   src/io_read.cpp
   src/io_write.cpp
   # Proxy types (paper §2, §3.1-3.3): geometry, metrics, fits
+  src/proxies/proxy_types.cpp
   src/proxies/proxy.cpp
   src/proxies/metric.cpp
   src/proxies/plane.cpp

@@ -47,7 +47,7 @@ Run run(const hvsa::Mesh& mesh, int k, hvsa::Metric metric, bool hybrid, int rep
   o.proxies = k;
   o.metric = metric;
   o.teleport_batch = teleport_batch;
-  if (!hybrid) o.primitives = {true, false, false, false};
+  if (!hybrid) o.primitives = hvsa::Primitives::only({hvsa::ProxyType::Plane});
   std::vector<double> times;
   Run r;
   for (int i = 0; i < repeat; ++i) {

@@ -111,7 +111,7 @@ hvsa::Result segment(const hvsa::Mesh& mesh, bool hybrid, int k, hvsa::Metric me
   hvsa::Options o;
   o.proxies = k;
   o.metric = metric;
-  if (!hybrid) o.primitives = {true, false, false, false};
+  if (!hybrid) o.primitives = hvsa::Primitives::only({hvsa::ProxyType::Plane});
   const auto t = Clock::now();
   hvsa::Result r = hvsa::approximate(mesh, o);
   seconds = since(t);

@@ -275,14 +275,14 @@ struct ToolRun {
 ToolRun run_hvsa(const hvsa::Mesh& mesh, int k) {
   hvsa::Options options;  // all defaults but k, and planes only: this compares the planar engine
   options.proxies = k;
-  options.primitives = {true, false, false, false};
+  options.primitives = hvsa::Primitives::only({hvsa::ProxyType::Plane});
   ToolRun r;
   const auto t0 = Clock::now();
   const hvsa::Result result = hvsa::approximate(mesh, options);
   const auto t1 = Clock::now();
   r.seconds = seconds_between(t0, t1);
-  r.seconds_seeding = result.seconds_setup + result.seconds_seeding;
-  r.seconds_iterate = result.seconds_lloyd + result.seconds_teleport;
+  r.seconds_seeding = result.timings.setup + result.timings.seeding;
+  r.seconds_iterate = result.timings.lloyd + result.timings.teleport;
   r.iterations = result.iterations;
   r.converged = result.converged;
   r.proxies = static_cast<int>(result.regions.size());
@@ -471,9 +471,9 @@ std::string report(const Config& c, const std::vector<Row>& rows) {
        "- **hvsa**: `hvsa::approximate(mesh, opts)` with `opts.proxies = k` and "
        "`opts.primitives = {plane only}` (this compares the planar engine), every other option "
        "default (hierarchical seeding, "
-    << hvsa::Options{}.relaxations << " relaxations per round, tolerance " << hvsa::Options{}.tolerance
-    << ", patience " << hvsa::Options{}.patience << ", up to " << hvsa::Options{}.max_iterations
-    << " iterations, teleports up to k, each judged after " << hvsa::Options{}.teleport_iterations
+    << hvsa::Options{}.relaxations << " relaxations per round, tolerance " << hvsa::Options{}.planar.tolerance
+    << ", patience " << hvsa::Options{}.planar.patience << ", up to " << hvsa::Options{}.planar.max_iterations
+    << " iterations, teleports up to k, each judged after " << hvsa::Options{}.planar.teleport_iterations
     << " iterations).\n"
        "- **CGAL-hier / CGAL-incr**: `L21_metric_plane_proxy` + `Variational_shape_approximation`, "
        "`initialize_seeds(seeding_method(HIERARCHICAL or INCREMENTAL).max_number_of_proxies(k)`"
@@ -495,7 +495,7 @@ std::string report(const Config& c, const std::vector<Row>& rows) {
        "- **Time**: steady_clock from just before the algorithm objects are constructed (hvsa: the "
        "`approximate` call; CGAL: the metric, whose constructor computes normals and areas, and "
        "the VSA object) to the end of convergence; reading the mesh is excluded.\n"
-       "- **hvsa µs/face/iter** = (seconds_lloyd + seconds_teleport) · 10⁶ / (faces · "
+       "- **hvsa µs/face/iter** = (timings.lloyd + timings.teleport) · 10⁶ / (faces · "
        "Result::iterations).\n"
        "- **Goal met**: hvsa energy ≤ CGAL-incr energy AND hvsa time ≤ 0.5 × CGAL-hier time.\n\n";
 

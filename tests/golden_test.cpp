@@ -63,12 +63,12 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(Golden{"fandisk.off", 24, Metric::L21, {10, 2, 10, 2}, 0.0006742621936},
                       Golden{"mech-holes-shark.off", 30, Metric::L21, {2, 4, 24, 0}, 0.07125517892},
                       Golden{"cheese.off", 30, Metric::L2, {13, 13, 4, 0}, 1.070404542e-06}),
-    [](const auto& info) {
-      std::string n = info.param.mesh;
+    [](const auto& param_info) {
+      std::string n = param_info.param.mesh;
       n = n.substr(0, n.find('.'));
       for (char& ch : n)
         if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-      return n + "_k" + std::to_string(info.param.k);
+      return n + "_k" + std::to_string(param_info.param.k);
     });
 
 }  // namespace

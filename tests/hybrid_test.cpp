@@ -54,9 +54,9 @@ TEST_P(RealMeshHybrid, L2EnergyBelowPlanarAtSameK) {
   Options planar;
   planar.proxies = c.k;
   planar.metric = Metric::L2;
-  planar.primitives = {true, false, false, false};
+  planar.primitives = hvsa::Primitives::only({hvsa::ProxyType::Plane});
   Options hybrid = planar;
-  hybrid.primitives = {};
+  hybrid.primitives = hvsa::Primitives{};
   const Result p = approximate(m, planar), h = approximate(m, hybrid);
   expect_valid(h);
   test::expect_partition_invariants(m, h, hybrid);
@@ -116,7 +116,7 @@ TEST(Hybrid, CylinderStripWithPlanesOff) {
   const Mesh m = test::cylinder_strip(1.0, 3.0, 2.0, 30, 10);
   Options o;
   o.proxies = 1;
-  o.primitives = {false, false, true, false};
+  o.primitives = hvsa::Primitives::only({hvsa::ProxyType::Cylinder});
   const Result r = approximate(m, o);
   ASSERT_EQ(type_of(r.regions[0].proxy), ProxyType::Cylinder);
   EXPECT_NEAR(std::get<Cylinder>(r.regions[0].proxy).radius, 1.0, 1e-6);

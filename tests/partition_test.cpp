@@ -25,7 +25,7 @@ namespace {
 Options planar(int k) {
   Options o;
   o.proxies = k;
-  o.primitives = {true, false, false, false};
+  o.primitives = hvsa::Primitives::only({hvsa::ProxyType::Plane});
   return o;
 }
 
@@ -212,7 +212,7 @@ TEST(Partition, BatchedTeleportsKeepAllOrNothing) {
     Options o = planar(150);
     HybridVsa vsa(m, o);
     vsa.initialize_seeds();
-    vsa.run_to_convergence(o.max_iterations);
+    vsa.run_to_convergence(o.planar.max_iterations);
     const double before = vsa.energy();
     const std::vector<int> labels = vsa.labels();
     const int kept = vsa.teleport(count);
@@ -306,7 +306,7 @@ TEST(Partition, StepEnergyMatchesItsPartitionAndConvergenceKeepsTheLowest) {
         o.metric = metric;
         o.seeding = seeding;
         o.seed = 7;
-        o.tolerance = 1e-6;  // long enough runs that a greedy step misses
+        o.planar.tolerance = 1e-6;  // long enough runs that a greedy step misses
         SCOPED_TRACE(testing::Message() << name << " metric " << int(metric) << " seeding " << int(seeding));
         HybridVsa converged(m, o), stepped(m, o);
         converged.initialize_seeds();
@@ -324,7 +324,7 @@ TEST(Partition, StepEnergyMatchesItsPartitionAndConvergenceKeepsTheLowest) {
           energies.push_back(e);
           if (i < 3 || i + 1 == steps) expect_partition_invariants(m, stepped.result(), o);
         }
-        const Expected want = expected_convergence(e0, energies, o.tolerance, o.patience);
+        const Expected want = expected_convergence(e0, energies, o.planar.tolerance, o.planar.patience);
         EXPECT_EQ(steps, want.steps);
         EXPECT_EQ(stopped, want.converged);
         EXPECT_EQ(converged.energy(), want.kept) << "not the lowest energy seen";
@@ -353,7 +353,7 @@ TEST(Partition, TeleportReseedsAtTheWorstFace) {
     o.relaxations = 0;
     HybridVsa vsa(m, o);
     vsa.initialize_seeds();
-    vsa.run_to_convergence(o.max_iterations);
+    vsa.run_to_convergence(o.planar.max_iterations);
     if (vsa.energy() < 1e-6) continue;
     ++tried;
     const Result before = vsa.result();

@@ -31,7 +31,7 @@ double hausdorff(const Mesh& a, const Mesh& b) {
 Options planar(int k) {
   Options o;
   o.proxies = k;
-  o.primitives = {true, false, false, false};
+  o.primitives = hvsa::Primitives::only({hvsa::ProxyType::Plane});
   return o;
 }
 
@@ -90,7 +90,7 @@ TEST(Regression, BatchedTeleportsCountEveryMoveAsTried_8f3b9f6) {
     // teleport(count) reports every move it made as tried.
     HybridVsa vsa(m, o);
     vsa.initialize_seeds();
-    vsa.run_to_convergence(o.max_iterations);
+    vsa.run_to_convergence(o.planar.max_iterations);
     const int kept = vsa.teleport(8);
     const Result after = vsa.result();
     EXPECT_EQ(after.teleports, kept);
@@ -185,7 +185,7 @@ TEST(Regression, ConvergenceNeverEndsAboveTheSeeding_c906efe) {
     HybridVsa vsa(m, o);
     vsa.initialize_seeds();
     const double seeded = vsa.energy();
-    vsa.run_to_convergence(o.max_iterations);
+    vsa.run_to_convergence(o.planar.max_iterations);
     EXPECT_LE(vsa.energy(), seeded) << int(seeding);
   }
 }

@@ -267,10 +267,10 @@ TEST(Remesh, NonManifoldAndDegenerateInputIsHandled) {
   };
   int zero_area = 0;
   for (const auto& t : rm.mesh.triangles) {
-    const Vector3d a = rm.mesh.positions[t[0]], b = rm.mesh.positions[t[1]], c = rm.mesh.positions[t[2]];
-    if ((b - a).cross(c - a).norm() > 1e-9) continue;
+    const Vector3d u = rm.mesh.positions[t[0]], v = rm.mesh.positions[t[1]], w = rm.mesh.positions[t[2]];
+    if ((v - u).cross(w - u).norm() > 1e-9) continue;
     ++zero_area;
-    EXPECT_TRUE(isolated(a) && isolated(b) && isolated(c)) << a.transpose() << " | " << b.transpose() << " | " << c.transpose();
+    EXPECT_TRUE(isolated(u) && isolated(v) && isolated(w)) << u.transpose() << " | " << v.transpose() << " | " << w.transpose();
   }
   EXPECT_LE(zero_area, 1);
   // Still near the two cubes (bounding-box diagonal 3): 0.15 of the diagonal

@@ -93,9 +93,8 @@ std::vector<ProxyType> face_types_of_proxies(const nlohmann::json& proxies,
         !p["faces"].is_array())
       throw InputError(where + " has no \"type\" string or \"faces\" list");
     const std::string name = p["type"].get<std::string>();
-    int type = -1;
-    for (ProxyType t : {ProxyType::Plane, ProxyType::Sphere, ProxyType::Cylinder, ProxyType::Blend})
-      if (name == type_name(t)) type = static_cast<int>(t);
+    const auto named = proxy_type_named(name);
+    const int type = named ? static_cast<int>(*named) : -1;
     if (type < 0) throw InputError(where + ": unknown type " + quoted(name));
     for (const auto& f : p["faces"]) {
       if (!f.is_number_integer() || f.get<long long>() < 0 ||

@@ -25,32 +25,18 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
+// The flags bind to the library's options directly; what is left here has
+// no library counterpart (files, spellings, output choices).
 struct ApproximateArgs {
   std::string mesh, outdir;
-  int k = 0;
-  std::string metric = "l21", seeding = "hierarchical";
-  std::uint64_t seed = 0;
-  int max_iters = 200;
-  double tol = 1e-4;
-  int teleports = -1;
-  int teleport_batch = hvsa::Options{}.teleport_batch;
-  int relaxations = hvsa::Options{}.relaxations, teleport_iterations = hvsa::Options{}.teleport_iterations;
-  int patience = hvsa::Options{}.patience;
-  double hybrid_tol = hvsa::Options{}.hybrid_tolerance;
-  int hybrid_patience = hvsa::Options{}.hybrid_patience;
-  int curvature_rings = hvsa::Options{}.curvature_rings;
-  double max_radius_ratio = hvsa::FitOptions{}.max_radius_ratio;
-  double max_axis_spread = hvsa::FitOptions{}.max_axis_spread;
-  int hybrid_teleport_iterations = hvsa::Options{}.hybrid_teleport_iterations;
+  hvsa::Options opt;
+  hvsa::RemeshOptions remesh;
+  hvsa::DistanceOptions distance;
   std::string primitives = "plane,sphere,cylinder,blend";
+  std::string teleports = "all";  // or a count; -1 is the old spelling of all
+  std::string faces = "auto";     // or a count; 0 is the old spelling of auto
   std::string color_by = "region";
-  long long faces = 0;  // 0: 16 per proxy
-  std::string remesh_from = "input", remesh_placement = "quadric", remesh_variant = "default";
-  double boundary_factor = hvsa::RemeshOptions{}.boundary_factor;
-  double boundary_weight = hvsa::RemeshOptions{}.boundary_weight;
-  int fit_rounds = hvsa::RemeshOptions{}.fit_rounds;
-  double fit_power = hvsa::RemeshOptions{}.fit_power;
-  long long error_samples = static_cast<long long>(hvsa::DistanceOptions{}.samples);
+  std::string remesh_variant = "default";
   bool quiet = false;
 };
 
@@ -74,20 +60,15 @@ Derived derive(const ApproximateArgs& a, const hvsa::Mesh& mesh, const hvsa::Res
   d.projected = hvsa::project_vertices(mesh, result);
   d.seconds_project = since(t);
   t = Clock::now();
-  const std::size_t target = a.faces > 0 ? static_cast<std::size_t>(a.faces) : 16 * result.regions.size();
+  const std::size_t target =
+      a.faces == "auto" ? 16 * result.regions.size() : static_cast<std::size_t>(std::stoll(a.faces));
   if (a.remesh_variant == "paper") {
     d.remesh_options = hvsa::RemeshOptions::paper(target);
+    d.remesh_options.source = a.remesh.source;
   } else {
+    d.remesh_options = a.remesh;
     d.remesh_options.target_faces = target;
-    d.remesh_options.placement = a.remesh_placement == "proxies" ? hvsa::RemeshPlacement::OnProxies
-                                                                 : hvsa::RemeshPlacement::Quadric;
-    d.remesh_options.boundary_factor = a.boundary_factor;
-    d.remesh_options.boundary_weight = a.boundary_weight;
-    d.remesh_options.fit_rounds = a.fit_rounds;
-    d.remesh_options.fit_power = a.fit_power;
   }
-  d.remesh_options.source =
-      a.remesh_from == "input" ? hvsa::RemeshSource::Input : hvsa::RemeshSource::Projected;
   auto last = Clock::now();
   if (!a.quiet)
     d.remesh_options.progress = [&, start = Clock::now()](const hvsa::RemeshProgress& p) {
@@ -101,10 +82,9 @@ Derived derive(const ApproximateArgs& a, const hvsa::Mesh& mesh, const hvsa::Res
   d.remeshed = hvsa::remesh(mesh, result, d.remesh_options);
   if (d.progress_shown) std::fprintf(stderr, "\r%79s\r", "");
   d.seconds_remesh = since(t);
-  if (a.error_samples > 0) {
+  if (a.distance.samples > 0) {
     t = Clock::now();
-    hvsa::DistanceOptions dopt;
-    dopt.samples = static_cast<std::size_t>(a.error_samples);
+    const hvsa::DistanceOptions& dopt = a.distance;
     // No finer progress: each measurement is one parallel pass.
     if (!a.quiet && mesh.num_faces() > 100000)
       std::fprintf(stderr, "\r[errors] projected.ply against the input   ");
@@ -157,45 +137,23 @@ void check_can_create(const std::string& outdir) {
 
 int run_approximate(const ApproximateArgs& a) {
   const auto start = Clock::now();
-  hvsa::Options opt;
-  opt.proxies = a.k;
-  opt.metric = a.metric == "l2" ? hvsa::Metric::L2 : hvsa::Metric::L21;
-  opt.seeding = a.seeding == "farthest" ? hvsa::Seeding::Farthest
-                : a.seeding == "random" ? hvsa::Seeding::Random
-                                        : hvsa::Seeding::Hierarchical;
-  opt.seed = a.seed;
-  opt.max_iterations = a.max_iters;
-  opt.tolerance = a.tol;
-  opt.max_teleports = a.teleports;
-  opt.teleport_batch = a.teleport_batch;
-  opt.relaxations = a.relaxations;
-  opt.teleport_iterations = a.teleport_iterations;
-  opt.patience = a.patience;
-  opt.hybrid_tolerance = a.hybrid_tol;
-  opt.hybrid_patience = a.hybrid_patience;
-  opt.curvature_rings = a.curvature_rings;
-  opt.fit.max_radius_ratio = a.max_radius_ratio;
-  opt.fit.max_axis_spread = a.max_axis_spread;
-  opt.hybrid_teleport_iterations = a.hybrid_teleport_iterations;
-  opt.primitives = {false, false, false, false};
+  hvsa::Options opt = a.opt;
+  if (a.teleports != "all") opt.max_teleports = std::stoi(a.teleports);
+  opt.primitives.types = 0;
   {
     std::stringstream list(a.primitives);
     std::string name;
     int count = 0;
     while (std::getline(list, name, ',')) {
-      if (name == "plane") opt.primitives.plane = true;
-      else if (name == "sphere") opt.primitives.sphere = true;
-      else if (name == "cylinder") opt.primitives.cylinder = true;
-      else if (name == "blend") opt.primitives.blend = true;
-      else
-        throw hvsa::UsageError("--primitives: unknown type '" + name +
-                               "' (expected plane, sphere, cylinder or blend)");
+      const auto type = hvsa::proxy_type_named(name);
+      if (!type) throw hvsa::UsageError("--primitives: unknown type '" + name + "' (expected " +
+                                        hvsa::cli::type_names(" or ") + ")");
+      opt.primitives.allow(*type);
       ++count;
     }
     if (count == 0) throw hvsa::UsageError("--primitives: empty list");
   }
-  if (opt.proxies < 1) throw hvsa::UsageError("-k must be at least 1 (got " + std::to_string(a.k) + ")");
-  if (opt.max_iterations < 1) throw hvsa::UsageError("--max-iters must be at least 1");
+  hvsa::validate(opt);
   if (a.outdir.empty()) throw hvsa::UsageError("-o: the output directory name is empty");
   if (fs::exists(a.outdir) && !fs::is_directory(a.outdir))
     throw hvsa::InputError(a.outdir + ": output path exists and is not a directory");
@@ -275,7 +233,7 @@ void write_outputs(const ApproximateArgs& a, const hvsa::Options& opt, const hvs
   {
     std::vector<std::array<std::uint8_t, 3>> colors;
     for (int r : derived.remeshed.face_region)
-      colors.push_back(a.color_by == "type" ? hvsa::cli::type_color(type_of(result.regions[r].proxy))
+      colors.push_back(a.color_by == "type" ? hvsa::type_colour(type_of(result.regions[r].proxy))
                                             : hvsa::cli::region_color(r));
     hvsa::write_colored_ply((fs::path(a.outdir) / "remeshed.ply").string(), derived.remeshed.mesh,
                             colors);
@@ -295,20 +253,21 @@ void write_outputs(const ApproximateArgs& a, const hvsa::Options& opt, const hvs
                 {"triangles", mesh.num_faces()},
                 {"input_faces", mesh.num_input_faces()},
                 {"components", result.components}}},
+      // -1 for "up to k" keeps report.json version 1 as it was.
       {"options", {{"k", opt.proxies},
                    {"metric", hvsa::cli::metric_name(opt.metric)},
                    {"seeding", hvsa::cli::seeding_name(opt.seeding)},
                    {"seed", opt.seed},
-                   {"max_iters", opt.max_iterations},
-                   {"tol", opt.tolerance},
+                   {"max_iters", opt.planar.max_iterations},
+                   {"tol", opt.planar.tolerance},
                    {"relaxations", opt.relaxations},
-                   {"max_teleports", opt.max_teleports},
+                   {"max_teleports", opt.max_teleports.value_or(-1)},
                    {"teleport_batch", opt.teleport_batch},
-                   {"teleport_iterations", opt.teleport_iterations},
-                   {"patience", opt.patience},
-                   {"hybrid_tol", opt.hybrid_tolerance},
-                   {"hybrid_patience", opt.hybrid_patience},
-                   {"hybrid_teleport_iterations", opt.hybrid_teleport_iterations},
+                   {"teleport_iterations", opt.planar.teleport_iterations},
+                   {"patience", opt.planar.patience},
+                   {"hybrid_tol", opt.hybrid.tolerance},
+                   {"hybrid_patience", opt.hybrid.patience},
+                   {"hybrid_teleport_iterations", opt.hybrid.teleport_iterations},
                    {"curvature_rings", opt.curvature_rings},
                    {"max_radius_ratio", opt.fit.max_radius_ratio},
                    {"max_axis_spread", opt.fit.max_axis_spread},
@@ -332,7 +291,7 @@ void write_outputs(const ApproximateArgs& a, const hvsa::Options& opt, const hvs
                     {"structure_relaxed", derived.remeshed.structure_relaxed},
                     {"self_intersecting_triangles", derived.remeshed.self_intersecting},
                     {"variant", a.remesh_variant},
-                    {"source", a.remesh_from},
+                    {"source", derived.remesh_options.source == hvsa::RemeshSource::Input ? "input" : "projected"},
                     {"placement", derived.remesh_options.placement == hvsa::RemeshPlacement::OnProxies
                                       ? "proxies" : "quadric"},
                     {"boundary_factor", derived.remesh_options.boundary_factor},
@@ -342,10 +301,10 @@ void write_outputs(const ApproximateArgs& a, const hvsa::Options& opt, const hvs
                     {"fit_power", derived.remesh_options.fit_power},
                     {"error", error_json(derived.remeshed_error)}}},
       {"seconds", {{"read", read_seconds},
-                   {"setup", result.seconds_setup},
-                   {"seeding", result.seconds_seeding},
-                   {"lloyd", result.seconds_lloyd},
-                   {"teleport", result.seconds_teleport},
+                   {"setup", result.timings.setup},
+                   {"seeding", result.timings.seeding},
+                   {"lloyd", result.timings.lloyd},
+                   {"teleport", result.timings.teleport},
                    {"project", derived.seconds_project},
                    {"remesh", derived.seconds_remesh},
                    {"errors", derived.seconds_errors}}}};
@@ -356,9 +315,44 @@ void write_outputs(const ApproximateArgs& a, const hvsa::Options& opt, const hvs
 
 }  // namespace
 
+// "all" or a count >= 0 (-1, the old spelling of all, with a warning).
+std::string count_or(const std::string& flag, const std::string& word, const std::string& old,
+                     long long min, std::string& value) {
+  if (value == word) return "";
+  if (value == old) {
+    std::fprintf(stderr, "hvsa: warning: %s %s is deprecated, write %s %s\n", flag.c_str(), old.c_str(),
+                 flag.c_str(), word.c_str());
+    value = word;
+    return "";
+  }
+  try {
+    std::size_t used = 0;
+    const long long n = std::stoll(value, &used);
+    if (used == value.size() && n >= min) return "";
+  } catch (const std::exception&) {
+  }
+  return "expected " + word + " or a whole number >= " + std::to_string(min) + " (got '" + value + "')";
+}
+
+// An enum option's names, mapped by CLI11's CheckedTransformer; only the
+// names are accepted (not the enum's numbers) and shown.
+template <class Enum>
+CLI::Validator choice(const std::map<std::string, Enum>& names) {
+  std::string list;
+  for (const auto& [name, value] : names) list += (list.empty() ? "" : ",") + name;
+  CLI::Validator mapped = CLI::CheckedTransformer(names);
+  return CLI::Validator(
+      [mapped, names, list](std::string& value) mutable -> std::string {
+        if (!names.count(value)) return "'" + value + "' is not one of {" + list + "}";
+        return mapped(value);
+      },
+      "{" + list + "}");
+}
+
 Command add_approximate_command(CLI::App& parent) {
   auto args = std::make_shared<ApproximateArgs>();
   ApproximateArgs& a = *args;
+  hvsa::Options& o = a.opt;
   auto* approx = parent.add_subcommand(
       "approximate", "Partition MESH into k regions, each fitted by a proxy, and write to OUTDIR "
                      "labels.txt, proxies.json, segmentation.ply, projected.ply (vertices on "
@@ -366,84 +360,95 @@ Command add_approximate_command(CLI::App& parent) {
                      "(energies, timings, Hausdorff and RMS errors)");
   approx->add_option("MESH", a.mesh, "Input mesh: .off, .obj, .ply or .stl (ASCII or binary)")
       ->required();
-  approx->add_option("-k,--proxies", a.k, "Number of regions (proxies), 1 <= k <= #faces and "
-                                          "at least the number of connected components")
+  approx->add_option("-k,--proxies", o.proxies, "Number of regions (proxies), 1 <= k <= #faces and "
+                                                "at least the number of connected components")
       ->required()
       ->check(at_least(1));
   approx->add_option("-o,--output", a.outdir, "Output directory (created if needed)")->required();
-  approx->add_option("--metric", a.metric,
+  approx->add_option("--metric", o.metric,
                      "Error metric: l21 (normal deviation, CSAD04 L2,1; default) or l2 "
                      "(squared distance)")
-      ->check(CLI::IsMember({"l21", "l2"}))
-      ->capture_default_str();
-  approx->add_option("--seeding", a.seeding,
+      ->transform(choice(std::map<std::string, hvsa::Metric>{
+          {"l21", hvsa::Metric::L21}, {"l2", hvsa::Metric::L2}}))
+      ->type_name("TEXT")
+      ->default_str("l21");
+  approx->add_option("--seeding", o.seeding,
                      "Initial seeds: hierarchical (proxies doubled each round where the error "
                      "is; default, fast), farthest (one at a time at the worst face; slower) "
                      "or random")
-      ->check(CLI::IsMember({"hierarchical", "farthest", "random"}))
-      ->capture_default_str();
-  approx->add_option("--seed", a.seed, "Seed of every random choice (same seed, same output)")
+      ->transform(choice(std::map<std::string, hvsa::Seeding>{
+          {"hierarchical", hvsa::Seeding::Hierarchical},
+          {"farthest", hvsa::Seeding::Farthest},
+          {"random", hvsa::Seeding::Random}}))
+      ->type_name("TEXT")
+      ->default_str("hierarchical");
+  approx->add_option("--seed", o.seed, "Seed of every random choice (same seed, same output)")
       ->check(uint64_seed())
       ->capture_default_str();
-  approx->add_option("--max-iters", a.max_iters, "Maximum Lloyd iterations per phase")
+  // One cap for every phase.
+  approx->add_option_function<int>(
+            "--max-iters", [&o](int n) { o.planar.max_iterations = o.hybrid.max_iterations = n; },
+            "Maximum Lloyd iterations per phase")
       ->check(at_least(1))
-      ->capture_default_str();
-  approx->add_option("--tol", a.tol,
+      ->default_str(std::to_string(o.planar.max_iterations));
+  approx->add_option("--tol", o.planar.tolerance,
                      "Stop when the relative energy change between two iterations is at most "
                      "this")
       ->check(finite_non_negative())
       ->capture_default_str();
   approx->add_option("--teleports", a.teleports,
-                     "Teleport attempts after convergence (-1: up to k; 0: none)")
-      ->check(at_least(-1))
+                     "Teleport attempts after convergence in each phase: all (up to k) or a count "
+                     "(0: none)")
+      ->transform(CLI::Validator(
+          [](std::string& v) { return count_or("--teleports", "all", "-1", 0, v); }, "all|N"))
       ->capture_default_str();
-  approx->add_option("--teleport-batch", a.teleport_batch,
+  approx->add_option("--teleport-batch", o.teleport_batch,
                      "First teleports go in batches of k / this, judged together and halved "
                      "when a batch fails (0: one at a time)")
       ->check(at_least(0))
       ->capture_default_str();
-  approx->add_option("--relaxations", a.relaxations,
+  approx->add_option("--relaxations", o.relaxations,
                      "Lloyd iterations after each seeding round")
       ->check(at_least(0))
       ->capture_default_str();
-  approx->add_option("--teleport-iters", a.teleport_iterations,
+  approx->add_option("--teleport-iters", o.planar.teleport_iterations,
                      "Lloyd iterations run after a teleport before it is judged")
       ->check(at_least(1))
       ->capture_default_str();
-  approx->add_option("--patience", a.patience,
+  approx->add_option("--patience", o.planar.patience,
                      "Lloyd steps without a new lowest energy tried before stopping (flooding is "
                      "greedy; the best partition is kept)")
       ->check(at_least(0))
       ->capture_default_str();
-  approx->add_option("--hybrid-tol", a.hybrid_tol, "--tol for the phases with spheres, cylinders, blends")
+  approx->add_option("--hybrid-tol", o.hybrid.tolerance, "--tol for the phases with spheres, cylinders, blends")
       ->check(finite_non_negative())
       ->capture_default_str();
-  approx->add_option("--hybrid-patience", a.hybrid_patience, "--patience for those phases")
+  approx->add_option("--hybrid-patience", o.hybrid.patience, "--patience for those phases")
       ->check(at_least(0))
       ->capture_default_str();
-  approx->add_option("--hybrid-teleport-iters", a.hybrid_teleport_iterations,
+  approx->add_option("--hybrid-teleport-iters", o.hybrid.teleport_iterations,
                      "--teleport-iters for those phases")
       ->check(at_least(1))
       ->capture_default_str();
-  approx->add_option("--curvature-rings", a.curvature_rings,
+  approx->add_option("--curvature-rings", o.curvature_rings,
                      "Rings of faces around a vertex over which the curvature tensor is "
                      "averaged (cylinder axes)")
       ->check(at_least(1))
       ->capture_default_str();
-  approx->add_option("--max-radius-ratio", a.max_radius_ratio,
+  approx->add_option("--max-radius-ratio", o.fit.max_radius_ratio,
                      "A sphere, cylinder or blend whose radius exceeds this many times the RMS "
                      "spread of its region's barycentres is rejected (a plane serves the region)")
       ->check(finite_above(0))
       ->capture_default_str();
-  approx->add_option("--max-axis-spread", a.max_axis_spread,
+  approx->add_option("--max-axis-spread", o.fit.max_axis_spread,
                      "Curvature-axis spread (1 - lambda_max / trace) above which a region is "
                      "isotropic and gets no curvature-axis cylinder")
       ->check(finite_above(0, 1, true))
       ->capture_default_str();
   approx->add_option("--primitives", a.primitives,
-                     "Comma-separated proxy types a region may take after the planar phase: "
-                     "plane, sphere, cylinder, blend (progressive: planes, then spheres and "
-                     "cylinders, then blends)")
+                     "Comma-separated proxy types a region may take after the planar phase: " +
+                         type_names(", ") +
+                         " (progressive: planes, then spheres and cylinders, then blends)")
       ->capture_default_str();
   approx->add_option("--color-by", a.color_by,
                      "Face colours of segmentation.ply: region (one colour per region) or type "
@@ -451,34 +456,39 @@ Command add_approximate_command(CLI::App& parent) {
       ->check(CLI::IsMember({"region", "type"}))
       ->capture_default_str();
   approx->add_option("--faces", a.faces,
-                     "Triangles of remeshed.ply, the structure-preserving remesh (0: 16 "
-                     "per proxy)")
-      ->check(at_least(0, std::numeric_limits<long long>::max()))
+                     "Triangles of remeshed.ply, the structure-preserving remesh: auto (16 per "
+                     "proxy) or a count")
+      ->transform(CLI::Validator([](std::string& v) { return count_or("--faces", "auto", "0", 1, v); },
+                                 "auto|N"))
       ->capture_default_str();
-  approx->add_option("--remesh-from", a.remesh_from,
+  approx->add_option("--remesh-from", a.remesh.source,
                      "Decimate the input, or the projected mesh (vertices on their proxies)")
-      ->check(CLI::IsMember({"projected", "input"}))
-      ->capture_default_str();
-  approx->add_option("--remesh-placement", a.remesh_placement,
+      ->transform(choice(std::map<std::string, hvsa::RemeshSource>{
+          {"input", hvsa::RemeshSource::Input}, {"projected", hvsa::RemeshSource::Projected}}))
+      ->type_name("TEXT")
+      ->default_str("input");
+  approx->add_option("--remesh-placement", a.remesh.placement,
                      "Where a collapse puts its vertex: quadric (the QEM optimum) or proxies (that "
                      "optimum moved onto the region's proxy, or onto both proxies of a boundary, "
                      "when that costs at most 4 times its quadric error)")
-      ->check(CLI::IsMember({"quadric", "proxies"}))
-      ->capture_default_str();
-  approx->add_option("--boundary-factor", a.boundary_factor,
+      ->transform(choice(std::map<std::string, hvsa::RemeshPlacement>{
+          {"quadric", hvsa::RemeshPlacement::Quadric}, {"proxies", hvsa::RemeshPlacement::OnProxies}}))
+      ->type_name("TEXT")
+      ->default_str("quadric");
+  approx->add_option("--boundary-factor", a.remesh.boundary_factor,
                      "Cost factor F of moving a region-boundary vertex (the paper: 100)")
       ->check(finite_above(0))
       ->capture_default_str();
-  approx->add_option("--boundary-weight", a.boundary_weight,
+  approx->add_option("--boundary-weight", a.remesh.boundary_weight,
                      "Weight of the planes holding region-boundary vertices on their curve, "
                      "against 1 for a face plane (0: none)")
       ->check(finite_non_negative())
       ->capture_default_str();
-  approx->add_option("--fit-rounds", a.fit_rounds,
+  approx->add_option("--fit-rounds", a.remesh.fit_rounds,
                      "Rounds of fitting the remeshed vertices to the input after decimation (0: none)")
       ->check(between(0, 100))
       ->capture_default_str();
-  approx->add_option("--fit-power", a.fit_power,
+  approx->add_option("--fit-power", a.remesh.fit_power,
                      "The fit minimises the sum of distance^p: 2 least squares, higher weighs the "
                      "largest distances more")
       ->check(finite_above(2, 64, true))
@@ -489,7 +499,7 @@ Command add_approximate_command(CLI::App& parent) {
                      "--fit-rounds and --fit-power)")
       ->check(CLI::IsMember({"default", "paper"}))
       ->capture_default_str();
-  approx->add_option("--error-samples", a.error_samples,
+  approx->add_option("--error-samples", a.distance.samples,
                      "Points sampled per surface to measure the Hausdorff and RMS errors of "
                      "projected.ply and remeshed.ply against the input in report.json (0: skip)")
       ->check(between(0, 100000000))

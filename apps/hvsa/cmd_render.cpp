@@ -127,7 +127,7 @@ int render_directory(const RenderArgs& a) {
   pictures.push_back({"segmentation_region.png", &mesh,
                       per_triangle(mesh, [&](int f) { return region_color(labels[f]); }), a.edges});
   pictures.push_back({"segmentation_type.png", &mesh,
-                      per_triangle(mesh, [&](int f) { return type_color(types[f]); }), a.edges});
+                      per_triangle(mesh, [&](int f) { return type_colour(types[f]); }), a.edges});
   // Written by approximate when it has them; gray, the remeshed one with its
   // (few, large) faces outlined a full pixel wide.
   Mesh projected, remeshed;

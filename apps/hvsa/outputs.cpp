@@ -108,21 +108,19 @@ void write_json(const std::string& path, const nlohmann::json& j) {
   write_file_atomically(path, j.dump(1) + "\n");
 }
 
-std::array<std::uint8_t, 3> type_color(ProxyType type) {
-  switch (type) {
-    case ProxyType::Plane: return {160, 160, 160};
-    case ProxyType::Sphere: return {220, 40, 40};
-    case ProxyType::Cylinder: return {40, 180, 60};
-    case ProxyType::Blend: return {50, 80, 220};
-  }
-  return {255, 255, 255};
+std::string type_names(const std::string& last_separator) {
+  std::string names;
+  const auto types = all_proxy_types();
+  for (std::size_t i = 0; i < types.size(); ++i)
+    names += (i == 0 ? "" : i + 1 == types.size() ? last_separator : ", ") + std::string(type_name(types[i]));
+  return names;
 }
 
 void write_segmentation(const std::string& path, const Mesh& mesh, const Result& result,
                         bool by_type) {
   std::vector<std::array<std::uint8_t, 3>> colors(mesh.num_faces());
   for (std::size_t f = 0; f < mesh.num_faces(); ++f)
-    colors[f] = by_type ? type_color(type_of(result.regions[result.labels[f]].proxy))
+    colors[f] = by_type ? type_colour(type_of(result.regions[result.labels[f]].proxy))
                         : region_color(result.labels[f]);
   write_colored_ply(path, mesh, colors);
 }

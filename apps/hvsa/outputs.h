@@ -19,7 +19,8 @@ void write_json(const std::string& path, const nlohmann::json& j);
 /// Colours by region, or by proxy type with the paper's colours.
 void write_segmentation(const std::string& path, const Mesh& mesh, const Result& result,
                         bool by_type = false);
-std::array<std::uint8_t, 3> type_color(ProxyType type);
+/// "plane, sphere, cylinder" + last_separator + "blend".
+std::string type_names(const std::string& last_separator);
 
 std::string metric_name(Metric m);
 std::string seeding_name(Seeding s);

@@ -4,7 +4,9 @@
 #pragma once
 #include <cstdint>
 #include <functional>
+#include <initializer_list>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -63,7 +65,26 @@ struct Progress {
 
 /// The proxy types a region may take (paper §3). Planes start every run.
 struct Primitives {
-  bool plane = true, sphere = true, cylinder = true, blend = true;
+  std::uint32_t types = ~0u;  ///< bit t allows ProxyType t (all by default)
+  bool allows(ProxyType t) const { return (types >> static_cast<unsigned>(t)) & 1u; }
+  void allow(ProxyType t, bool on = true) {
+    const std::uint32_t bit = 1u << static_cast<unsigned>(t);
+    types = on ? types | bit : types & ~bit;
+  }
+  /// These types and no other, e.g. only({ProxyType::Plane}) for CSAD04's planar engine.
+  static Primitives only(std::initializer_list<ProxyType> allowed) {
+    Primitives p{0};
+    for (ProxyType t : allowed) p.allow(t);
+    return p;
+  }
+};
+
+/// When one phase of Lloyd iteration stops, and how a teleport is judged.
+struct Convergence {
+  int max_iterations = 200;     ///< cap on the Lloyd iterations of the phase (>= 1)
+  double tolerance = 1e-4;      ///< stop when the lowest energy falls by at most this fraction in a step
+  int patience = 2;             ///< Lloyd steps without a new lowest energy before stopping
+  int teleport_iterations = 4;  ///< Lloyd iterations that judge a teleport (>= 1)
 };
 
 struct Options {
@@ -71,20 +92,17 @@ struct Options {
   Metric metric = Metric::L21;             ///< error metric for partitioning and energy
   Seeding seeding = Seeding::Hierarchical;  ///< how the initial seeds are placed
   std::uint64_t seed = 0;                  ///< seed of every random choice
-  int max_iterations = 200;                ///< cap on Lloyd iterations after seeding (>= 1)
-  double tolerance = 1e-4;                 ///< stop when |E_{t-1} - E_t| <= tolerance * E_{t-1}
   int relaxations = 2;                     ///< Lloyd iterations after each seeding round
-  int max_teleports = -1;                  ///< teleport attempts per phase; -1 = up to k, 0 = none
+  /// Teleport attempts per phase (0: none); empty: up to k.
+  std::optional<int> max_teleports;
   int teleport_batch = 0;                  ///< > 0: first batch of k / teleport_batch teleports (0: one at a time)
-  int teleport_iterations = 4;             ///< Lloyd iterations that judge a teleport (>= 1)
-  int patience = 2;                        ///< Lloyd steps without a new lowest energy before stopping
-  /// The same three for the phases with spheres, cylinders and blends. They
-  /// are stricter: a region changing type moves the energy landscape, the
-  /// energy often rises for a few steps before it falls far, and a plateau
-  /// can hide the right partition (measured on tests/structure_test.cpp).
-  double hybrid_tolerance = 1e-6;
-  int hybrid_teleport_iterations = 10;
-  int hybrid_patience = 6;
+  /// How the planar phase converges.
+  Convergence planar;
+  /// How the phases with spheres, cylinders and blends converge. Stricter: a
+  /// region changing type moves the energy landscape, the energy often rises
+  /// for a few steps before it falls far, and a plateau can hide the right
+  /// partition (measured on tests/structure_test.cpp).
+  Convergence hybrid{.max_iterations = 200, .tolerance = 1e-6, .patience = 6, .teleport_iterations = 10};
   /// Types allowed after the planar phase (progressive partitioning, paper §3:
   /// planes until stable, then + spheres and cylinders, then + blends).
   Primitives primitives;
@@ -112,6 +130,11 @@ struct PhaseReport {
   double seconds = 0;
 };
 
+/// Wall seconds of approximate()'s parts.
+struct Timings {
+  double setup = 0, seeding = 0, lloyd = 0, teleport = 0;
+};
+
 struct Result {
   std::vector<int> labels;          ///< #F region id per mesh triangle, ids 0..k-1
   std::vector<Region> regions;      ///< k regions, regions[i].id == i
@@ -123,7 +146,7 @@ struct Result {
   int teleports_tried = 0;
   int components = 0;               ///< connected components of positive area
   std::vector<PhaseReport> phases;  ///< progressive partitioning, in order
-  double seconds_setup = 0, seconds_seeding = 0, seconds_lloyd = 0, seconds_teleport = 0;
+  Timings timings;                  ///< wall time of each part (the only field that varies between runs)
 };
 
 /// Checks every option's range.
@@ -158,9 +181,10 @@ class HybridVsa {
   void initialize_seeds();
   /// One Lloyd iteration: flood from the current proxies, refit; returns the energy.
   double step();
-  /// Allows the types of the next phase of progressive partitioning: 1 adds
-  /// spheres and cylinders, 2 adds blends (each only if options.primitives
-  /// allows it), then refits. Returns the energy.
+  /// Allows the types of phase `phase` of progressive partitioning and those
+  /// before it (each only if options.primitives allows it; see
+  /// proxy_type_phase: 1 adds spheres and cylinders, 2 blends), then refits.
+  /// Returns the energy.
   double set_phase(int phase);
   /// Steps until the relative energy change is <= tolerance or `max_iterations`;
   /// a step that raises the energy is undone. Returns whether it converged.

@@ -1,11 +1,16 @@
 // Shape proxies (paper §3, "New Surface Elements"). A proxy answers two
 // questions, the signed distance of a point and the unit normal at a point
-// (paper §3, "Modified Metrics"); fitting lives in fit.h. A new type is added
-// to the variant and the compiler lists every std::visit that must learn it;
-// the partitioning never changes.
+// (paper §3, "Modified Metrics"). A new type is added to the variant, with its
+// entry in the table of types (src/proxies/proxy_types.cpp, whose
+// static_asserts flag a missing entry); the compiler lists every std::visit
+// that must learn it, and the partitioning never changes.
 #pragma once
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <span>
 #include <string_view>
 #include <variant>
 #include <vector>
@@ -64,9 +69,22 @@ Eigen::Vector3d project(const Proxy& proxy, const Eigen::Vector3d& p);
 /// input's coordinates).
 Proxy translated(const Proxy& proxy, const Eigen::Vector3d& offset);
 
+/// Every proxy type, simplest first.
+std::span<const ProxyType> all_proxy_types();
+
 /// "plane", "sphere", "cylinder", "blend".
 std::string_view type_name(const Proxy& proxy);
 std::string_view type_name(ProxyType type);
+/// The type of that name; empty for an unknown name.
+std::optional<ProxyType> proxy_type_named(std::string_view name);
+
+/// The phase of progressive partitioning (paper §3) that brings the type in:
+/// 0 planes, 1 spheres and cylinders, 2 blends.
+int proxy_type_phase(ProxyType type);
+
+/// The paper's colour of the type (RGB): gray planes, red spheres, green
+/// cylinders, blue blends.
+std::array<std::uint8_t, 3> type_colour(ProxyType type);
 
 /// True when every parameter is finite and radii are positive.
 bool is_valid(const Proxy& proxy);

@@ -9,6 +9,7 @@
 // vertex that changed. The heap is 4-ary. An edge refused when it comes up (its neighbourhood
 // would fold) is tried again when a neighbour changes, and in a later pass
 // over all edges once the heap is empty. No allocation per collapse.
+#include "detail/bounding_box.h"
 #include "approximation/edge_collapse.h"
 
 #include <algorithm>
@@ -197,10 +198,9 @@ class Decimator {
 void Decimator::build(const Mesh& mesh) {
   const std::size_t nv = mesh.num_vertices();
   if (nv) {
-    Eigen::Vector3d lo = mesh.positions[0], hi = lo;
-    for (const auto& p : mesh.positions) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-    centre_ = 0.5 * (lo + hi);
-    diag2_ = (hi - lo).squaredNorm();
+    const detail::BoundingBox box = detail::bounding_box(mesh.positions);
+    centre_ = box.centre();
+    diag2_ = (box.hi - box.lo).squaredNorm();
   }
   position_.resize(nv);
   for (std::size_t v = 0; v < nv; ++v) position_[v] = mesh.positions[v] - centre_;

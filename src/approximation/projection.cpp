@@ -1,3 +1,4 @@
+#include "detail/group_by_key.h"
 #include "hvsa/projection.h"
 
 #include <string>
@@ -13,20 +14,19 @@ Mesh project_vertices(const Mesh& mesh, const Result& result) {
   const std::size_t nv = mesh.num_vertices();
   const int k = static_cast<int>(result.regions.size());
 
-  // Distinct regions per vertex, as a flat CSR list: count, fill, deduplicate.
-  std::vector<std::size_t> start(nv + 1, 0);
-  for (const auto& t : mesh.triangles)
-    for (int v : t) ++start[v + 1];
-  for (std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
-  std::vector<int> region_of(start[nv]);
-  std::vector<std::size_t> fill(start.begin(), start.end() - 1);
   for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
     const int r = result.labels[f];
     if (r < 0 || r >= k)
       throw InputError("labels: triangle " + std::to_string(f) + " has region " +
                        std::to_string(r) + ", outside 0.." + std::to_string(k - 1));
-    for (int v : mesh.triangles[f]) region_of[fill[v]++] = r;
   }
+  // Regions per vertex, as a flat CSR list (deduplicated below).
+  std::vector<std::size_t> start;
+  std::vector<int> region_of;
+  detail::group_by_key(nv, [&](auto&& emit) {
+    for (std::size_t f = 0; f < mesh.num_faces(); ++f)
+      for (int v : mesh.triangles[f]) emit(v, result.labels[f]);
+  }, start, region_of);
 
   Mesh out = mesh;
   for (std::size_t v = 0; v < nv; ++v) {

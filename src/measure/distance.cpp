@@ -21,6 +21,7 @@
 // the two centres, which is exact or nearly so when they are close: meshes far
 // from the coordinate origin lose no digits, and a vertex of B queried against
 // B is found at distance ~1e-16 of the diagonal.
+#include "detail/splitmix.h"
 #include "hvsa/distance.h"
 
 #include <CGAL/AABB_traits.h>
@@ -47,23 +48,7 @@ using Triangle = Kernel::Triangle_3;
 using Primitive = CGAL::AABB_triangle_primitive<Kernel, std::vector<Triangle>::const_iterator>;
 using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
 
-/// SplitMix64: a tiny generator whose output is the same everywhere, cheap to
-/// seed once per face.
-class SplitMix {
- public:
-  explicit SplitMix(std::uint64_t seed) : state_(seed) {}
-  std::uint64_t next() {
-    std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-  }
-  /// Uniform in [0, 1) with 53 random bits.
-  double uniform() { return double(next() >> 11) * 0x1.0p-53; }
-
- private:
-  std::uint64_t state_;
-};
+using detail::SplitMix;
 
 std::uint64_t mix(std::uint64_t a, std::uint64_t b) { return SplitMix(a ^ SplitMix(b).next()).next(); }
 

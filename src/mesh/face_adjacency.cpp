@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cstdint>
 
+#include "detail/group_by_key.h"
 #include "mesh/face_adjacency.h"
 
 namespace hvsa::detail {
@@ -43,11 +44,9 @@ FaceAdjacency build_face_adjacency(const std::vector<std::array<int, 3>>& triang
   pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
 
   FaceAdjacency adj;
-  adj.offsets.assign(nf + 1, 0);
-  for (const auto& p : pairs) ++adj.offsets[p.first + 1];
-  for (int f = 0; f < nf; ++f) adj.offsets[f + 1] += adj.offsets[f];
-  adj.neighbours.resize(pairs.size());
-  for (std::size_t i = 0; i < pairs.size(); ++i) adj.neighbours[i] = pairs[i].second;
+  group_by_key(nf, [&](auto&& emit) {
+    for (const auto& p : pairs) emit(p.first, p.second);
+  }, adj.offsets, adj.neighbours);
   return adj;
 }
 

@@ -1,3 +1,4 @@
+#include "detail/bounding_box.h"
 #include "mesh/face_data.h"
 
 #include <Eigen/Geometry>
@@ -17,14 +18,7 @@ std::array<double, 6> triangle_second_moment(const Eigen::Vector3d& a, const Eig
 
 FaceData compute_face_data(const Mesh& mesh) {
   FaceData d;
-  if (!mesh.positions.empty()) {
-    Eigen::Vector3d lo = mesh.positions[0], hi = mesh.positions[0];
-    for (const auto& p : mesh.positions) {
-      lo = lo.cwiseMin(p);
-      hi = hi.cwiseMax(p);
-    }
-    d.origin = 0.5 * (lo + hi);
-  }
+  d.origin = detail::bounding_box(mesh.positions).centre();
   d.positions.reserve(mesh.positions.size());
   for (const auto& p : mesh.positions) d.positions.push_back(p - d.origin);
   d.triangles = mesh.triangles;

@@ -1,3 +1,4 @@
+#include "detail/bounding_box.h"
 #include "hvsa/mesh.h"
 
 #include <cmath>
@@ -44,13 +45,7 @@ void validate(const Mesh& mesh, const std::string& what) {
 }
 
 double bounding_box_diagonal(const Mesh& mesh) {
-  if (mesh.positions.empty()) return 0.0;
-  Eigen::Vector3d lo = mesh.positions[0], hi = mesh.positions[0];
-  for (const auto& p : mesh.positions) {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-  }
-  return (hi - lo).norm();
+  return detail::bounding_box(mesh.positions).diagonal();
 }
 
 }  // namespace hvsa

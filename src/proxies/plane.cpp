@@ -92,6 +92,17 @@ Plane fit_plane_l21(const PlaneMoments& m) {
   return p;
 }
 
+Plane plane_through_face(const FaceData& faces, int f) {
+  Plane p;
+  p.point = faces.barycenter[f];
+  p.normal = faces.normal[f].squaredNorm() > 0 ? faces.normal[f] : Eigen::Vector3d::UnitZ();
+  return p;
+}
+
+Plane fit_plane(const PlaneMoments& m, Metric metric) {
+  return metric == Metric::L21 ? fit_plane_l21(m) : fit_plane_l2(m);
+}
+
 double plane_fit_energy_l21(const PlaneMoments& m) {
   return std::max(0.0, 2.0 * m.area - 2.0 * m.normal_sum.norm());
 }

@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <span>
 
+#include "hvsa/approximate.h"
 #include "hvsa/proxy.h"
 #include "mesh/face_data.h"
 
@@ -35,6 +36,13 @@ Plane fit_plane_l2(const PlaneMoments& m);
 /// L2,1 plane: normal = normalised Σ|T|n_T, through the area centroid. When the
 /// normals cancel (|Σ|T|n_T| ≈ 0, e.g. a closed surface) the L2 normal is used.
 Plane fit_plane_l21(const PlaneMoments& m);
+
+/// The plane of face f (through its barycentre; +z normal for a zero-area
+/// face): where a new proxy starts.
+Plane plane_through_face(const FaceData& faces, int f);
+
+/// The plane of least energy under `metric`.
+Plane fit_plane(const PlaneMoments& m, Metric metric);
 
 /// Energy of the faces summed in `m` against their best plane, in closed form:
 /// L2,1: 2A - 2|Σ|T|n_T|;  L2: smallest eigenvalue of the covariance.

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "proxies/bspline.h"
+#include "proxies/proxy_types.h"
 
 namespace hvsa {
 namespace {
@@ -69,15 +70,26 @@ Proxy translated(const Proxy& proxy, const Eigen::Vector3d& offset) {
                     proxy);
 }
 
-std::string_view type_name(ProxyType type) {
-  switch (type) {
-    case ProxyType::Plane: return "plane";
-    case ProxyType::Sphere: return "sphere";
-    case ProxyType::Cylinder: return "cylinder";
-    case ProxyType::Blend: return "blend";
-  }
-  return "?";
+std::span<const ProxyType> all_proxy_types() {
+  static const std::array<ProxyType, detail::kProxyTypes> types = [] {
+    std::array<ProxyType, detail::kProxyTypes> t{};
+    for (int i = 0; i < detail::kProxyTypes; ++i) t[i] = detail::proxy_types()[i].type;
+    return t;
+  }();
+  return types;
 }
+
+std::string_view type_name(ProxyType type) { return detail::traits(type).name; }
+
+std::optional<ProxyType> proxy_type_named(std::string_view name) {
+  for (const auto& t : detail::proxy_types())
+    if (t.name == name) return t.type;
+  return std::nullopt;
+}
+
+int proxy_type_phase(ProxyType type) { return detail::traits(type).phase; }
+
+std::array<std::uint8_t, 3> type_colour(ProxyType type) { return detail::traits(type).colour; }
 
 std::string_view type_name(const Proxy& proxy) { return type_name(type_of(proxy)); }
 

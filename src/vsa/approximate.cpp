@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <string>
 
 #include "mesh/face_adjacency.h"
 #include "mesh/face_data.h"
@@ -35,11 +36,11 @@ Result approximate(const Mesh& mesh, const Options& options) {
   double lloyd = 0, teleport = 0;
   bool converged = false;
   // Teleport until three attempts in a row fail to lower the energy.
-  const int attempts = options.max_teleports < 0 ? options.proxies : options.max_teleports;
-  auto run_phase = [&](const char* name) {
+  const int attempts = options.max_teleports.value_or(options.proxies);
+  auto run_phase = [&](const char* name, const Convergence& rules) {
     const auto a = Clock::now();
     const int it0 = vsa.iterations();
-    converged = vsa.run_to_convergence(options.max_iterations);
+    converged = vsa.run_to_convergence(rules.max_iterations);
     const auto b = Clock::now();
     int kept = 0, n = 0;
     // Batches first (one convergence judges many teleports; a batch of m
@@ -66,25 +67,30 @@ Result approximate(const Mesh& mesh, const Options& options) {
   };
   // Progressive partitioning (paper §3): planes, then spheres and cylinders,
   // then blends, each until the energy is stable.
-  run_phase("planes");
-  const Primitives& p = options.primitives;
-  if (p.sphere || p.cylinder) {
-    vsa.set_phase(1);
-    run_phase("spheres+cylinders");
-  }
-  if (p.blend) {
-    vsa.set_phase(2);
-    run_phase("blends");
+  // A phase is named for its types ("spheres+cylinders") and runs when
+  // options.primitives allows one of them.
+  int last_phase = 0;
+  for (ProxyType t : all_proxy_types()) last_phase = std::max(last_phase, proxy_type_phase(t));
+  for (int phase = 0; phase <= last_phase; ++phase) {
+    std::string name;
+    bool allowed = phase == 0;
+    for (ProxyType t : all_proxy_types())
+      if (proxy_type_phase(t) == phase) {
+        if (!name.empty()) name += '+';
+        name += type_name(t);
+        name += 's';
+        allowed = allowed || options.primitives.allows(t);
+      }
+    if (!allowed) continue;
+    if (phase > 0) vsa.set_phase(phase);
+    run_phase(name.c_str(), phase == 0 ? options.planar : options.hybrid);
   }
   const auto t3 = Clock::now();
   std::vector<PhaseReport> phases = std::move(r.phases);
   r = vsa.result();
   r.phases = std::move(phases);
   r.converged = converged;
-  r.seconds_setup = seconds(t0, t1);
-  r.seconds_seeding = seconds(t1, t2);
-  r.seconds_lloyd = lloyd;
-  r.seconds_teleport = teleport;
+  r.timings = {seconds(t0, t1), seconds(t1, t2), lloyd, teleport};
   (void)t3;
   return r;
 }

@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "detail/splitmix.h"
 #include "vsa/vsa_state.h"
 
 namespace hvsa::detail {
@@ -21,7 +22,7 @@ struct Engine {
   // one unchanged.
   struct PairHash {
     std::size_t operator()(const std::pair<std::uint64_t, std::uint64_t>& p) const {
-      return std::hash<std::uint64_t>()(p.first * 0x9e3779b97f4a7c15ull ^ p.second);
+      return std::hash<std::uint64_t>()(p.first * kGoldenGamma ^ p.second);
     }
   };
   std::unordered_map<std::pair<std::uint64_t, std::uint64_t>, double, PairHash> merged_fit;
@@ -43,12 +44,9 @@ struct Engine {
     s.fit_label = s.label;  // the snapshot's proxies were fitted to its labels
     s.face_error_valid = true;  // snapshots are taken right after an evaluation
   }
-  bool hybrid() const { return s.allowed.sphere || s.allowed.cylinder || s.allowed.blend; }
-  double tolerance() const { return hybrid() ? s.options.hybrid_tolerance : s.options.tolerance; }
-  int patience() const { return hybrid() ? s.options.hybrid_patience : s.options.patience; }
-  int teleport_iterations() const {
-    return hybrid() ? s.options.hybrid_teleport_iterations : s.options.teleport_iterations;
-  }
+  bool hybrid() const { return s.allowed.beyond_base(); }
+  /// The convergence rules of the current phase.
+  const Convergence& convergence() const { return hybrid() ? s.options.hybrid : s.options.planar; }
   void report(const char* phase) const {
     if (s.options.progress) s.options.progress({phase, s.iterations, s.num_proxies(), s.energy});
   }

@@ -54,11 +54,14 @@ double HybridVsa::step() {
 double HybridVsa::set_phase(int phase) {
   VsaState& s = impl_->seeded("set_phase()").s;
   const Primitives& p = s.options.primitives;
-  s.allowed.plane = phase == 0 || p.plane;
-  s.allowed.sphere = phase >= 1 && p.sphere;
-  s.allowed.cylinder = phase >= 1 && p.cylinder;
-  s.allowed.blend = phase >= 2 && p.blend;
-  if (s.allowed.cylinder && s.least_curvature.empty()) {
+  bool curvature = false;
+  for (const detail::ProxyTypeTraits& t : detail::proxy_types()) {
+    // The base type serves every region at first (phase 0).
+    const bool allowed = (phase >= t.phase && p.allows(t.type)) || (t.phase == 0 && phase == 0);
+    s.allowed.type[static_cast<int>(t.type)] = allowed;
+    curvature = curvature || (allowed && t.needs_curvature);
+  }
+  if (curvature && s.least_curvature.empty()) {
     Mesh local;
     local.positions = s.faces.positions;
     local.triangles = s.faces.triangles;
@@ -73,8 +76,8 @@ double HybridVsa::set_phase(int phase) {
   Impl::Snapshot snap = impl_->snapshot();
   detail::fit_proxies(s);
   detail::evaluate_energy(s);
-  // Without planes allowed the refit may cost energy; with them it cannot.
-  if (s.allowed.plane && s.energy > before) impl_->restore(std::move(snap));
+  // Without the base type (planes) allowed the refit may cost energy; with it, it cannot.
+  if (s.allowed.type[0] && s.energy > before) impl_->restore(std::move(snap));
   return s.energy;
 }
 

@@ -28,8 +28,8 @@ bool Engine::converge(int max_iterations, bool record) {
       misses = 0;
       if (record) s.history.push_back(s.energy);
       report("lloyd");
-      if (gain <= tolerance() * previous) return true;
-    } else if (++misses > patience()) {
+      if (gain <= convergence().tolerance * previous) return true;
+    } else if (++misses > convergence().patience) {
       restore(std::move(best));
       return true;
     }

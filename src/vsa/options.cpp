@@ -1,3 +1,4 @@
+// The one check of Options; errors name the option's field.
 #include <cmath>
 #include <string>
 
@@ -5,24 +6,33 @@
 #include "hvsa/errors.h"
 
 namespace hvsa {
+namespace {
+
+void require(bool ok, const std::string& what) {
+  if (!ok) throw UsageError(what);
+}
+
+void validate(const Convergence& c, const std::string& phase) {
+  require(c.max_iterations >= 1, phase + ".max_iterations must be at least 1 (got " +
+                                     std::to_string(c.max_iterations) + ")");
+  require(c.tolerance >= 0.0 && std::isfinite(c.tolerance), phase + ".tolerance must be a finite number >= 0");
+  require(c.patience >= 0, phase + ".patience must be >= 0");
+  require(c.teleport_iterations >= 1, phase + ".teleport_iterations must be at least 1");
+}
+
+}  // namespace
 
 void validate(const Options& o) {
-  if (o.proxies < 1) throw UsageError("k must be at least 1 (got " + std::to_string(o.proxies) + ")");
-  if (o.max_iterations < 1)
-    throw UsageError("max-iters must be at least 1 (got " + std::to_string(o.max_iterations) + ")");
-  if (!(o.tolerance >= 0.0) || !std::isfinite(o.tolerance) || !(o.hybrid_tolerance >= 0.0) ||
-      !std::isfinite(o.hybrid_tolerance))
-    throw UsageError("tol must be a finite number >= 0");
-  if (o.relaxations < 0) throw UsageError("relaxations must be >= 0");
-  if (o.teleport_iterations < 1 || o.hybrid_teleport_iterations < 1)
-    throw UsageError("teleport iterations must be >= 1");
-  if (o.patience < 0 || o.hybrid_patience < 0) throw UsageError("patience must be >= 0");
-  if (o.teleport_batch < 0) throw UsageError("teleport batch must be >= 0");
-  if (o.curvature_rings < 1) throw UsageError("curvature rings must be >= 1");
-  if (!(o.fit.max_radius_ratio > 0) || !std::isfinite(o.fit.max_radius_ratio))
-    throw UsageError("max radius ratio must be a finite number > 0");
-  if (!(o.fit.max_axis_spread >= 0) || !(o.fit.max_axis_spread <= 1))
-    throw UsageError("max axis spread must be in [0, 1]");
+  require(o.proxies >= 1, "k must be at least 1 (got " + std::to_string(o.proxies) + ")");
+  validate(o.planar, "planar");
+  validate(o.hybrid, "hybrid");
+  require(o.relaxations >= 0, "relaxations must be >= 0");
+  require(!o.max_teleports || *o.max_teleports >= 0, "max_teleports must be >= 0");
+  require(o.teleport_batch >= 0, "teleport_batch must be >= 0");
+  require(o.curvature_rings >= 1, "curvature_rings must be at least 1");
+  require(o.fit.max_radius_ratio > 0 && std::isfinite(o.fit.max_radius_ratio),
+          "fit.max_radius_ratio must be a finite number > 0");
+  require(o.fit.max_axis_spread >= 0 && o.fit.max_axis_spread <= 1, "fit.max_axis_spread must be in [0, 1]");
 }
 
 }  // namespace hvsa

@@ -7,10 +7,9 @@
 
 #include <tbb/parallel_for.h>
 
+#include "detail/splitmix.h"
 #include "proxies/plane.h"
-#include "proxies/sphere.h"
-#include "proxies/cylinder.h"
-#include "proxies/blend.h"
+#include "proxies/proxy_types.h"
 #include "vsa/region_fitting.h"
 #include "vsa/regions.h"
 #include "proxies/metric.h"
@@ -21,11 +20,11 @@ namespace {
 // Part of a region's area that may have changed since its proxy was fitted
 // for that proxy to be a candidate start of the refinement.
 constexpr double kRefitFraction = 0.05;
-// Fits in a row that may skip a blend that lost before (see fit_region).
-constexpr int kBlendSkips = 3;
-// A blend whose unrefined energy is within this factor of the best unrefined
-// fit is refined as well (see fit_region).
-constexpr double kBlendRefineFactor = 10.0;
+// Fits in a row that may skip a costly type that lost before (see fit_region).
+constexpr int kCostlySkips = 3;
+// A costly fit whose unrefined energy is within this factor of the best
+// unrefined fit is refined as well (see fit_region).
+constexpr double kCostlyRefineFactor = 10.0;
 // Levenberg–Marquardt steps of a blend refined from the region's previous
 // blend (instead of FitOptions::blend_refine_iterations).
 constexpr int kWarmBlendIterations = 5;
@@ -65,8 +64,8 @@ double energy_of(const VsaState& s, std::span<const int> faces, const RegionProx
 
 RegionFit candidate(const VsaState& s, std::span<const int> faces, Proxy shape) {
   RegionProxy p{std::move(shape), false};
-  if (s.options.metric == Metric::L21 && type_of(p.shape) != ProxyType::Plane)
-    p.flip = majority_flip(s, faces, p.shape);
+  // The base type (the plane) is fitted oriented; the others may need N flipped.
+  if (s.options.metric == Metric::L21 && p.shape.index() != 0) p.flip = majority_flip(s, faces, p.shape);
   return {p, energy_of(s, faces, p)};
 }
 
@@ -74,42 +73,40 @@ RegionFit candidate(const VsaState& s, std::span<const int> faces, Proxy shape) 
 
 RegionFit fit_region(const VsaState& s, std::span<const int> faces, const PlaneMoments& moments,
                      bool refine, const RegionProxy* previous) {
-  const bool l21 = s.options.metric == Metric::L21;
-  const Plane plane = l21 ? fit_plane_l21(moments) : fit_plane_l2(moments);
-  RegionFit best{{plane, false}, std::numeric_limits<double>::infinity()};
-  if (s.allowed.plane || !(s.allowed.sphere || s.allowed.cylinder || s.allowed.blend))
-    best.energy = energy_of(s, faces, best.proxy);
+  const ProxyTypeTraits& base = proxy_types()[0];
+  RegionFit best{{fit_plane(moments, s.options.metric), false}, std::numeric_limits<double>::infinity()};
+  if (s.allowed[base.type] || !s.allowed.beyond_base()) best.energy = energy_of(s, faces, best.proxy);
   FitOptions quick = s.options.fit;
   quick.refine = false;
-  // Candidates in order of simplicity; a later type must be strictly better.
-  if (s.allowed.sphere)
-    if (auto sphere = fit_sphere(s.faces, faces, quick)) {
-      RegionFit c = candidate(s, faces, *sphere);
-      if (c.energy < best.energy) best = c;
-    }
-  if (s.allowed.cylinder)
-    if (auto cyl = fit_cylinder(s.faces, faces, s.least_curvature, quick)) {
-      RegionFit c = candidate(s, faces, *cyl);
-      if (c.energy < best.energy) best = c;
-    }
-  // A blend needs bent normals: a flat region (normals within about 2° of
-  // each other) is left to the plane without the costly fit. A region whose
-  // blend lost (or failed) when it had nearly the same faces is not tried
-  // again, up to kBlendSkips fits in a row (it may drift away).
-  bool blend_lost = false;
-  int blend_skips = 0;
-  std::optional<RegionFit> runner_up;  // a blend that lost before refinement, but not by far
-  if (s.allowed.blend && refine && normals_bend(s, faces)) {
-    if (previous && previous->blend_lost && previous->blend_skips < kBlendSkips) {
-      blend_lost = true;
-      blend_skips = previous->blend_skips + 1;
-    } else {
-      blend_lost = true;
-      if (auto blend = fit_blend(s.faces, faces, quick)) {
-        RegionFit c = candidate(s, faces, std::move(*blend));
-        if (c.energy < best.energy) best = std::move(c), blend_lost = false;
-        else if (c.energy < kBlendRefineFactor * best.energy) runner_up = std::move(c);
+  const FitInput in{s.faces, s.least_curvature};
+  // Candidates in the table's order of simplicity; a later type must be
+  // strictly better. A costly type needs bent normals: a flat region
+  // (normals within about 2° of each other) is left to the plane without the
+  // costly fit. A region whose costly fit lost (or failed) when it had
+  // nearly the same faces is not tried again, up to kCostlySkips fits in a
+  // row (it may drift away).
+  bool costly_lost = false;
+  int costly_skips = 0;
+  std::optional<RegionFit> runner_up;  // a costly fit that lost before refinement, but not by far
+  for (const ProxyTypeTraits& t : proxy_types()) {
+    if (!t.fit || !s.allowed[t.type]) continue;
+    if (!t.costly) {
+      if (auto shape = t.fit(in, faces, quick)) {
+        RegionFit c = candidate(s, faces, std::move(*shape));
+        if (c.energy < best.energy) best = std::move(c);
       }
+      continue;
+    }
+    if (!refine || !normals_bend(s, faces)) continue;
+    costly_lost = true;
+    if (previous && previous->costly_lost && previous->costly_skips < kCostlySkips) {
+      costly_skips = previous->costly_skips + 1;
+      continue;
+    }
+    if (auto shape = t.fit(in, faces, quick)) {
+      RegionFit c = candidate(s, faces, std::move(*shape));
+      if (c.energy < best.energy) best = std::move(c), costly_lost = false;
+      else if (c.energy < kCostlyRefineFactor * best.energy) runner_up = std::move(c);
     }
   }
   // Refine only the winner, from its unrefined fit (the same as fitting it
@@ -119,8 +116,8 @@ RegionFit fit_region(const VsaState& s, std::span<const int> faces, const PlaneM
     // The region's previous proxy, when of the winning type, is often the
     // better start (it was refined to nearly the same faces).
     FitOptions fit = s.options.fit;
-    if (previous && previous->shape.index() == best.proxy.shape.index() &&
-        type_of(best.proxy.shape) != ProxyType::Plane) {
+    const ProxyTypeTraits& winner = traits(type_of(best.proxy.shape));
+    if (previous && previous->shape.index() == best.proxy.shape.index() && winner.refine) {
       RegionFit start = candidate(s, faces, previous->shape);
       if (start.energy < best.energy) {
         best = std::move(start);
@@ -129,16 +126,11 @@ RegionFit fit_region(const VsaState& s, std::span<const int> faces, const PlaneM
         fit.blend_refine_iterations = std::min(fit.blend_refine_iterations, kWarmBlendIterations);
       }
     }
-    std::optional<RegionFit> refined;
-    if (const auto* sphere = std::get_if<Sphere>(&best.proxy.shape)) {
-      refined = candidate(s, faces, refine_sphere(s.faces, faces, *sphere));
-    } else if (const auto* cyl = std::get_if<Cylinder>(&best.proxy.shape)) {
-      refined = candidate(s, faces, refine_cylinder(s.faces, faces, *cyl, s.options.fit));
-    } else if (const auto* blend = std::get_if<Blend>(&best.proxy.shape)) {
-      if (auto b = refine_blend(s.faces, faces, *blend, fit))
-        refined = candidate(s, faces, std::move(*b));
-    }
-    if (refined && refined->energy <= best.energy) best = *refined;
+    if (winner.refine)
+      if (auto shape = winner.refine(in, faces, best.proxy.shape, fit)) {
+        RegionFit refined = candidate(s, faces, std::move(*shape));
+        if (refined.energy <= best.energy) best = std::move(refined);
+      }
     FitOptions runner_fit = s.options.fit;
     runner_fit.blend_refine_iterations = std::min(runner_fit.blend_refine_iterations, kWarmBlendIterations);
     // The unrefined blend is a crude start: on exact fillets refinement
@@ -147,14 +139,14 @@ RegionFit fit_region(const VsaState& s, std::span<const int> faces, const PlaneM
     // or a cylinder's, so a blend that lost by less than that is refined too
     // and compared refined against refined.
     if (runner_up)
-      if (auto b = refine_blend(s.faces, faces, std::get<Blend>(runner_up->proxy.shape), runner_fit)) {
-        RegionFit c = candidate(s, faces, std::move(*b));
-        if (c.energy < best.energy) best = std::move(c), blend_lost = false;
+      if (auto shape = traits(type_of(runner_up->proxy.shape)).refine(in, faces, runner_up->proxy.shape, runner_fit)) {
+        RegionFit c = candidate(s, faces, std::move(*shape));
+        if (c.energy < best.energy) best = std::move(c), costly_lost = false;
       }
   }
   if (!std::isfinite(best.energy)) best.energy = energy_of(s, faces, best.proxy);
-  best.proxy.blend_lost = blend_lost;
-  best.proxy.blend_skips = blend_skips;
+  best.proxy.costly_lost = costly_lost;
+  best.proxy.costly_skips = costly_skips;
   return best;
 }
 
@@ -162,12 +154,8 @@ void fit_proxies(VsaState& s) {
   s.face_error_valid = false;
   accumulate_moments(s);
   const int k = s.num_proxies();
-  const bool planes_only = !(s.allowed.sphere || s.allowed.cylinder || s.allowed.blend);
-  if (planes_only) {
-    for (int i = 0; i < k; ++i)
-      s.proxies[i] = {s.options.metric == Metric::L21 ? fit_plane_l21(s.moments[i])
-                                                      : fit_plane_l2(s.moments[i]),
-                      false};
+  if (!s.allowed.beyond_base()) {
+    for (int i = 0; i < k; ++i) s.proxies[i] = {fit_plane(s.moments[i], s.options.metric), false};
     return;
   }
   std::vector<int> offsets, faces;
@@ -175,10 +163,7 @@ void fit_proxies(VsaState& s) {
   // Order-independent fingerprint of each face set (sum of mixed ids).
   std::vector<std::uint64_t> print(k, 0);
   for (int f = 0; f < s.num_faces(); ++f) {
-    std::uint64_t z = static_cast<std::uint64_t>(f) + 0x9e3779b97f4a7c15ull;
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    print[s.label[f]] += z ^ (z >> 31);
+    print[s.label[f]] += mix64(static_cast<std::uint64_t>(f) + kGoldenGamma);
   }
   std::vector<int> todo;
   std::vector<std::uint64_t> fps(k);

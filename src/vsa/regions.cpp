@@ -1,4 +1,5 @@
 // Per-region quantities and the error of a face against a proxy.
+#include "detail/group_by_key.h"
 #include "vsa/regions.h"
 
 #include <algorithm>
@@ -39,13 +40,9 @@ std::vector<int> polygons_per_region(const VsaState& s) {
 }
 
 void faces_by_region(const VsaState& s, std::vector<int>& offsets, std::vector<int>& faces) {
-  const int k = s.num_proxies();
-  offsets.assign(k + 1, 0);
-  for (int l : s.label) ++offsets[l + 1];
-  for (int i = 0; i < k; ++i) offsets[i + 1] += offsets[i];
-  faces.resize(s.label.size());
-  std::vector<int> fill(offsets.begin(), offsets.end() - 1);
-  for (int f = 0; f < s.num_faces(); ++f) faces[fill[s.label[f]]++] = f;
+  group_by_key(s.num_proxies(), [&](auto&& emit) {
+    for (int f = 0; f < s.num_faces(); ++f) emit(s.label[f], f);
+  }, offsets, faces);
 }
 
 void accumulate_moments(VsaState& s) {

@@ -14,12 +14,7 @@
 namespace hvsa::detail {
 namespace {
 
-RegionProxy plane_at_face(const VsaState& s, int f) {
-  Plane p;
-  p.point = s.faces.barycenter[f];
-  p.normal = s.faces.normal[f].squaredNorm() > 0 ? s.faces.normal[f] : Eigen::Vector3d::UnitZ();
-  return {p, false};
-}
+RegionProxy plane_at_face(const VsaState& s, int f) { return {plane_through_face(s.faces, f), false}; }
 
 void report(const VsaState& s, const char* phase) {
   if (s.options.progress) s.options.progress({phase, s.iterations, s.num_proxies(), s.energy});

@@ -143,11 +143,7 @@ void apply_moves(VsaState& s, const std::vector<Move>& moves) {
   std::vector<int> forced(k, -1);
   for (const Move& m : moves) {
     forced[m.freed] = m.worst_face;
-    Plane p;
-    p.point = s.faces.barycenter[m.worst_face];
-    p.normal = s.faces.normal[m.worst_face].squaredNorm() > 0 ? s.faces.normal[m.worst_face]
-                                                               : Eigen::Vector3d::UnitZ();
-    s.proxies[m.freed] = {p, false};
+    s.proxies[m.freed] = {plane_through_face(s.faces, m.worst_face), false};
   }
   choose_seeds(s, forced);
   flood(s);
@@ -172,7 +168,7 @@ int teleport(Engine& e, int count) {
   e.teleports_tried += static_cast<int>(moves.size());
   Engine::Snapshot before = e.snapshot();
   apply_moves(s, moves);
-  e.converge(e.teleport_iterations(), false);
+  e.converge(e.convergence().teleport_iterations, false);
   if (s.energy < before.energy * (1.0 - 1e-12)) {
     e.teleports += static_cast<int>(moves.size());
     s.history.push_back(s.energy);

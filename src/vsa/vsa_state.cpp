@@ -1,3 +1,4 @@
+#include "detail/group_by_key.h"
 #include "vsa/vsa_state.h"
 
 #include <algorithm>
@@ -24,14 +25,9 @@ void initialize(VsaState& s, const Mesh& mesh, const Options& options) {
   s.polygon.resize(nf);
   for (int f = 0; f < nf; ++f) s.polygon[f] = mesh.source_face.empty() ? f : mesh.source_face[f];
   s.num_polygons = mesh.source_face.empty() ? nf : static_cast<int>(mesh.num_input_faces());
-  s.polygon_offsets.assign(s.num_polygons + 1, 0);
-  for (int p : s.polygon) ++s.polygon_offsets[p + 1];
-  for (int p = 0; p < s.num_polygons; ++p) s.polygon_offsets[p + 1] += s.polygon_offsets[p];
-  s.polygon_faces.resize(nf);
-  {
-    std::vector<int> fill(s.polygon_offsets.begin(), s.polygon_offsets.end() - 1);
-    for (int f = 0; f < nf; ++f) s.polygon_faces[fill[s.polygon[f]]++] = f;
-  }
+  group_by_key(s.num_polygons, [&](auto&& emit) {
+    for (int f = 0; f < nf; ++f) emit(s.polygon[f], f);
+  }, s.polygon_offsets, s.polygon_faces);
   for (int p = 0; p < s.num_polygons; ++p)
     if (s.polygon_offsets[p + 1] == s.polygon_offsets[p])
       throw InputError("input face " + std::to_string(p) + " has no triangle");

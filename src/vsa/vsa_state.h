@@ -2,6 +2,8 @@
 // the seeding and the stepwise engine. All per-face data are flat arrays
 // indexed by face. Each step that works on it has its own header.
 #pragma once
+#include <algorithm>
+#include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -13,6 +15,7 @@
 #include "mesh/face_data.h"
 #include "proxies/plane.h"
 #include "proxies/metric.h"
+#include "proxies/proxy_types.h"
 
 namespace hvsa::detail {
 
@@ -30,16 +33,20 @@ struct RegionProxy {
   /// every fit, kept while the region keeps the proxy.
   std::uint64_t id = 0;
   /// Fits in a row, each to nearly the faces of the one before, in which a
-  /// blend was not tried because it had lost (or failed) before.
-  int blend_skips = 0;
-  /// The last blend fit tried for the region lost or failed.
-  bool blend_lost = false;
+  /// costly type (ProxyTypeTraits::costly) was not tried because it had
+  /// lost (or failed) before.
+  int costly_skips = 0;
+  /// The last costly fit tried for the region lost or failed.
+  bool costly_lost = false;
 };
 
 /// Which proxy types a fit may choose in the current phase of progressive
-/// partitioning (paper §3): planes, then + spheres and cylinders, then + blends.
+/// partitioning (paper §3): the base type (planes) alone at first.
 struct AllowedTypes {
-  bool plane = true, sphere = false, cylinder = false, blend = false;
+  std::array<bool, kProxyTypes> type{true};
+  bool operator[](ProxyType t) const { return type[static_cast<int>(t)]; }
+  /// Whether any type beyond the base type is allowed (the hybrid phases).
+  bool beyond_base() const { return std::find(type.begin() + 1, type.end(), true) != type.end(); }
 };
 
 struct VsaState {
@@ -64,7 +71,7 @@ struct VsaState {
   std::vector<int> fit_label;
   std::vector<RegionProxy> proxies;  ///< per region, local frame
   AllowedTypes allowed;              ///< of the current phase
-  std::vector<Eigen::Vector3d> least_curvature;  ///< per vertex, filled when cylinders are first allowed
+  std::vector<Eigen::Vector3d> least_curvature;  ///< per vertex, filled when a type that needs it is first allowed
   std::vector<double> face_error;    ///< per face: error against its own proxy
   bool face_error_valid = false;     ///< face_error matches label and proxies
   std::vector<double> region_energy; ///< per region
