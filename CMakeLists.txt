@@ -62,6 +62,8 @@ add_library(hvsa
   src/vsa/approximate.cpp
   # Approximation (paper §4): vertex projection, structure-preserving remesh
   src/approximation/projection.cpp
+  src/approximation/decimator_build.cpp
+  src/approximation/collapse_rules.cpp
   src/approximation/edge_collapse.cpp
   src/approximation/fit_to_input.cpp
   src/approximation/remesh.cpp
