@@ -28,15 +28,15 @@ mutant() { TESTS+=("$1"); FILTERS+=("$2"); SNIPPETS+=("$3"); REPLACEMENTS+=("$4"
 
 # 1. Lloyd convergence no longer undoes the steps after the lowest energy.
 mutant partition_test 'Partition.StepEnergyMatchesItsPartitionAndConvergenceKeepsTheLowest' \
-$'      } else if (++misses > patience()) {\n        restore(std::move(best));' \
-$'      } else if (++misses > patience()) {' \
+$'    } else if (++misses > convergence().patience) {\n      restore(std::move(best));' \
+$'    } else if (++misses > convergence().patience) {' \
   'converge() stops on patience without restoring the best partition'
 
 # 2. Lloyd steps never count as an improvement (only the seeding and the
 #    teleports' first floods improve).
 mutant partition_test 'Meshes/RealMeshPartition.InvariantsAndImprovementOverSeeding/*' \
-  '      if (s.energy < best.energy) {' \
-  '      if (false) {' \
+  '    if (s.energy < best.energy) {' \
+  '    if (false) {' \
   'converge() takes no Lloyd step as a new best'
 
 # 3. Per-region energies: each face's error counted in the next region.
@@ -49,13 +49,13 @@ mutant partition_test 'Partition.StepEnergyMatchesItsPartitionAndConvergenceKeep
 #    when the options allow them.
 mutant hybrid_test 'Meshes/RealMeshHybrid.L2EnergyBelowPlanarAtSameK/fandisk_off_k24' \
   '  s.options = options;' \
-  '  s.options = options; s.allowed.sphere = options.primitives.sphere; s.allowed.cylinder = options.primitives.cylinder;' \
+  '  s.options = options; s.allowed.type[1] = options.primitives.allows(ProxyType::Sphere); s.allowed.type[2] = options.primitives.allows(ProxyType::Cylinder);' \
   'the hybrid run allows spheres and cylinders before the planar phase is stable'
 
 # 5. The teleport re-seeds the freed proxy at the best face of the worst
 #    region instead of its worst face.
 mutant partition_test 'Partition.TeleportReseedsAtTheWorstFace' \
-  '  for (std::size_t m = 0; m < moves.size(); ++m) moves[m].worst_face = detail::worst_face(s, worst[m]);' \
+  '  for (std::size_t m = 0; m < moves.size(); ++m) moves[m].worst_face = worst_face(s, worst[m]);' \
   '  for (std::size_t m = 0; m < moves.size(); ++m) { int b = -1; for (int f = 0; f < s.num_faces(); ++f) if (s.label[f] == worst[m] && s.faces.area[f] > 0 && (b < 0 || s.face_error[f] / s.faces.area[f] < s.face_error[b] / s.faces.area[b])) b = f; moves[m].worst_face = b; }' \
   'teleport re-seeds at the best face of the worst region'
 
@@ -89,8 +89,8 @@ mutant remesh_test 'Remesh.NonManifoldAndDegenerateInputIsHandled' \
 # 9. A Lloyd step floods but does not refit: its energy is still that of its
 #    labels and proxies (I5), but the planes are not fitted to the labels (I6).
 mutant partition_test 'Partition.StepEnergyMatchesItsPartitionAndConvergenceKeepsTheLowest' \
-$'    detail::flood(s);\n    detail::fit_proxies(s);\n    detail::evaluate_energy(s);\n    ++s.iterations;' \
-$'    detail::flood(s);\n    detail::evaluate_energy(s);\n    ++s.iterations;' \
+$'  choose_seeds(s, {});\n  flood(s);\n  fit_proxies(s);\n  evaluate_energy(s);' \
+$'  choose_seeds(s, {});\n  flood(s);\n  evaluate_energy(s);' \
   'step() does not refit the proxies'
 
 # ---------------------------------------------------------------------------
