@@ -111,7 +111,9 @@ double curve_residual(const std::vector<Eigen::Vector3d>& g, const std::vector<d
 
 bool admissible_path(const Blend& b);
 
-// Levenberg–Marquardt on the geometric distance of the corners,
+// Levenberg–Marquardt on the geometric distance of the corners (its own loop,
+// not detail::levenberg_marquardt: a dynamic size, a damping metric along the
+// path, admissibility checks and foot points reused by the next Jacobian),
 // Σ w (|x − c(t*)| − r)², over all control points and the radius. The foot
 // points t* are re-solved (globally, on the curve and its rays) at every
 // trial and reused for the next Jacobian; the distance's derivative along the
@@ -144,7 +146,7 @@ bool admissible_path(const Blend& b);
 // less than 10⁻⁶ of itself (converged on inexact data: what remains is far
 // below the noise's effect on the parameters) or below 10⁻²⁴ Σw size² (an
 // exact fit: RMS residual below 10⁻¹² of the size).
-void refine_blend(Blend& b, const std::vector<Eigen::Vector3d>& x, const std::vector<double>& w,
+void refine_corners(Blend& b, const std::vector<Eigen::Vector3d>& x, const std::vector<double>& w,
                   int iterations) {
   const int nc = static_cast<int>(b.control.size()), n = 3 * nc + 1, segments = nc - 2;
   std::vector<detail::ClosestOnCurve> feet(x.size()), trial_feet(x.size());
@@ -442,7 +444,7 @@ std::optional<Blend> refine_blend(const FaceData& d, std::span<const int> face_i
     if (d.area[f] > 0)
       for (int v : d.triangles[f]) corners.push_back(d.positions[v]), cw.push_back(d.area[f] / 3);
   Blend blend = start;
-  hvsa::refine_blend(blend, corners, cw, options.blend_refine_iterations);
+  refine_corners(blend, corners, cw, options.blend_refine_iterations);
   for (const auto& c : blend.control)
     if (!c.allFinite()) return std::nullopt;
   if (!admissible_path(blend)) return start;

@@ -3,6 +3,8 @@
 #pragma once
 #include <Eigen/Core>
 #include <span>
+#include <variant>
+#include <vector>
 
 #include "hvsa/approximate.h"
 #include "hvsa/proxy.h"
@@ -40,6 +42,24 @@ Plane fit_plane_l21(const PlaneMoments& m);
 /// The plane of face f (through its barycentre; +z normal for a zero-area
 /// face): where a new proxy starts.
 Plane plane_through_face(const FaceData& faces, int f);
+
+/// When proxy_of(i) is a plane for every i < k: their unit normals and
+/// offsets n·p as flat arrays (the planar flooding's inner loop reads only
+/// these), and true; false and the arrays untouched otherwise.
+template <class ProxyOf>
+bool flat_planes(int k, ProxyOf&& proxy_of, std::vector<Eigen::Vector3d>& normal,
+                 std::vector<double>& offset) {
+  for (int i = 0; i < k; ++i)
+    if (!std::holds_alternative<Plane>(proxy_of(i))) return false;
+  normal.resize(k);
+  offset.resize(k);
+  for (int i = 0; i < k; ++i) {
+    const Plane& p = std::get<Plane>(proxy_of(i));
+    normal[i] = p.normal;
+    offset[i] = p.normal.dot(p.point);
+  }
+  return true;
+}
 
 /// The plane of least energy under `metric`.
 Plane fit_plane(const PlaneMoments& m, Metric metric);

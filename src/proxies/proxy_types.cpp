@@ -1,5 +1,7 @@
 #include "proxies/proxy_types.h"
 
+#include <algorithm>
+
 #include "proxies/blend.h"
 #include "proxies/cylinder.h"
 #include "proxies/sphere.h"
@@ -44,11 +46,18 @@ constexpr ProxyTypeTraits cylinder{
       return refine_cylinder(in.faces, faces, std::get<Cylinder>(start), o);
     }};
 
+// Levenberg–Marquardt steps of a blend refined from a blend already refined
+// to nearly the same faces (instead of FitOptions::blend_refine_iterations).
+constexpr int kWarmBlendIterations = 5;
+
 constexpr ProxyTypeTraits blend{
     .type = ProxyType::Blend, .name = "blend", .phase = 2, .colour = {50, 80, 220},
     .costly = true,
     .fit = [](const FitInput& in, std::span<const int> faces, const FitOptions& o) {
       return wrap(fit_blend(in.faces, faces, o));
+    },
+    .warm_start = [](FitOptions& o) {
+      o.blend_refine_iterations = std::min(o.blend_refine_iterations, kWarmBlendIterations);
     },
     .refine = [](const FitInput& in, std::span<const int> faces, const Proxy& start,
                  const FitOptions& o) { return wrap(refine_blend(in.faces, faces, std::get<Blend>(start), o)); }};

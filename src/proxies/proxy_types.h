@@ -41,6 +41,9 @@ struct ProxyTypeTraits {
   /// region's moments.
   std::optional<Proxy> (*fit)(const FitInput& in, std::span<const int> faces,
                               const FitOptions& options) = nullptr;
+  /// Fewer refinement steps for a start already refined to nearly the same
+  /// faces (the region's previous proxy, or a runner-up); null: no change.
+  void (*warm_start)(FitOptions& options) = nullptr;
   /// Refinement from `start` (of this type); empty when it fails. Null when
   /// the fit is exact (the plane).
   std::optional<Proxy> (*refine)(const FitInput& in, std::span<const int> faces, const Proxy& start,

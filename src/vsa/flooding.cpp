@@ -5,6 +5,7 @@
 
 #include "vsa/flooding.h"
 #include "proxies/metric.h"
+#include "proxies/plane.h"
 
 namespace hvsa::detail {
 
@@ -112,24 +113,14 @@ void flood_with_any(VsaState& s, Error&& err) {
 }  // namespace
 
 void flood(VsaState& s) {
-  const int k = s.num_proxies();
-  bool planes = true;
-  for (const auto& p : s.proxies) planes = planes && type_of(p.shape) == ProxyType::Plane;
-  if (!planes) {
-    flood_with_any(s, [&](int f, int i) { return s.cached_error(f, i); });
-    return;
-  }
   // All planes (the planar engine, and the first phase of the hybrid one):
   // the same errors as VsaState::error from flat per-proxy normals, without
   // the variant dispatch in the innermost loop.
   auto& normal = s.plane_normal;
   auto& offset = s.plane_offset;
-  normal.resize(k);
-  offset.resize(k);
-  for (int i = 0; i < k; ++i) {
-    const Plane& p = std::get<Plane>(s.proxies[i].shape);
-    normal[i] = p.normal;
-    offset[i] = p.normal.dot(p.point);
+  if (!flat_planes(s.num_proxies(), [&](int i) -> const Proxy& { return s.proxies[i].shape; }, normal, offset)) {
+    flood_with_any(s, [&](int f, int i) { return s.cached_error(f, i); });
+    return;
   }
   const auto& F = s.faces;
   if (s.options.metric == Metric::L21) {

@@ -25,9 +25,6 @@ constexpr int kCostlySkips = 3;
 // A costly fit whose unrefined energy is within this factor of the best
 // unrefined fit is refined as well (see fit_region).
 constexpr double kCostlyRefineFactor = 10.0;
-// Levenberg–Marquardt steps of a blend refined from the region's previous
-// blend (instead of FitOptions::blend_refine_iterations).
-constexpr int kWarmBlendIterations = 5;
 
 // Flip N for the region when most of its area disagrees with it.
 bool majority_flip(const VsaState& s, std::span<const int> faces, const Proxy& shape) {
@@ -121,9 +118,9 @@ RegionFit fit_region(const VsaState& s, std::span<const int> faces, const PlaneM
       RegionFit start = candidate(s, faces, previous->shape);
       if (start.energy < best.energy) {
         best = std::move(start);
-        // A blend refined to nearly these faces needs few more steps; the
+        // A proxy refined to nearly these faces needs few more steps; the
         // next fit goes on from where this one stops.
-        fit.blend_refine_iterations = std::min(fit.blend_refine_iterations, kWarmBlendIterations);
+        if (winner.warm_start) winner.warm_start(fit);
       }
     }
     if (winner.refine)
@@ -132,17 +129,19 @@ RegionFit fit_region(const VsaState& s, std::span<const int> faces, const PlaneM
         if (refined.energy <= best.energy) best = std::move(refined);
       }
     FitOptions runner_fit = s.options.fit;
-    runner_fit.blend_refine_iterations = std::min(runner_fit.blend_refine_iterations, kWarmBlendIterations);
     // The unrefined blend is a crude start: on exact fillets refinement
     // lowers its energy 5-12 times (the quadratic B-spline path through
     // window centres is only approximate), far more than it lowers a sphere's
     // or a cylinder's, so a blend that lost by less than that is refined too
     // and compared refined against refined.
-    if (runner_up)
-      if (auto shape = traits(type_of(runner_up->proxy.shape)).refine(in, faces, runner_up->proxy.shape, runner_fit)) {
+    if (runner_up) {
+      const ProxyTypeTraits& t = traits(type_of(runner_up->proxy.shape));
+      if (t.warm_start) t.warm_start(runner_fit);
+      if (auto shape = t.refine(in, faces, runner_up->proxy.shape, runner_fit)) {
         RegionFit c = candidate(s, faces, std::move(*shape));
         if (c.energy < best.energy) best = std::move(c), costly_lost = false;
       }
+    }
   }
   if (!std::isfinite(best.energy)) best.energy = energy_of(s, faces, best.proxy);
   best.proxy.costly_lost = costly_lost;
