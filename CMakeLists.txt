@@ -87,7 +87,10 @@ if(HVSA_BUILD_CLI)
     apps/hvsa/cmd_simplify.cpp
     apps/hvsa/cmd_distance.cpp
     apps/hvsa/cmd_render.cpp
-    apps/hvsa/approximation_files.cpp
+    apps/hvsa/json_file.cpp
+    apps/hvsa/labels_file.cpp
+    apps/hvsa/proxies_file.cpp
+    apps/hvsa/report_file.cpp
     apps/hvsa/render.cpp
     apps/hvsa/png_image.cpp
   )

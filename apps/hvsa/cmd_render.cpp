@@ -8,7 +8,10 @@
 #include <functional>
 #include <sstream>
 
-#include "approximation_files.h"
+#include "json_file.h"
+#include "labels_file.h"
+#include "proxies_file.h"
+#include "report_file.h"
 #include "commands.h"
 #include "hvsa/errors.h"
 #include "hvsa/io.h"

@@ -27,49 +27,7 @@ std::array<std::uint8_t, 3> region_color(int id) {
   return {byte(r), byte(g), byte(b)};
 }
 
-void write_labels(const std::string& path, const std::vector<int>& labels) {
-  std::string out;
-  out.reserve(labels.size() * 4);
-  for (int l : labels) out += std::to_string(l) + '\n';
-  write_file_atomically(path, out);
-}
 
-namespace {
-nlohmann::json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
-
-nlohmann::json proxy_parameters(const Proxy& proxy) {
-  return std::visit(
-      [](const auto& p) -> nlohmann::json {
-        using T = std::decay_t<decltype(p)>;
-        if constexpr (std::is_same_v<T, Plane>) {
-          return {{"point", vec(p.point)}, {"normal", vec(p.normal)}};
-        } else if constexpr (std::is_same_v<T, Sphere>) {
-          return {{"center", vec(p.center)}, {"radius", p.radius}};
-        } else if constexpr (std::is_same_v<T, Cylinder>) {
-          return {{"point", vec(p.point)}, {"axis", vec(p.axis)}, {"radius", p.radius}};
-        } else {
-          static_assert(std::is_same_v<T, Blend>);
-          nlohmann::json control = nlohmann::json::array();
-          for (const auto& c : p.control) control.push_back(vec(c));
-          // Clamped uniform knots over m = #control - 2 segments, on [0, 1].
-          const int m = static_cast<int>(p.control.size()) - 2;
-          nlohmann::json knots = nlohmann::json::array();
-          for (int i = 0; i < 3; ++i) knots.push_back(0.0);
-          for (int i = 1; i < m; ++i) knots.push_back(double(i) / m);
-          for (int i = 0; i < 3; ++i) knots.push_back(1.0);
-          const auto& P = p.control;
-          return {{"degree", 2},
-                  {"control_points", control},
-                  {"knots", knots},
-                  {"radius", p.radius},
-                  {"start_ray", {{"origin", vec(P.front())}, {"direction", vec((P[0] - P[1]).normalized())}}},
-                  {"end_ray", {{"origin", vec(P.back())},
-                               {"direction", vec((P[P.size() - 1] - P[P.size() - 2]).normalized())}}}};
-        }
-      },
-      proxy);
-}
-}  // namespace
 
 std::string metric_name(Metric m) { return m == Metric::L21 ? "l21" : "l2"; }
 std::string seeding_name(Seeding s) {
@@ -81,32 +39,7 @@ std::string seeding_name(Seeding s) {
   return "?";
 }
 
-nlohmann::json proxies_json(const Result& result, const std::vector<int>& input_labels,
-                            const Options& options) {
-  std::vector<std::vector<int>> faces(result.regions.size());
-  for (std::size_t f = 0; f < input_labels.size(); ++f) faces[input_labels[f]].push_back(static_cast<int>(f));
-  nlohmann::json list = nlohmann::json::array();
-  for (const Region& r : result.regions) {
-    list.push_back({{"id", r.id},
-                    {"type", std::string(type_name(r.proxy))},
-                    {"parameters", proxy_parameters(r.proxy)},
-                    {"normal_flipped", r.normal_flipped},
-                    {"face_count", faces[r.id].size()},
-                    {"area", r.area},
-                    {"energy", r.energy},
-                    {"faces", faces[r.id]}});
-  }
-  return {{"format", "hvsa-proxies"},
-          {"version", 1},
-          {"coordinates", "input"},
-          {"metric", metric_name(options.metric)},
-          {"energy", result.energy},
-          {"proxies", list}};
-}
 
-void write_json(const std::string& path, const nlohmann::json& j) {
-  write_file_atomically(path, j.dump(1) + "\n");
-}
 
 std::string type_names(const std::string& last_separator) {
   std::string names;

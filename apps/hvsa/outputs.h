@@ -1,4 +1,5 @@
-// The files `hvsa approximate` writes, each written atomically.
+// Colours and names the output files share (each file has its own
+// writer and reader: labels_file, proxies_file, json_file, report_file).
 #pragma once
 #include <nlohmann/json.hpp>
 #include <string>
@@ -12,10 +13,6 @@ namespace hvsa::cli {
 /// A distinct, deterministic colour per region id.
 std::array<std::uint8_t, 3> region_color(int id);
 
-void write_labels(const std::string& path, const std::vector<int>& labels);
-nlohmann::json proxies_json(const Result& result, const std::vector<int>& input_labels,
-                            const Options& options);
-void write_json(const std::string& path, const nlohmann::json& j);
 /// Colours by region, or by proxy type with the paper's colours.
 void write_segmentation(const std::string& path, const Mesh& mesh, const Result& result,
                         bool by_type = false);

@@ -1,0 +1,116 @@
+#include "report_file.h"
+
+#include <filesystem>
+#include <map>
+
+#include "outputs.h"
+
+#include "hvsa/errors.h"
+
+namespace hvsa::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+nlohmann::json error_json(const std::optional<hvsa::DistanceReport>& e) {
+  if (!e) return nullptr;
+  const double diag = e->diagonal > 0 ? e->diagonal : 1.0;
+  return {{"hausdorff", e->hausdorff},
+          {"hausdorff_relative", e->hausdorff / diag},
+          {"rms", e->rms},
+          {"rms_relative", e->rms / diag},
+          {"input_to_output_max", e->a_to_b.max},
+          {"output_to_input_max", e->b_to_a.max},
+          {"diagonal", e->diagonal},
+          {"samples", {e->a_to_b.samples, e->b_to_a.samples}}};
+}
+
+}  // namespace
+
+nlohmann::json approximate_report(const ApproximateArgs& a, const Options& opt, const Mesh& mesh,
+                                  const Result& result, const Derived& derived, double read_seconds) {
+  nlohmann::json phases = nlohmann::json::array();
+  for (const auto& ph : result.phases)
+    phases.push_back({{"name", ph.name}, {"iterations", ph.iterations}, {"teleports", ph.teleports},
+                      {"energy", ph.energy}, {"seconds", ph.seconds}});
+  std::map<std::string, int> types;
+  for (const auto& r : result.regions) ++types[std::string(hvsa::type_name(r.proxy))];
+  return {
+      {"command", "approximate"},
+      {"mesh", {{"path", a.mesh},
+                {"absolute_path", fs::absolute(a.mesh).lexically_normal().string()},
+                {"vertices", mesh.num_vertices()},
+                {"triangles", mesh.num_faces()},
+                {"input_faces", mesh.num_input_faces()},
+                {"components", result.components}}},
+      // -1 for "up to k" keeps report.json version 1 as it was.
+      {"options", {{"k", opt.proxies},
+                   {"metric", hvsa::cli::metric_name(opt.metric)},
+                   {"seeding", hvsa::cli::seeding_name(opt.seeding)},
+                   {"seed", opt.seed},
+                   {"max_iters", opt.planar.max_iterations},
+                   {"tol", opt.planar.tolerance},
+                   {"relaxations", opt.relaxations},
+                   {"max_teleports", opt.max_teleports.value_or(-1)},
+                   {"teleport_batch", opt.teleport_batch},
+                   {"teleport_iterations", opt.planar.teleport_iterations},
+                   {"patience", opt.planar.patience},
+                   {"hybrid_tol", opt.hybrid.tolerance},
+                   {"hybrid_patience", opt.hybrid.patience},
+                   {"hybrid_teleport_iterations", opt.hybrid.teleport_iterations},
+                   {"curvature_rings", opt.curvature_rings},
+                   {"max_radius_ratio", opt.fit.max_radius_ratio},
+                   {"max_axis_spread", opt.fit.max_axis_spread},
+                   {"primitives", a.primitives}}},
+      {"regions", result.regions.size()},
+      {"phases", phases},
+      {"regions_by_type", types},
+      {"energy", result.energy},
+      {"energy_per_iteration", result.energy_history},
+      {"iterations", result.iterations},
+      {"converged", result.converged},
+      {"teleports", {{"kept", result.teleports}, {"tried", result.teleports_tried}}},
+      {"projected", {{"vertices", derived.projected.num_vertices()},
+                     {"triangles", derived.projected.num_faces()},
+                     {"error", error_json(derived.projected_error)}}},
+      {"remeshed", {{"target_faces", derived.remesh_options.target_faces},
+                    {"triangles", derived.remeshed.mesh.num_faces()},
+                    {"vertices", derived.remeshed.mesh.num_vertices()},
+                    {"target_reached", derived.remeshed.target_reached},
+                    {"anchors", derived.remeshed.anchors},
+                    {"structure_relaxed", derived.remeshed.structure_relaxed},
+                    {"self_intersecting_triangles", derived.remeshed.self_intersecting},
+                    {"variant", a.remesh_variant},
+                    {"source", derived.remesh_options.source == hvsa::RemeshSource::Input ? "input" : "projected"},
+                    {"placement", derived.remesh_options.placement == hvsa::RemeshPlacement::OnProxies
+                                      ? "proxies" : "quadric"},
+                    {"boundary_factor", derived.remesh_options.boundary_factor},
+                    {"anchor_factor", derived.remesh_options.anchor_factor},
+                    {"boundary_weight", derived.remesh_options.boundary_weight},
+                    {"fit_rounds", derived.remeshed.fit_rounds},
+                    {"fit_power", derived.remesh_options.fit_power},
+                    {"error", error_json(derived.remeshed_error)}}},
+      {"seconds", {{"read", read_seconds},
+                   {"setup", result.timings.setup},
+                   {"seeding", result.timings.seeding},
+                   {"lloyd", result.timings.lloyd},
+                   {"teleport", result.timings.teleport},
+                   {"project", derived.seconds_project},
+                   {"remesh", derived.seconds_remesh},
+                   {"errors", derived.seconds_errors}}}};
+}
+
+std::string mesh_path_of_report(const nlohmann::json& report, const std::string& path) {
+  if (!report.is_object() || !report.contains("mesh") || !report["mesh"].is_object() ||
+      !report["mesh"].contains("path") || !report["mesh"]["path"].is_string())
+    throw InputError(path + ": no \"mesh\": {\"path\": ...} (not written by hvsa approximate?)");
+  // The path as typed is relative to where approximate ran; the absolute one
+  // works from anywhere while the mesh stays where it was.
+  if (report["mesh"].contains("absolute_path") && report["mesh"]["absolute_path"].is_string()) {
+    const std::string absolute = report["mesh"]["absolute_path"].get<std::string>();
+    if (std::filesystem::exists(absolute)) return absolute;
+  }
+  return report["mesh"]["path"].get<std::string>();
+}
+
+}  // namespace hvsa::cli
