@@ -10,6 +10,7 @@ option(HVSA_BUILD_CLI "Build the hvsa command line" ${HVSA_TOP_LEVEL})
 option(HVSA_BUILD_TESTS "Build the GoogleTest suite" ${HVSA_TOP_LEVEL})
 option(HVSA_BUILD_BENCH "Build the benchmarks against CGAL's VSA (slow to compile)" OFF)
 option(HVSA_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(HVSA_BUILD_FUZZ "Build the libFuzzer harnesses in fuzz/ (clang only, see docs/fuzzing.md)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -98,4 +99,8 @@ endif()
 
 if(HVSA_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+
+if(HVSA_BUILD_FUZZ)
+  add_subdirectory(fuzz)
 endif()

@@ -1,0 +1,52 @@
+# libFuzzer harnesses (clang only): see docs/fuzzing.md and scripts/fuzz.sh.
+#
+# The harnesses do not link the `hvsa` target: it would compile the remeshing
+# and distance code (the slowest CGAL translation units), which no harness
+# reaches. Instead two static libraries are built from hvsa's own source list,
+# with the fuzzing and sanitizer instrumentation:
+#   hvsa_fuzz_io      the readers (src/io/) and the mesh basics;
+#   hvsa_fuzz_engine  everything but the readers, distances and remeshing.
+# A harness links only the archive members it needs.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "HVSA_BUILD_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++-14")
+endif()
+
+set(HVSA_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer -g -O1 -DNDEBUG -D_GLIBCXX_ASSERTIONS)
+
+get_target_property(hvsa_sources hvsa SOURCES)
+set(io_sources)
+set(engine_sources)
+foreach(source IN LISTS hvsa_sources)
+  set(file ${PROJECT_SOURCE_DIR}/${source})
+  if(source MATCHES "(^|/)io/" OR source MATCHES "(^|/)mesh\\.cpp$")
+    list(APPEND io_sources ${file})
+  endif()
+  if(NOT source MATCHES "(^|/)io/|(^|/)io_|distance|approximation/")
+    list(APPEND engine_sources ${file})
+  endif()
+endforeach()
+
+function(hvsa_fuzz_library name)
+  add_library(${name} STATIC ${ARGN})
+  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(${name} PUBLIC Eigen3::Eigen CGAL::CGAL TBB::tbb)
+  target_compile_options(${name} PRIVATE ${HVSA_FUZZ_FLAGS} -fsanitize=fuzzer-no-link)
+endfunction()
+hvsa_fuzz_library(hvsa_fuzz_io ${io_sources})
+hvsa_fuzz_library(hvsa_fuzz_engine ${engine_sources})
+
+# hvsa_fuzzer(NAME LIBRARY): fuzz_NAME from NAME.cpp.
+function(hvsa_fuzzer name library)
+  add_executable(fuzz_${name} ${name}.cpp ${ARGN})
+  target_include_directories(fuzz_${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(fuzz_${name} PRIVATE ${library})
+  target_compile_options(fuzz_${name} PRIVATE ${HVSA_FUZZ_FLAGS} -fsanitize=fuzzer ${HVSA_WARNINGS})
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  set_property(GLOBAL APPEND PROPERTY HVSA_FUZZERS fuzz_${name})
+endfunction()
+
+hvsa_fuzzer(approximate hvsa_fuzz_engine)
+
+get_property(fuzzers GLOBAL PROPERTY HVSA_FUZZERS)
+add_custom_target(fuzzers DEPENDS ${fuzzers})
