@@ -49,8 +49,17 @@ add_library(hvsa
   src/seeding.cpp
   src/hybrid_vsa.cpp
   src/approximate.cpp
-  src/io_read.cpp
-  src/io_write.cpp
+  src/io/format.cpp
+  src/io/guard.cpp
+  src/io/off_guard.cpp
+  src/io/obj_guard.cpp
+  src/io/ply_guard.cpp
+  src/io/stl_guard.cpp
+  src/io/read_soup.cpp
+  src/io/soup.cpp
+  src/io/read_mesh.cpp
+  src/io/atomic_write.cpp
+  src/io/write_ply.cpp
   src/projection.cpp
   src/approximation/edge_collapse.cpp
   src/approximation/fit_to_input.cpp
@@ -77,6 +86,7 @@ if(HVSA_BUILD_CLI)
     apps/hvsa/approximation_files.cpp
     apps/hvsa/render.cpp
     apps/hvsa/png_image.cpp
+    apps/hvsa/atomic_file.cpp
   )
   set_target_properties(hvsa_cli PROPERTIES OUTPUT_NAME hvsa)
   target_link_libraries(hvsa_cli PRIVATE hvsa CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -47,7 +47,7 @@ add_dependencies(cli_test hvsa_cli)
 # The renderer is part of the CLI, not of the library: its sources are
 # compiled in here.
 hvsa_test(render_test support/shapes.cpp ${PROJECT_SOURCE_DIR}/apps/hvsa/render.cpp
-          ${PROJECT_SOURCE_DIR}/apps/hvsa/png_image.cpp)
+          ${PROJECT_SOURCE_DIR}/apps/hvsa/png_image.cpp ${PROJECT_SOURCE_DIR}/apps/hvsa/atomic_file.cpp)
 target_include_directories(render_test PRIVATE ${PROJECT_SOURCE_DIR}/apps/hvsa ${OSMESA_INCLUDE_DIR})
 target_link_libraries(render_test PRIVATE ${OSMESA_LIBRARY} PNG::PNG)
 add_dependencies(render_test hvsa_cli)

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "atomic_file.h"
 #include "commands.h"
 #include "hvsa/distance.h"
 #include "hvsa/errors.h"

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "approximation_files.h"
+#include "atomic_file.h"
 #include "commands.h"
 #include "hvsa/errors.h"
 #include "hvsa/io.h"

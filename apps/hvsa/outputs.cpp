@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "atomic_file.h"
 #include "hvsa/face_data.h"
 #include "hvsa/io.h"
 

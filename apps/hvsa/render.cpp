@@ -9,6 +9,7 @@
 #include <cstring>
 #include <limits>
 
+#include "atomic_file.h"
 #include "hvsa/errors.h"
 #include "hvsa/io.h"
 #include "png_image.h"

@@ -1,15 +1,15 @@
+#include "atomic_file.h"
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <unistd.h>
 
 #include "hvsa/errors.h"
-#include "hvsa/io.h"
 
-namespace hvsa {
+namespace hvsa::cli {
 
 namespace {
 // Devices, FIFOs and terminals (-o /dev/stdout, -o /dev/null) are written
@@ -58,28 +58,4 @@ void write_file_atomically(const std::string& given, const std::string& content)
   }
 }
 
-void write_colored_ply(const std::string& path, const Mesh& mesh,
-                       const std::vector<std::array<std::uint8_t, 3>>& face_colors) {
-  // A plain PLY writer: CGAL's writers need a manifold Surface_mesh, and a
-  // segmentation must show non-manifold input as it is.
-  std::ostringstream out(std::ios::binary);
-  out << "ply\nformat binary_little_endian 1.0\ncomment written by hvsa\n"
-      << "element vertex " << mesh.positions.size() << "\n"
-      << "property double x\nproperty double y\nproperty double z\n"
-      << "element face " << mesh.triangles.size() << "\n"
-      << "property list uchar int vertex_indices\n"
-      << "property uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n";
-  static_assert(sizeof(double) == 8 && sizeof(int) == 4);
-  auto put = [&](const void* p, std::size_t n) { out.write(static_cast<const char*>(p), n); };
-  for (const auto& p : mesh.positions) put(p.data(), 3 * sizeof(double));
-  for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
-    const std::uint8_t three = 3;
-    put(&three, 1);
-    put(mesh.triangles[f].data(), 3 * sizeof(int));
-    const auto c = f < face_colors.size() ? face_colors[f] : std::array<std::uint8_t, 3>{200, 200, 200};
-    put(c.data(), 3);
-  }
-  write_file_atomically(path, out.str());
-}
-
-}  // namespace hvsa
+}  // namespace hvsa::cli
