@@ -36,9 +36,10 @@ endfunction()
 hvsa_fuzz_library(hvsa_fuzz_io ${io_sources})
 hvsa_fuzz_library(hvsa_fuzz_engine ${engine_sources})
 
-# hvsa_fuzzer(NAME LIBRARY): fuzz_NAME from NAME.cpp.
-function(hvsa_fuzzer name library)
-  add_executable(fuzz_${name} ${name}.cpp ${ARGN})
+# hvsa_fuzzer(NAME SOURCE LIBRARY [DEFINITIONS...]): the harness fuzz_NAME.
+function(hvsa_fuzzer name source library)
+  add_executable(fuzz_${name} ${source})
+  target_compile_definitions(fuzz_${name} PRIVATE ${ARGN})
   target_include_directories(fuzz_${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(fuzz_${name} PRIVATE ${library})
   target_compile_options(fuzz_${name} PRIVATE ${HVSA_FUZZ_FLAGS} -fsanitize=fuzzer ${HVSA_WARNINGS})
@@ -46,7 +47,11 @@ function(hvsa_fuzzer name library)
   set_property(GLOBAL APPEND PROPERTY HVSA_FUZZERS fuzz_${name})
 endfunction()
 
-hvsa_fuzzer(approximate hvsa_fuzz_engine)
+hvsa_fuzzer(approximate approximate.cpp hvsa_fuzz_engine)
+# One reader harness per format and encoding, from one source (reader_inputs.h).
+foreach(reader off obj ply_ascii ply_binary stl_ascii stl_binary)
+  hvsa_fuzzer(read_${reader} read.cpp hvsa_fuzz_io HVSA_FUZZ_READER=${reader})
+endforeach()
 
 get_property(fuzzers GLOBAL PROPERTY HVSA_FUZZERS)
 add_custom_target(fuzzers DEPENDS ${fuzzers})

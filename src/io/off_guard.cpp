@@ -168,7 +168,6 @@ void prepare_off(std::string& text) {
   if (keyword.size() < 3) return;
   const std::string_view prefix = keyword.substr(0, keyword.size() - 3);
   if (tokens.size() > 1 && tokens[1] == "BINARY") return;  // colours are binary floats there
-  if (prefix.find('n') != std::string_view::npos) return;
   // Where CGAL's header parser looks for the C: after an optional ST.
   const std::size_t c = prefix.substr(0, 2) == "ST" ? 2 : 0;
   if (c >= prefix.size() || prefix[c] != 'C') return;

@@ -10,6 +10,7 @@
 #include <exception>
 #include <new>
 #include <sstream>
+#include <string>
 #include <utility>
 
 namespace hvsa::io {
@@ -21,7 +22,24 @@ bool off_header_is_plausible(std::istream& in, std::size_t size) {
   // Each vertex takes at least 5 bytes ("0 0 0" or 12 in binary), each face at
   // least 2 ("0\n"); CGAL resizes its arrays to the announced counts up front.
   const std::size_t nv = header.size_of_vertices(), nf = header.size_of_facets();
-  return nv <= size && nf <= size && 5 * nv + 2 * nf <= size + 1;
+  if (!(nv <= size && nf <= size && 5 * nv + 2 * nf <= size + 1)) return false;
+  // An ASCII nOFF file is not scanned line by line (scan_off): CGAL casts the
+  // first number of each face line, read as a double, to std::size_t, which
+  // is undefined for a negative or huge value. The lines are found the way
+  // CGAL's scanner finds them (comments skipped, one vertex or face a line).
+  if (header.n_dimensional() && !header.binary()) {
+    std::string line;
+    for (std::size_t k = 0; k < nv + nf; ++k) {
+      in >> CGAL::skip_comment_OFF;
+      if (!std::getline(in, line)) return true;  // CGAL fails by itself
+      if (k < nv) continue;
+      std::istringstream entries(line.substr(0, line.find('#')));
+      double count = 0;
+      if (!(entries >> count)) return true;
+      if (!(count > -1.0 && count < 0x1p64)) return false;
+    }
+  }
+  return true;
 }
 
 std::string format_index(std::size_t index) {
