@@ -11,8 +11,15 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "HVSA_BUILD_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++-14")
 endif()
 
-set(HVSA_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined
-    -fno-omit-frame-pointer -g -O1 -DNDEBUG -D_GLIBCXX_ASSERTIONS)
+option(HVSA_FUZZ_COVERAGE "Harnesses with clang source coverage instead of sanitizers (docs/fuzzing.md)" OFF)
+if(HVSA_FUZZ_COVERAGE)
+  set(HVSA_FUZZ_FLAGS -fprofile-instr-generate -fcoverage-mapping -g -O1 -DNDEBUG)
+  set(HVSA_FUZZ_LINK -fsanitize=fuzzer -fprofile-instr-generate)
+else()
+  set(HVSA_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined
+      -fno-omit-frame-pointer -g -O1 -DNDEBUG -D_GLIBCXX_ASSERTIONS)
+  set(HVSA_FUZZ_LINK -fsanitize=fuzzer,address,undefined)
+endif()
 
 get_target_property(hvsa_sources hvsa SOURCES)
 set(io_sources)
@@ -43,7 +50,7 @@ function(hvsa_fuzzer name source library)
   target_include_directories(fuzz_${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(fuzz_${name} PRIVATE ${library})
   target_compile_options(fuzz_${name} PRIVATE ${HVSA_FUZZ_FLAGS} -fsanitize=fuzzer ${HVSA_WARNINGS})
-  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(fuzz_${name} PRIVATE ${HVSA_FUZZ_LINK})
   set_property(GLOBAL APPEND PROPERTY HVSA_FUZZERS fuzz_${name})
 endfunction()
 

@@ -6,7 +6,8 @@ cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake libcgal-dev libcgal-demo libeigen3-dev libcli11-dev
           nlohmann-json3-dev libgtest-dev libbenchmark-dev libtbb-dev libgmp-dev libmpfr-dev
-          libboost-dev libosmesa6-dev libpng-dev)
+          libboost-dev libosmesa6-dev libpng-dev
+          clang-14 libclang-rt-14-dev llvm-14)  # the last three for scripts/fuzz.sh (libFuzzer is in libclang-rt)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "ok installed" || missing+=("$p")

@@ -16,3 +16,5 @@ cmake --build build/asan -j "$jobs"
 # and reach no code the other tests do not; the Release run has them.
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir build/asan --output-on-failure -j "$jobs" -LE slow
+echo "== Fuzz smoke run (libFuzzer, 20 s per harness; docs/fuzzing.md)" >&2
+bash scripts/fuzz.sh 20
