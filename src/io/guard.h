@@ -82,11 +82,13 @@ constexpr long long max_off_edges = 1LL << 29;
 bool off_counts_are_sane(std::string_view text);
 /// Every line of an ASCII OFF file (a binary OFF is skipped).
 std::optional<Problem> scan_off(std::string_view text);
-/// After scan_off: an ASCII OFF with colours ("COFF", "STCOFF", ...) loses the
-/// C of its keyword (same length, same lines), so that CGAL ignores the
-/// colours. hvsa drops them anyway, and CGAL 5.5 converts out-of-range colour
-/// values to unsigned char (undefined behaviour), looks up negative colour
-/// map indices out of bounds and reads colour entries past the end of a line.
+/// After scan_off: an ASCII OFF with textures or colours ("STOFF", "COFF",
+/// "STCNOFF", ...) loses the ST and the C of its keyword (padded with spaces:
+/// same length, same lines), so that CGAL reads neither. hvsa drops them
+/// anyway, and CGAL 5.5 converts out-of-range colour values to unsigned char
+/// (undefined behaviour), indexes its colour map with negative values, and
+/// reads texture coordinates at an index computed from uninitialized members
+/// (no C) or past the end of the line.
 void prepare_off(std::string& text);
 
 // OBJ (obj_guard.cpp).

@@ -167,13 +167,15 @@ void prepare_off(std::string& text) {
   const std::string_view keyword = tokens[0];
   if (keyword.size() < 3) return;
   const std::string_view prefix = keyword.substr(0, keyword.size() - 3);
-  if (tokens.size() > 1 && tokens[1] == "BINARY") return;  // colours are binary floats there
-  // Where CGAL's header parser looks for the C: after an optional ST.
-  const std::size_t c = prefix.substr(0, 2) == "ST" ? 2 : 0;
-  if (c >= prefix.size() || prefix[c] != 'C') return;
+  if (tokens.size() > 1 && tokens[1] == "BINARY") return;  // colours and textures are binary floats there
+  // What CGAL's header parser reads as textures and colours: a leading ST,
+  // then a C.
+  std::size_t drop = prefix.substr(0, 2) == "ST" ? 2 : 0;
+  if (drop < prefix.size() && prefix[drop] == 'C') ++drop;
+  if (drop == 0) return;
   const std::size_t at = static_cast<std::size_t>(keyword.data() - text.data());
-  text.erase(at + c, 1);
-  text.insert(at + keyword.size() - 1, " ");
+  text.erase(at, drop);
+  text.insert(at + keyword.size() - drop, drop, ' ');
 }
 
 }  // namespace hvsa::io
