@@ -10,6 +10,7 @@ option(HVSA_BUILD_CLI "Build the hvsa command line" ${HVSA_TOP_LEVEL})
 option(HVSA_BUILD_TESTS "Build the GoogleTest suite" ${HVSA_TOP_LEVEL})
 option(HVSA_BUILD_BENCH "Build the benchmarks against CGAL's VSA (slow to compile)" OFF)
 option(HVSA_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(HVSA_BUILD_FUZZ "Build the libFuzzer harnesses in fuzz/ (clang only, see docs/fuzzing.md)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -38,8 +39,17 @@ add_library(hvsa
   src/mesh/face_adjacency.cpp
   src/mesh/curvature.cpp
   # Reading and writing meshes
-  src/io_read.cpp
-  src/io_write.cpp
+  src/io/format.cpp
+  src/io/guard.cpp
+  src/io/off_guard.cpp
+  src/io/obj_guard.cpp
+  src/io/ply_guard.cpp
+  src/io/stl_guard.cpp
+  src/io/read_soup.cpp
+  src/io/soup.cpp
+  src/io/read_mesh.cpp
+  src/io/atomic_write.cpp
+  src/io/write_ply.cpp
   # Proxy types (paper §2, §3.1-3.3): geometry, metrics, fits
   src/proxies/proxy_types.cpp
   src/proxies/proxy.cpp
@@ -93,6 +103,7 @@ if(HVSA_BUILD_CLI)
     apps/hvsa/report_file.cpp
     apps/hvsa/render.cpp
     apps/hvsa/png_image.cpp
+    apps/hvsa/atomic_file.cpp
   )
   set_target_properties(hvsa_cli PROPERTIES OUTPUT_NAME hvsa)
   target_link_libraries(hvsa_cli PRIVATE hvsa CLI11::CLI11 nlohmann_json::nlohmann_json)
@@ -115,4 +126,8 @@ endif()
 
 if(HVSA_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+
+if(HVSA_BUILD_FUZZ)
+  add_subdirectory(fuzz)
 endif()

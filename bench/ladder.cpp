@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "hvsa/io.h"
+#include "text_file.h"
 
 namespace bench {
 
@@ -149,7 +150,7 @@ void write_off(const std::string& path, const hvsa::Mesh& mesh) {
     put(t[2]);
     s += '\n';
   }
-  hvsa::write_file_atomically(path, s);
+  bench::write_text_file(path, s);
 }
 
 }  // namespace bench

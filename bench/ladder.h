@@ -32,7 +32,7 @@ hvsa::Mesh add_gaussian_noise(const hvsa::Mesh& mesh, double sigma_relative = 1e
 hvsa::Mesh two_components(const hvsa::Mesh& mesh, double gap_relative = 0.25);
 
 /// ASCII OFF, coordinates in shortest round-trip form; written through
-/// hvsa::write_file_atomically. \throw hvsa::InputError on failure.
+/// bench::write_text_file. \throw std::runtime_error on failure.
 void write_off(const std::string& path, const hvsa::Mesh& mesh);
 
 }  // namespace bench

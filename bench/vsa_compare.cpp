@@ -35,6 +35,7 @@
 #include <vector>
 
 #include "hvsa/hvsa.h"
+#include "text_file.h"
 
 #ifndef HVSA_BENCH_CGAL_MESHES
 #define HVSA_BENCH_CGAL_MESHES "data/cgal/data/meshes"
@@ -720,7 +721,7 @@ int main(int argc, char** argv) {
   std::cout << text << std::flush;
   if (!config.output.empty()) {
     try {
-      hvsa::write_file_atomically(config.output, text);
+      bench::write_text_file(config.output, text);
     } catch (const std::exception& e) {
       std::cerr << "vsa_compare: " << e.what() << "\n";
       return 1;

@@ -35,6 +35,10 @@ hvsa_test(hybrid_test support/shapes.cpp support/meshes.cpp LABELS slow)
 hvsa_test(determinism_test support/shapes.cpp)
 target_link_libraries(determinism_test PRIVATE TBB::tbb)
 hvsa_test(io_test)
+# Crash inputs of the fuzzers (fuzz/regressions), replayed with gcc.
+hvsa_test(io_regression_test)
+target_include_directories(io_regression_test PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
+target_compile_definitions(io_regression_test PRIVATE HVSA_FUZZ_REGRESSIONS="${PROJECT_SOURCE_DIR}/fuzz/regressions")
 hvsa_test(distance_test support/shapes.cpp)
 hvsa_test(remesh_test support/shapes.cpp support/cad_shapes.cpp)
 hvsa_test(remesh_structure_test support/shapes.cpp support/cad_shapes.cpp)
@@ -49,7 +53,7 @@ add_dependencies(cli_test hvsa_cli)
 # The renderer is part of the CLI, not of the library: its sources are
 # compiled in here.
 hvsa_test(render_test support/shapes.cpp ${PROJECT_SOURCE_DIR}/apps/hvsa/render.cpp
-          ${PROJECT_SOURCE_DIR}/apps/hvsa/png_image.cpp)
+          ${PROJECT_SOURCE_DIR}/apps/hvsa/png_image.cpp ${PROJECT_SOURCE_DIR}/apps/hvsa/atomic_file.cpp)
 target_include_directories(render_test PRIVATE ${PROJECT_SOURCE_DIR}/apps/hvsa ${OSMESA_INCLUDE_DIR})
 target_link_libraries(render_test PRIVATE ${OSMESA_LIBRARY} PNG::PNG)
 add_dependencies(render_test hvsa_cli)

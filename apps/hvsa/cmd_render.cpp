@@ -12,6 +12,7 @@
 #include "labels_file.h"
 #include "proxies_file.h"
 #include "report_file.h"
+#include "atomic_file.h"
 #include "commands.h"
 #include "hvsa/errors.h"
 #include "hvsa/io.h"

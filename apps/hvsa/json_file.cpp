@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "hvsa/errors.h"
-#include "hvsa/io.h"
+#include "atomic_file.h"
 
 namespace hvsa::cli {
 

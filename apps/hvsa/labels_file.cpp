@@ -4,7 +4,7 @@
 #include <string_view>
 
 #include "hvsa/errors.h"
-#include "hvsa/io.h"
+#include "atomic_file.h"
 #include "json_file.h"
 
 namespace hvsa::cli {
