@@ -251,6 +251,23 @@ CLI::Validator choice(const std::map<std::string, Enum>& names) {
       "{" + list + "}");
 }
 
+// A value option with its check and its default shown.
+template <class T>
+CLI::Option* add_value(CLI::App* app, const std::string& flag, T& target, const std::string& help,
+                       const CLI::Validator& check) {
+  return app->add_option(flag, target, help)->check(check)->capture_default_str();
+}
+
+// An enum option: one of `names`, shown as TEXT:{...}=default.
+template <class Enum>
+CLI::Option* add_choice(CLI::App* app, const std::string& flag, Enum& target,
+                        const std::map<std::string, Enum>& names, const std::string& help) {
+  std::string shown;
+  for (const auto& [name, value] : names)
+    if (value == target) shown = name;
+  return app->add_option(flag, target, help)->transform(choice(names))->type_name("TEXT")->default_str(shown);
+}
+
 Command add_approximate_command(CLI::App& parent) {
   auto args = std::make_shared<ApproximateArgs>();
   ApproximateArgs& a = *args;
@@ -267,37 +284,31 @@ Command add_approximate_command(CLI::App& parent) {
       ->required()
       ->check(at_least(1));
   approx->add_option("-o,--output", a.outdir, "Output directory (created if needed)")->required();
-  approx->add_option("--metric", o.metric,
+  add_choice(approx, "--metric", o.metric,
+             std::map<std::string, hvsa::Metric>{
+          {"l21", hvsa::Metric::L21}, {"l2", hvsa::Metric::L2}},
                      "Error metric: l21 (normal deviation, CSAD04 L2,1; default) or l2 "
-                     "(squared distance)")
-      ->transform(choice(std::map<std::string, hvsa::Metric>{
-          {"l21", hvsa::Metric::L21}, {"l2", hvsa::Metric::L2}}))
-      ->type_name("TEXT")
-      ->default_str("l21");
-  approx->add_option("--seeding", o.seeding,
-                     "Initial seeds: hierarchical (proxies doubled each round where the error "
-                     "is; default, fast), farthest (one at a time at the worst face; slower) "
-                     "or random")
-      ->transform(choice(std::map<std::string, hvsa::Seeding>{
+                     "(squared distance)");
+  add_choice(approx, "--seeding", o.seeding,
+             std::map<std::string, hvsa::Seeding>{
           {"hierarchical", hvsa::Seeding::Hierarchical},
           {"farthest", hvsa::Seeding::Farthest},
-          {"random", hvsa::Seeding::Random}}))
-      ->type_name("TEXT")
-      ->default_str("hierarchical");
-  approx->add_option("--seed", o.seed, "Seed of every random choice (same seed, same output)")
-      ->check(uint64_seed())
-      ->capture_default_str();
+          {"random", hvsa::Seeding::Random}},
+                     "Initial seeds: hierarchical (proxies doubled each round where the error "
+                     "is; default, fast), farthest (one at a time at the worst face; slower) "
+                     "or random");
+  add_value(approx, "--seed", o.seed, "Seed of every random choice (same seed, same output)",
+            uint64_seed());
   // One cap for every phase.
   approx->add_option_function<int>(
             "--max-iters", [&o](int n) { o.planar.max_iterations = o.hybrid.max_iterations = n; },
             "Maximum Lloyd iterations per phase")
       ->check(at_least(1))
       ->default_str(std::to_string(o.planar.max_iterations));
-  approx->add_option("--tol", o.planar.tolerance,
+  add_value(approx, "--tol", o.planar.tolerance,
                      "Stop when the relative energy change between two iterations is at most "
-                     "this")
-      ->check(finite_non_negative())
-      ->capture_default_str();
+                     "this",
+            finite_non_negative());
   approx->add_option("--teleports", a.teleports,
                      "Teleport attempts after convergence in each phase: all (up to k) or a count "
                      "(0: none)")
@@ -309,25 +320,21 @@ Command add_approximate_command(CLI::App& parent) {
                      "when a batch fails (0: one at a time)")
       ->check(at_least(0))
       ->capture_default_str();
-  approx->add_option("--relaxations", o.relaxations,
-                     "Lloyd iterations after each seeding round")
-      ->check(at_least(0))
-      ->capture_default_str();
+  add_value(approx, "--relaxations", o.relaxations,
+                     "Lloyd iterations after each seeding round",
+            at_least(0));
   approx->add_option("--teleport-iters", o.planar.teleport_iterations,
                      "Lloyd iterations run after a teleport before it is judged")
       ->check(at_least(1))
       ->capture_default_str();
-  approx->add_option("--patience", o.planar.patience,
+  add_value(approx, "--patience", o.planar.patience,
                      "Lloyd steps without a new lowest energy tried before stopping (flooding is "
-                     "greedy; the best partition is kept)")
-      ->check(at_least(0))
-      ->capture_default_str();
-  approx->add_option("--hybrid-tol", o.hybrid.tolerance, "--tol for the phases with spheres, cylinders, blends")
-      ->check(finite_non_negative())
-      ->capture_default_str();
-  approx->add_option("--hybrid-patience", o.hybrid.patience, "--patience for those phases")
-      ->check(at_least(0))
-      ->capture_default_str();
+                     "greedy; the best partition is kept)",
+            at_least(0));
+  add_value(approx, "--hybrid-tol", o.hybrid.tolerance, "--tol for the phases with spheres, cylinders, blends",
+            finite_non_negative());
+  add_value(approx, "--hybrid-patience", o.hybrid.patience, "--patience for those phases",
+            at_least(0));
   approx->add_option("--hybrid-teleport-iters", o.hybrid.teleport_iterations,
                      "--teleport-iters for those phases")
       ->check(at_least(1))
@@ -363,20 +370,16 @@ Command add_approximate_command(CLI::App& parent) {
       ->transform(CLI::Validator([](std::string& v) { return count_or("--faces", "auto", "0", 1, v); },
                                  "auto|N"))
       ->capture_default_str();
-  approx->add_option("--remesh-from", a.remesh.source,
-                     "Decimate the input, or the projected mesh (vertices on their proxies)")
-      ->transform(choice(std::map<std::string, hvsa::RemeshSource>{
-          {"input", hvsa::RemeshSource::Input}, {"projected", hvsa::RemeshSource::Projected}}))
-      ->type_name("TEXT")
-      ->default_str("input");
-  approx->add_option("--remesh-placement", a.remesh.placement,
+  add_choice(approx, "--remesh-from", a.remesh.source,
+             std::map<std::string, hvsa::RemeshSource>{
+          {"input", hvsa::RemeshSource::Input}, {"projected", hvsa::RemeshSource::Projected}},
+                     "Decimate the input, or the projected mesh (vertices on their proxies)");
+  add_choice(approx, "--remesh-placement", a.remesh.placement,
+             std::map<std::string, hvsa::RemeshPlacement>{
+          {"quadric", hvsa::RemeshPlacement::Quadric}, {"proxies", hvsa::RemeshPlacement::OnProxies}},
                      "Where a collapse puts its vertex: quadric (the QEM optimum) or proxies (that "
                      "optimum moved onto the region's proxy, or onto both proxies of a boundary, "
-                     "when that costs at most 4 times its quadric error)")
-      ->transform(choice(std::map<std::string, hvsa::RemeshPlacement>{
-          {"quadric", hvsa::RemeshPlacement::Quadric}, {"proxies", hvsa::RemeshPlacement::OnProxies}}))
-      ->type_name("TEXT")
-      ->default_str("quadric");
+                     "when that costs at most 4 times its quadric error)");
   approx->add_option("--boundary-factor", a.remesh.boundary_factor,
                      "Cost factor F of moving a region-boundary vertex (the paper: 100)")
       ->check(finite_above(0))
@@ -401,11 +404,10 @@ Command add_approximate_command(CLI::App& parent) {
                      "--fit-rounds and --fit-power)")
       ->check(CLI::IsMember({"default", "paper"}))
       ->capture_default_str();
-  approx->add_option("--error-samples", a.distance.samples,
+  add_value(approx, "--error-samples", a.distance.samples,
                      "Points sampled per surface to measure the Hausdorff and RMS errors of "
-                     "projected.ply and remeshed.ply against the input in report.json (0: skip)")
-      ->check(between(0, 100000000))
-      ->capture_default_str();
+                     "projected.ply and remeshed.ply against the input in report.json (0: skip)",
+            between(0, 100000000));
   approx->add_flag("-q,--quiet", a.quiet, "No progress or summary on stderr");
 
   return {approx, [args] { return run_approximate(*args); }};
