@@ -109,6 +109,25 @@ TEST_F(Cli, HelpExplainsEveryOption) {
 }
 
 
+// --teleports all and --faces auto replaced the sentinels -1 and 0, which
+// still work for one version, with a warning; the results are the same.
+TEST_F(Cli, OldSpellingsOfAllAndAutoWarnAndGiveTheSameResult) {
+  const std::string mesh = cube_off();
+  const RunResult old = run("approximate " + mesh + " -k 9 --teleports -1 --faces 0 -q -o " + (dir_ / "old").string());
+  ASSERT_EQ(old.code, 0) << old.err;
+  EXPECT_NE(old.err.find("--teleports -1 is deprecated, write --teleports all"), std::string::npos) << old.err;
+  EXPECT_NE(old.err.find("--faces 0 is deprecated, write --faces auto"), std::string::npos) << old.err;
+  const RunResult now = run("approximate " + mesh + " -k 9 --teleports all --faces auto -q -o " + (dir_ / "new").string());
+  ASSERT_EQ(now.code, 0) << now.err;
+  EXPECT_EQ(now.err, "");
+  for (const char* f : {"labels.txt", "proxies.json", "remeshed.ply"})
+    EXPECT_EQ(read_all(dir_ / "old" / f), read_all(dir_ / "new" / f)) << f;
+  const RunResult none = run("approximate " + mesh + " -k 9 --teleports 0 --faces 24 -q -o " + (dir_ / "none").string());
+  ASSERT_EQ(none.code, 0) << none.err;
+  EXPECT_NE(read_all(dir_ / "none" / "report.json").find("\"max_teleports\": 0"), std::string::npos);
+  EXPECT_NE(read_all(dir_ / "none" / "report.json").find("\"target_faces\": 24"), std::string::npos);
+}
+
 TEST_F(Cli, UsageErrorsExitTwoWithOneLine) {
   const std::string mesh = cube_off(), out = (dir_ / "out").string();
   const std::vector<Case> cases = {
@@ -139,6 +158,10 @@ TEST_F(Cli, UsageErrorsExitTwoWithOneLine) {
       {"approximate MESH -k 6 -o OUT --seed 99999999999999999999", "larger"},
       {"transmogrify", "unknown command 'transmogrify'"},
       {"approximate MESH -k 2147483648 -o OUT", "at most 2147483647"},
+      {"approximate MESH -k 6 -o OUT --teleports some", "all or a whole number"},
+      {"approximate MESH -k 6 -o OUT --teleports -2", "all or a whole number >= 0"},
+      {"approximate MESH -k 6 -o OUT --faces 0.5", "auto or a whole number >= 1"},
+      {"approximate MESH -k 6 -o OUT --metric 1", "'1' is not one of {l2,l21}"},
   };
   expect_errors(cases, 2, {{"MESH", mesh}, {"OUT", out}}, out);
 }

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <string>
+#include <stdexcept>
 
 #include "hvsa/approximate.h"
 #include "hvsa/distance.h"
@@ -251,6 +252,57 @@ TEST(Regression, KCountsInputPolygons_8b7eea0) {
   const Options o = planar(6);
   const Result r = approximate(m, o);
   test::expect_partition_invariants(m, r, o);
+}
+
+// The stepwise engine read an empty label vector when a step came before
+// initialize_seeds(); now every step checks its precondition.
+TEST(Regression, HybridVsaStepsNeedTheSeedsFirst) {
+  const Mesh cube = test::cube(2);
+  HybridVsa vsa(cube, planar(6));
+  EXPECT_THROW(vsa.step(), std::logic_error);
+  EXPECT_THROW(vsa.run_to_convergence(5), std::logic_error);
+  EXPECT_THROW(vsa.teleport(), std::logic_error);
+  EXPECT_THROW(vsa.set_phase(1), std::logic_error);
+  EXPECT_THROW(vsa.result(), std::logic_error);
+  vsa.initialize_seeds();
+  EXPECT_THROW(vsa.initialize_seeds(), std::logic_error);
+  EXPECT_NO_THROW(vsa.step());
+  EXPECT_EQ(vsa.result().regions.size(), 6u);
+}
+
+// Library errors name the option's field, never a command-line flag.
+TEST(Regression, OptionErrorsNameTheFieldNotAFlag) {
+  auto message = [](const Options& o) {
+    try {
+      validate(o);
+    } catch (const UsageError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  Options o;
+  o.hybrid.max_iterations = 0;
+  EXPECT_EQ(message(o), "hybrid.max_iterations must be at least 1 (got 0)");
+  o = Options{};
+  o.planar.tolerance = -1;
+  EXPECT_EQ(message(o), "planar.tolerance must be a finite number >= 0");
+  o = Options{};
+  o.max_teleports = -1;
+  EXPECT_EQ(message(o), "max_teleports must be >= 0");
+  EXPECT_EQ(message(Options{}), "");
+  // k below the number of components: the message gives the bound in words.
+  Mesh two = test::cube(1);
+  const std::size_t nv = two.positions.size();
+  Mesh other = test::cube(1);
+  for (auto& p : other.positions) two.positions.push_back(p + Eigen::Vector3d(5, 0, 0));
+  for (auto t : other.triangles) two.triangles.push_back({t[0] + int(nv), t[1] + int(nv), t[2] + int(nv)});
+  try {
+    approximate(two, planar(1));
+    ADD_FAILURE() << "k = 1 on two components was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("k must be at least 2"), std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.what()).find("-k"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
