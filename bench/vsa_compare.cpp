@@ -35,6 +35,8 @@
 #include <vector>
 
 #include "hvsa/hvsa.h"
+#include "mesh/face_data.h"
+#include "proxies/plane.h"
 #include "text_file.h"
 
 #ifndef HVSA_BENCH_CGAL_MESHES
