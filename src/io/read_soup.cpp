@@ -24,8 +24,8 @@ bool off_header_is_plausible(std::istream& in, std::size_t size) {
   const std::size_t nv = header.size_of_vertices(), nf = header.size_of_facets();
   if (!(nv <= size && nf <= size && 5 * nv + 2 * nf <= size + 1)) return false;
   // An ASCII nOFF file is not scanned line by line (scan_off): CGAL casts the
-  // first number of each face line, read as a double, to std::size_t, which
-  // is undefined for a negative or huge value. The lines are found the way
+  // numbers of each face line (size, vertex indices), read as doubles, to
+  // std::size_t, which is undefined for a negative or huge value. The lines are found the way
   // CGAL's scanner finds them (comments skipped, one vertex or face a line).
   if (header.n_dimensional() && !header.binary()) {
     std::string line;
@@ -37,6 +37,10 @@ bool off_header_is_plausible(std::istream& in, std::size_t size) {
       double count = 0;
       if (!(entries >> count)) return true;
       if (!(count > -1.0 && count < 0x1p64)) return false;
+      // ... and the vertex indices that follow, likewise.
+      double index = 0;
+      for (double i = 0; i < count && entries >> index; ++i)
+        if (!(index > -1.0 && index < 0x1p64)) return false;
     }
   }
   return true;
