@@ -173,6 +173,12 @@ void prepare_off(std::string& text) {
   std::size_t drop = prefix.substr(0, 2) == "ST" ? 2 : 0;
   if (drop < prefix.size() && prefix[drop] == 'C') ++drop;
   if (drop == 0) return;
+  // Only a keyword CGAL accepts ([ST][C][N][4][n]OFF) is changed: "CCnOFF"
+  // must not become "CnOFF".
+  std::string_view rest = prefix.substr(drop);
+  for (const char flag : {'N', '4', 'n'})
+    if (!rest.empty() && rest.front() == flag) rest.remove_prefix(1);
+  if (!rest.empty()) return;
   const std::size_t at = static_cast<std::size_t>(keyword.data() - text.data());
   text.erase(at, drop);
   text.insert(at + keyword.size() - drop, drop, ' ');
