@@ -48,7 +48,6 @@ add_library(hvsa
   src/io/read_soup.cpp
   src/io/soup.cpp
   src/io/read_mesh.cpp
-  src/io/atomic_write.cpp
   src/io/write_ply.cpp
   # Proxy types (paper §2, §3.1-3.3): geometry, metrics, fits
   src/proxies/proxy_types.cpp

@@ -15,6 +15,7 @@
 #include "hvsa/projection.h"
 #include "hvsa/remesh.h"
 #include "hvsa/errors.h"
+#include "atomic_file.h"
 #include "hvsa/io.h"
 #include "commands.h"
 #include "json_file.h"
@@ -205,8 +206,8 @@ void write_outputs(const ApproximateArgs& a, const hvsa::Options& opt, const hvs
     for (int r : derived.remeshed.face_region)
       colors.push_back(a.color_by == "type" ? hvsa::type_colour(type_of(result.regions[r].proxy))
                                             : hvsa::cli::region_color(r));
-    hvsa::write_colored_ply((fs::path(a.outdir) / "remeshed.ply").string(), derived.remeshed.mesh,
-                            colors);
+    write_file_atomically((fs::path(a.outdir) / "remeshed.ply").string(), hvsa::colored_ply(derived.remeshed.mesh,
+                                                                     colors));
   }
 
   nlohmann::json report = approximate_report(a, opt, mesh, result, derived, read_seconds);

@@ -9,6 +9,7 @@
 
 #include "commands.h"
 #include "hvsa/errors.h"
+#include "atomic_file.h"
 #include "hvsa/io.h"
 #include "hvsa/remesh.h"
 #include "outputs.h"
@@ -46,7 +47,7 @@ int run_simplify(const SimplifyArgs& a) {
     };
   const Mesh coarse = simplify_qem(mesh, static_cast<std::size_t>(a.faces), progress);
   if (shown) std::fprintf(stderr, "\r%79s\r", "");
-  write_colored_ply(a.output, coarse, {});
+  write_file_atomically(a.output, colored_ply(coarse, {}));
   if (!a.quiet)
     std::fprintf(stderr, "hvsa: %zu -> %zu triangles%s -> %s\n", mesh.num_faces(), coarse.num_faces(),
                  coarse.num_faces() > std::size_t(a.faces) ? " (no further collapse allowed)" : "",

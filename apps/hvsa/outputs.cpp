@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "atomic_file.h"
 #include "hvsa/io.h"
 
 namespace hvsa::cli {
@@ -55,7 +56,7 @@ void write_segmentation(const std::string& path, const Mesh& mesh, const Result&
   for (std::size_t f = 0; f < mesh.num_faces(); ++f)
     colors[f] = by_type ? type_colour(type_of(result.regions[result.labels[f]].proxy))
                         : region_color(result.labels[f]);
-  write_colored_ply(path, mesh, colors);
+  write_file_atomically(path, colored_ply(mesh, colors));
 }
 
 }  // namespace hvsa::cli

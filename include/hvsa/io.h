@@ -19,8 +19,12 @@ namespace hvsa {
 /// the format has lines).
 Mesh read_mesh(const std::string& path);
 
-/// Writes a binary little-endian PLY with one RGB colour per triangle.
-/// Writes to a temporary file next to `path` and renames it.
+/// A binary little-endian PLY with one RGB colour per triangle (gray where
+/// face_colors has none), as bytes: any mesh, non-manifold as it is.
+std::string colored_ply(const Mesh& mesh, const std::vector<std::array<std::uint8_t, 3>>& face_colors);
+
+/// colored_ply written to a temporary file next to `path`, then renamed.
+/// \throw InputError when it cannot be written.
 void write_colored_ply(const std::string& path, const Mesh& mesh,
                        const std::vector<std::array<std::uint8_t, 3>>& face_colors);
 

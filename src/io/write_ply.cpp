@@ -1,13 +1,16 @@
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
 #include <sstream>
 
+#include "hvsa/errors.h"
 #include "hvsa/io.h"
-#include "io/atomic_write.h"
 
 namespace hvsa {
 
 
-void write_colored_ply(const std::string& path, const Mesh& mesh,
-                       const std::vector<std::array<std::uint8_t, 3>>& face_colors) {
+std::string colored_ply(const Mesh& mesh, const std::vector<std::array<std::uint8_t, 3>>& face_colors) {
   // A plain PLY writer: CGAL's writers need a manifold Surface_mesh, and a
   // segmentation must show non-manifold input as it is.
   std::ostringstream out(std::ios::binary);
@@ -27,7 +30,27 @@ void write_colored_ply(const std::string& path, const Mesh& mesh,
     const auto c = f < face_colors.size() ? face_colors[f] : std::array<std::uint8_t, 3>{200, 200, 200};
     put(c.data(), 3);
   }
-  io::write_file_atomically(path, out.str());
+  return out.str();
+}
+
+void write_colored_ply(const std::string& path, const Mesh& mesh,
+                       const std::vector<std::array<std::uint8_t, 3>>& face_colors) {
+  // Next to `path`, then renamed: an interrupted write leaves no half file.
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream file(tmp, std::ios::binary);
+    const std::string bytes = colored_ply(mesh, face_colors);
+    file.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    file.close();
+    if (!file) {
+      std::remove(tmp.c_str());
+      throw InputError(path + ": cannot write");
+    }
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw InputError(path + ": cannot replace (" + std::string(std::strerror(errno)) + ")");
+  }
 }
 
 }  // namespace hvsa
