@@ -16,6 +16,7 @@
 #include "support/meshes.h"
 #include "support/partition_invariants.h"
 #include "support/region_anchors.h"
+#include "support/hausdorff.h"
 #include "support/shapes.h"
 
 namespace hvsa {
@@ -23,11 +24,7 @@ namespace {
 
 using Eigen::Vector3d;
 
-double hausdorff(const Mesh& a, const Mesh& b) {
-  DistanceOptions o;
-  o.samples = 20000;
-  return measure_distance(a, b, o).hausdorff;
-}
+using test::hausdorff;
 
 Options planar(int k) {
   Options o;

@@ -19,6 +19,7 @@
 #include "hvsa/remesh.h"
 #include "support/cad_shapes.h"
 #include "support/region_anchors.h"
+#include "support/hausdorff.h"
 #include "support/shapes.h"
 
 namespace hvsa {
@@ -26,11 +27,7 @@ namespace {
 
 using Eigen::Vector3d;
 
-double hausdorff(const Mesh& a, const Mesh& b) {
-  DistanceOptions o;
-  o.samples = 20000;
-  return measure_distance(a, b, o).hausdorff;
-}
+using test::hausdorff;
 
 bool self_intersects(const Mesh& m) {
   using K = CGAL::Simple_cartesian<double>;

@@ -13,6 +13,7 @@
 #include "hvsa/remesh.h"
 #include "support/cad_shapes.h"
 #include "support/region_anchors.h"
+#include "support/hausdorff.h"
 #include "support/shapes.h"
 
 namespace hvsa {
@@ -53,11 +54,7 @@ void expect_closed_manifold(const Mesh& m, int euler) {
 
 /// Hausdorff distance from 20k samples a side (plus vertices and midpoints):
 /// plenty for these sizes, and quick under the sanitizers.
-double hausdorff(const Mesh& a, const Mesh& b) {
-  DistanceOptions o;
-  o.samples = 20000;
-  return measure_distance(a, b, o).hausdorff;
-}
+using test::hausdorff;
 
 void expect_finite(const Mesh& m) {
   for (const auto& p : m.positions) ASSERT_TRUE(p.allFinite());
