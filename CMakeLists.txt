@@ -103,9 +103,10 @@ if(HVSA_BUILD_CLI)
     apps/hvsa/render.cpp
     apps/hvsa/png_image.cpp
     apps/hvsa/atomic_file.cpp
+    apps/hvsa/threads.cpp
   )
   set_target_properties(hvsa_cli PROPERTIES OUTPUT_NAME hvsa)
-  target_link_libraries(hvsa_cli PRIVATE hvsa CLI11::CLI11 nlohmann_json::nlohmann_json)
+  target_link_libraries(hvsa_cli PRIVATE hvsa CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb)
   # `hvsa render`: offscreen OpenGL (Mesa's OSMesa) and libpng, CLI only.
   find_package(PNG REQUIRED)
   find_path(OSMESA_INCLUDE_DIR GL/osmesa.h)

@@ -24,6 +24,7 @@ struct ApproximateArgs {
   std::string color_by = "region";
   std::string remesh_variant = "default";
   bool quiet = false;
+  int threads = 0;  // --threads: 0 = every core
 };
 
 // What approximate() yields beyond the partition (paper §4), with its errors.

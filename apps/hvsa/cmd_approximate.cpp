@@ -24,6 +24,7 @@
 #include "proxies_file.h"
 #include "report_file.h"
 #include "approximate_run.h"
+#include "threads.h"
 
 namespace hvsa::cli {
 namespace {
@@ -108,6 +109,7 @@ void check_can_create(const std::string& outdir) {
 
 int run_approximate(const ApproximateArgs& a) {
   const auto start = Clock::now();
+  const ThreadLimit thread_limit(a.threads);
   hvsa::Options opt = a.opt;
   if (a.teleports != "all") opt.max_teleports = std::stoi(a.teleports);
   opt.primitives.types = 0;
@@ -409,6 +411,7 @@ Command add_approximate_command(CLI::App& parent) {
                      "Points sampled per surface to measure the Hausdorff and RMS errors of "
                      "projected.ply and remeshed.ply against the input in report.json (0: skip)",
             between(0, 100000000));
+  add_threads_option(approx, a.threads);
   approx->add_flag("-q,--quiet", a.quiet, "No progress or summary on stderr");
 
   return {approx, [args] { return run_approximate(*args); }};

@@ -10,6 +10,7 @@
 
 #include "atomic_file.h"
 #include "commands.h"
+#include "threads.h"
 #include "hvsa/distance.h"
 #include "hvsa/errors.h"
 #include "hvsa/io.h"
@@ -26,6 +27,7 @@ struct DistanceArgs {
   long long samples = static_cast<long long>(DistanceOptions{}.samples);
   std::uint64_t seed = 0;
   bool quiet = false;
+  int threads = 0;
 };
 
 /// Reads a mesh and checks here what measure_distance would reject, so that
@@ -46,6 +48,7 @@ nlohmann::ordered_json one_sided(const OneSidedDistance& d, double diagonal) {
 }
 
 int run_distance(const DistanceArgs& args) {
+  const ThreadLimit thread_limit(args.threads);
   const auto start = Clock::now();
   if (args.to_file && args.output.empty()) throw UsageError("-o: the output file name is empty");
   if (args.to_file) {
@@ -112,6 +115,7 @@ Command add_distance_command(CLI::App& parent) {
       ->capture_default_str();
   auto* output = cmd->add_option("-o,--output", a.output,
                                  "Write the JSON to this file (atomically) instead of stdout");
+  add_threads_option(cmd, a.threads);
   cmd->add_flag("-q,--quiet", a.quiet, "No summary on stderr");
   return {cmd, [args, output] {
             args->to_file = output->count() > 0;

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "commands.h"
+#include "threads.h"
 #include "hvsa/errors.h"
 #include "atomic_file.h"
 #include "hvsa/io.h"
@@ -21,9 +22,11 @@ struct SimplifyArgs {
   std::string mesh, output;
   long long faces = 0;
   bool quiet = false;
+  int threads = 0;
 };
 
 int run_simplify(const SimplifyArgs& a) {
+  const ThreadLimit thread_limit(a.threads);
   if (a.output.empty()) throw UsageError("-o: the output file name is empty");
   if (std::filesystem::path(a.output).extension() != ".ply")
     throw UsageError("-o " + a.output + ": the output is written as PLY; name it *.ply");
@@ -67,6 +70,7 @@ Command add_simplify_command(CLI::App& parent) {
       ->required()
       ->check(at_least(1, std::numeric_limits<long long>::max()));
   cmd->add_option("-o,--output", args->output, "Output mesh (.ply)")->required();
+  add_threads_option(cmd, args->threads);
   cmd->add_flag("-q,--quiet", args->quiet, "No summary on stderr");
   return {cmd, [args] { return run_simplify(*args); }};
 }

@@ -3,6 +3,8 @@
 #include <filesystem>
 #include <map>
 
+#include <tbb/global_control.h>
+
 #include "outputs.h"
 
 #include "hvsa/errors.h"
@@ -97,7 +99,9 @@ nlohmann::json approximate_report(const ApproximateArgs& a, const Options& opt, 
                    {"teleport", result.timings.teleport},
                    {"project", derived.seconds_project},
                    {"remesh", derived.seconds_remesh},
-                   {"errors", derived.seconds_errors}}}};
+                   {"errors", derived.seconds_errors},
+                   // What the seconds were measured with (the results do not depend on it).
+                   {"threads", tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism)}}}};
 }
 
 std::string mesh_path_of_report(const nlohmann::json& report, const std::string& path) {
