@@ -64,20 +64,27 @@ Derived derive(const ApproximateArgs& a, const hvsa::Mesh& mesh, const hvsa::Res
       d.progress_shown = true;
     };
   d.remeshed = hvsa::remesh(mesh, result, d.remesh_options);
-  if (d.progress_shown) std::fprintf(stderr, "\r%79s\r", "");
+  if (d.progress_shown) std::fprintf(stderr, "\r%119s\r", "");
   d.seconds_remesh = since(t);
   if (a.distance.samples > 0) {
     t = Clock::now();
-    const hvsa::DistanceOptions& dopt = a.distance;
-    // No finer progress: each measurement is one parallel pass.
-    if (!a.quiet && mesh.num_faces() > 100000)
-      std::fprintf(stderr, "\r[errors] projected.ply against the input   ");
+    hvsa::DistanceOptions dopt = a.distance;
+    bool shown = false;
+    const char* what = "projected.ply";
+    if (!a.quiet)
+      dopt.progress = [&, start = Clock::now(), last = Clock::now()](double part) mutable {
+        if (since(last) < 0.5 && part < 1) return;
+        if (!shown && since(start) < 1) return;  // short runs stay silent
+        last = Clock::now();
+        shown = true;
+        std::fprintf(stderr, "\r[errors] %s against the input %3.0f %%  %.1f s   ", what, 100 * part,
+                     since(t));
+      };
     d.projected_error = hvsa::measure_distance(mesh, d.projected, dopt);
-    if (!a.quiet && mesh.num_faces() > 100000)
-      std::fprintf(stderr, "\r[errors] remeshed.ply against the input (%.1f s)   ", since(t));
+    what = "remeshed.ply";
     if (d.remeshed.mesh.num_faces() > 0)
       d.remeshed_error = hvsa::measure_distance(mesh, d.remeshed.mesh, dopt);
-    if (!a.quiet && mesh.num_faces() > 100000) std::fprintf(stderr, "\r%79s\r", "");
+    if (shown) std::fprintf(stderr, "\r%119s\r", "");
     d.seconds_errors = since(t);
   }
   return d;
@@ -138,8 +145,11 @@ int run_approximate(const ApproximateArgs& a) {
       if (since(last) < 0.5) return;  // long runs only, twice a second at most
       last = Clock::now();
       progress_shown = true;
-      std::fprintf(stderr, "\r[%s] proxies %d  iteration %d  energy %.6g   ", p.phase.c_str(),
-                   p.proxies, p.iteration, p.energy);
+      const std::string phase = p.stage.empty() ? p.phase : p.stage + " " + p.phase;
+      char done[16] = "";
+      if (p.fraction >= 0) std::snprintf(done, sizeof done, "%3.0f %%  ", 100 * p.fraction);
+      std::fprintf(stderr, "\r[%s] %sproxies %d  iteration %d  energy %.6g  %.1f s   ", phase.c_str(),
+                   done, p.proxies, p.iteration, p.energy, since(start));
     };
   }
 
@@ -152,7 +162,7 @@ int run_approximate(const ApproximateArgs& a) {
   } catch (const hvsa::InputError& e) {
     throw hvsa::InputError(a.mesh + ": " + e.what());
   }
-  if (progress_shown) std::fprintf(stderr, "\r%79s\r", "");
+  if (progress_shown) std::fprintf(stderr, "\r%119s\r", "");
   const Derived derived = derive(a, mesh, result);
 
   const auto write_start = Clock::now();

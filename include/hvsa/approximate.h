@@ -61,6 +61,13 @@ struct Progress {
   int iteration = 0;  ///< Lloyd iterations done so far
   int proxies = 0;    ///< current number of proxies
   double energy = 0;  ///< current total energy
+  /// The phase of progressive partitioning ("planes", "spheres+cylinders",
+  /// "blends"), as in Result::phases; empty during seeding.
+  std::string stage;
+  /// Part of the step's work done, in [0, 1], where it is known in advance
+  /// (seeding: proxies placed of k; teleports: attempts made of the most
+  /// allowed); -1 for Lloyd iteration, whose length is not known.
+  double fraction = -1;
 };
 
 /// The proxy types a region may take (paper §3). Planes start every run.

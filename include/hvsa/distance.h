@@ -13,6 +13,7 @@
 #pragma once
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 
 #include "hvsa/mesh.h"
 
@@ -24,6 +25,9 @@ struct DistanceOptions {
   /// the number of threads.
   std::size_t samples = 200000;
   std::uint64_t seed = 0;
+  /// Called from the calling thread with the part of the measurement done,
+  /// in [0, 1]; may be empty.
+  std::function<void(double)> progress;
 };
 
 /// Distances from the samples of one surface to the other surface.

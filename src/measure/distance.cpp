@@ -154,16 +154,22 @@ struct Measured {
   std::size_t averaged = 0;
 };
 
-Measured measure(const Samples& samples, const Eigen::Vector3d& shift, const ClosestPoint& target) {
+Measured measure(const Samples& samples, const Eigen::Vector3d& shift, const ClosestPoint& target,
+                 const std::function<void(double)>& progress) {
   std::vector<double> d(samples.points.size());
   // Each query starts from the tree's own hint (its nearest reference point).
   // The previous answer as hint was tried: 4x slower, as consecutive samples
-  // (vertex order, face order) are often far apart.
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, d.size(), 1024),
-                    [&](const tbb::blocked_range<std::size_t>& r) {
-                      for (std::size_t i = r.begin(); i != r.end(); ++i)
-                        d[i] = target.distance(samples.points[i] + shift);
-                    });
+  // (vertex order, face order) are often far apart. In 20 slices, for progress.
+  constexpr std::size_t kSlices = 20;
+  for (std::size_t slice = 0; slice < kSlices; ++slice) {
+    const std::size_t begin = d.size() * slice / kSlices, end = d.size() * (slice + 1) / kSlices;
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(begin, end, 1024),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                        for (std::size_t i = r.begin(); i != r.end(); ++i)
+                          d[i] = target.distance(samples.points[i] + shift);
+                      });
+    if (progress) progress(double(slice + 1) / kSlices);
+  }
   Measured m;
   m.result.samples = d.size();
   for (double x : d) m.result.max = std::max(m.result.max, x);
@@ -185,11 +191,21 @@ Measured measure(const Samples& samples, const Eigen::Vector3d& shift, const Clo
 DistanceReport measure_distance(const Mesh& a, const Mesh& b, const DistanceOptions& options) {
   validate(a, "first mesh");
   validate(b, "second mesh");
+  // Progress: the two trees are about a fifth of the work, each direction
+  // of measurement two fifths.
+  auto report = [&](double from, double to) {
+    return [&options, from, to](double part) {
+      if (options.progress) options.progress(from + (to - from) * part);
+    };
+  };
   const Surface sa(a), sb(b);
-  const ClosestPoint ta(sa), tb(sb);
+  const ClosestPoint ta(sa);
+  report(0.0, 0.1)(1.0);
+  const ClosestPoint tb(sb);
+  report(0.1, 0.2)(1.0);
   const Eigen::Vector3d a_in_b = sa.data.origin - sb.data.origin;
-  const Measured ab = measure(sample(sa, options.samples, options.seed, 1), a_in_b, tb);
-  const Measured ba = measure(sample(sb, options.samples, options.seed, 2), -a_in_b, ta);
+  const Measured ab = measure(sample(sa, options.samples, options.seed, 1), a_in_b, tb, report(0.2, 0.6));
+  const Measured ba = measure(sample(sb, options.samples, options.seed, 2), -a_in_b, ta, report(0.6, 1.0));
 
   DistanceReport r;
   r.a_to_b = ab.result;

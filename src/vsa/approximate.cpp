@@ -28,7 +28,19 @@ Result approximate(const Mesh& mesh, const Options& options) {
     return std::chrono::duration<double>(b - a).count();
   };
   const auto t0 = Clock::now();
-  HybridVsa vsa(mesh, options);
+  // Progress names the stage of progressive partitioning and, during
+  // teleports, how many attempts of the most allowed have been made.
+  std::string stage;
+  double teleport_fraction = -1;
+  Options run_options = options;
+  if (options.progress)
+    run_options.progress = [&](const Progress& p) {
+      Progress q = p;
+      q.stage = stage;
+      if (q.phase == "teleport") q.fraction = teleport_fraction;
+      options.progress(q);
+    };
+  HybridVsa vsa(mesh, run_options);
   const auto t1 = Clock::now();
   vsa.initialize_seeds();
   const auto t2 = Clock::now();
@@ -49,6 +61,7 @@ Result approximate(const Mesh& mesh, const Options& options) {
       for (int m = vsa.num_proxies() / options.teleport_batch; m >= 2;) {
         m = std::min(m, attempts - n);
         if (m < 2) break;
+        teleport_fraction = double(n + m) / std::max(1, attempts);
         const int got = vsa.teleport(m);
         kept += got;
         n += m;
@@ -56,7 +69,10 @@ Result approximate(const Mesh& mesh, const Options& options) {
       }
     }
     for (int failures = 0; n < attempts && failures < 3; ++n) {
+      teleport_fraction = double(n + 1) / std::max(1, attempts);
       const bool ok = vsa.teleport();
+      if (options.progress)
+        options.progress({"teleport", vsa.iterations(), vsa.num_proxies(), vsa.energy(), stage, teleport_fraction});
       kept += ok;
       failures = ok ? 0 : failures + 1;
     }
@@ -82,6 +98,7 @@ Result approximate(const Mesh& mesh, const Options& options) {
         allowed = allowed || options.primitives.allows(t);
       }
     if (!allowed) continue;
+    stage = name;
     if (phase > 0) vsa.set_phase(phase);
     run_phase(name.c_str(), phase == 0 ? options.planar : options.hybrid);
   }

@@ -17,7 +17,9 @@ namespace {
 RegionProxy plane_at_face(const VsaState& s, int f) { return {plane_through_face(s.faces, f), false}; }
 
 void report(const VsaState& s, const char* phase) {
-  if (s.options.progress) s.options.progress({phase, s.iterations, s.num_proxies(), s.energy});
+  if (s.options.progress)
+    s.options.progress({phase, s.iterations, s.num_proxies(), s.energy, "",
+                        double(s.num_proxies()) / std::max(1, s.options.proxies)});
 }
 
 // Adds one proxy per face of `at`, floods with those seeds forced and refits.
