@@ -38,6 +38,7 @@ add_library(hvsa
   src/mesh/face_data.cpp
   src/mesh/face_adjacency.cpp
   src/mesh/curvature.cpp
+  src/mesh/vertex_clustering.cpp
   # Reading and writing meshes
   src/io/format.cpp
   src/io/guard.cpp
@@ -60,6 +61,7 @@ add_library(hvsa
   src/proxies/blend.cpp
   # The variational partition (paper §2): seeding, flooding, fitting, Lloyd, teleports
   src/vsa/options.cpp
+  src/vsa/multiresolution.cpp
   src/vsa/vsa_state.cpp
   src/vsa/regions.cpp
   src/vsa/seeding.cpp

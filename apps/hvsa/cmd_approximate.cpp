@@ -421,6 +421,16 @@ Command add_approximate_command(CLI::App& parent) {
                      "Points sampled per surface to measure the Hausdorff and RMS errors of "
                      "projected.ply and remeshed.ply against the input in report.json (0: skip)",
             between(0, 100000000));
+  add_choice(approx, "--multiresolution", o.multiresolution.enabled,
+             std::map<std::string, bool>{{"auto", true}, {"off", false}},
+             "auto: a mesh of at least --coarse-above triangles is partitioned on a coarse copy "
+             "(vertex clustering) and the partition refined on the mesh; off: always on the mesh");
+  add_value(approx, "--coarse-above", o.multiresolution.min_faces,
+            "Triangles from which --multiresolution auto works on a coarse copy", at_least(1, std::numeric_limits<long long>::max()));
+  add_value(approx, "--coarse-faces", o.multiresolution.coarse_faces,
+            "Triangles of the coarse copy (about)", at_least(1000, std::numeric_limits<long long>::max()));
+  add_value(approx, "--fine-iters", o.multiresolution.fine.max_iterations,
+            "Lloyd iterations on the full mesh after the coarse copy (at most)", at_least(1));
   add_threads_option(approx, a.threads);
   approx->add_flag("-q,--quiet", a.quiet, "No progress or summary on stderr");
 

@@ -94,6 +94,18 @@ struct Convergence {
   int teleport_iterations = 4;  ///< Lloyd iterations that judge a teleport (>= 1)
 };
 
+/// Multi-resolution for large meshes: the partition is converged on a coarse
+/// copy (vertex clustering: one pass, sharp edges kept), carried to the full
+/// mesh by one flooding from the coarse proxies, then refined there by Lloyd
+/// iteration in which each region keeps the type the coarse run chose.
+struct Multiresolution {
+  bool enabled = true;
+  std::size_t min_faces = 200000;     ///< meshes with fewer triangles are partitioned directly
+  std::size_t coarse_faces = 50000;   ///< about this many triangles in the coarse copy
+  /// On the full mesh (no teleports there).
+  Convergence fine{.max_iterations = 20, .tolerance = 1e-4, .patience = 1, .teleport_iterations = 1};
+};
+
 struct Options {
   int proxies = 20;                        ///< k, the number of regions; 1 <= k <= #faces
   Metric metric = Metric::L21;             ///< error metric for partitioning and energy
@@ -115,6 +127,7 @@ struct Options {
   Primitives primitives;
   FitOptions fit;                          ///< sphere, cylinder and blend fits
   int curvature_rings = 2;                 ///< neighbourhood of the curvature tensor (cylinder axes)
+  Multiresolution multiresolution;          ///< coarse-to-fine for large meshes
   std::function<void(const Progress&)> progress;  ///< called after each step; may be empty
 };
 
@@ -153,6 +166,10 @@ struct Result {
   int teleports_tried = 0;
   int components = 0;               ///< connected components of positive area
   std::vector<PhaseReport> phases;  ///< progressive partitioning, in order
+  /// Triangles of the coarse copy the partition was converged on (0: the
+  /// mesh itself, see Multiresolution); its phases are named "coarse ...",
+  /// followed by "fine", the refinement on the full mesh.
+  std::size_t coarse_faces = 0;
   Timings timings;                  ///< wall time of each part (the only field that varies between runs)
 };
 

@@ -6,6 +6,7 @@
 
 #include "mesh/face_adjacency.h"
 #include "mesh/face_data.h"
+#include "vsa/multiresolution.h"
 
 namespace hvsa {
 
@@ -22,7 +23,9 @@ int count_components(const Mesh& mesh) {
   return count;
 }
 
-Result approximate(const Mesh& mesh, const Options& options) {
+namespace detail {
+
+Result approximate_directly(const Mesh& mesh, const Options& options) {
   using Clock = std::chrono::steady_clock;
   auto seconds = [](Clock::time_point a, Clock::time_point b) {
     return std::chrono::duration<double>(b - a).count();
@@ -110,6 +113,13 @@ Result approximate(const Mesh& mesh, const Options& options) {
   r.timings = {seconds(t0, t1), seconds(t1, t2), lloyd, teleport};
   (void)t3;
   return r;
+}
+
+}  // namespace detail
+
+Result approximate(const Mesh& mesh, const Options& options) {
+  if (auto r = detail::approximate_coarse_to_fine(mesh, options)) return std::move(*r);
+  return detail::approximate_directly(mesh, options);
 }
 
 std::vector<int> input_face_labels(const Mesh& mesh, const Result& result) {

@@ -64,4 +64,8 @@ struct Engine {
 /// many were kept (0 or all of them).
 int teleport(Engine& e, int count);
 
+/// The partition as a Result: regions renumbered in order of their smallest
+/// face, proxies in input coordinates.
+Result make_result(const Engine& e);
+
 }  // namespace hvsa::detail

@@ -25,6 +25,44 @@ struct HybridVsa::Impl : detail::Engine {
   }
 };
 
+namespace detail {
+
+Result make_result(const Engine& e) {
+  const VsaState& s = e.s;
+  const int k = s.num_proxies(), nf = s.num_faces();
+  // Ids renumbered in order of each region's smallest face: stable, readable.
+  std::vector<int> new_id(k, -1);
+  int next = 0;
+  for (int f = 0; f < nf; ++f)
+    if (new_id[s.label[f]] < 0) new_id[s.label[f]] = next++;
+  Result r;
+  r.labels.resize(nf);
+  r.regions.resize(next);
+  for (int i = 0; i < k; ++i) {
+    if (new_id[i] < 0) continue;
+    Region& g = r.regions[new_id[i]];
+    g.id = new_id[i];
+    g.proxy = translated(s.proxies[i].shape, s.faces.origin);
+    g.normal_flipped = s.proxies[i].flip;
+    g.energy = s.region_energy[i];
+  }
+  for (int f = 0; f < nf; ++f) {
+    Region& g = r.regions[new_id[s.label[f]]];
+    r.labels[f] = g.id;
+    g.faces.push_back(f);
+    g.area += s.faces.area[f];
+  }
+  r.energy = s.energy;
+  r.energy_history = s.history;
+  r.iterations = s.iterations;
+  r.teleports = e.teleports;
+  r.teleports_tried = e.teleports_tried;
+  r.components = s.num_area_components;
+  return r;
+}
+
+}  // namespace detail
+
 HybridVsa::HybridVsa(const Mesh& mesh, const Options& options) : impl_(std::make_unique<Impl>()) {
   validate(options);
   validate(mesh);
@@ -97,37 +135,7 @@ int HybridVsa::iterations() const { return impl_->s.iterations; }
 
 Result HybridVsa::result() const {
   impl_->check_seeded("result()");
-  const VsaState& s = impl_->s;
-  const int k = s.num_proxies(), nf = s.num_faces();
-  // Ids renumbered in order of each region's smallest face: stable, readable.
-  std::vector<int> new_id(k, -1);
-  int next = 0;
-  for (int f = 0; f < nf; ++f)
-    if (new_id[s.label[f]] < 0) new_id[s.label[f]] = next++;
-  Result r;
-  r.labels.resize(nf);
-  r.regions.resize(next);
-  for (int i = 0; i < k; ++i) {
-    if (new_id[i] < 0) continue;
-    Region& g = r.regions[new_id[i]];
-    g.id = new_id[i];
-    g.proxy = translated(s.proxies[i].shape, s.faces.origin);
-    g.normal_flipped = s.proxies[i].flip;
-    g.energy = s.region_energy[i];
-  }
-  for (int f = 0; f < nf; ++f) {
-    Region& g = r.regions[new_id[s.label[f]]];
-    r.labels[f] = g.id;
-    g.faces.push_back(f);
-    g.area += s.faces.area[f];
-  }
-  r.energy = s.energy;
-  r.energy_history = s.history;
-  r.iterations = s.iterations;
-  r.teleports = impl_->teleports;
-  r.teleports_tried = impl_->teleports_tried;
-  r.components = s.num_area_components;
-  return r;
+  return detail::make_result(*impl_);
 }
 
 }  // namespace hvsa

@@ -30,6 +30,8 @@ void validate(const Options& o) {
   require(!o.max_teleports || *o.max_teleports >= 0, "max_teleports must be >= 0");
   require(o.teleport_batch >= 0, "teleport_batch must be >= 0");
   require(o.curvature_rings >= 1, "curvature_rings must be at least 1");
+  validate(o.multiresolution.fine, "multiresolution.fine");
+  require(o.multiresolution.coarse_faces >= 1000, "multiresolution.coarse_faces must be at least 1000");
   require(o.fit.max_radius_ratio > 0 && std::isfinite(o.fit.max_radius_ratio),
           "fit.max_radius_ratio must be a finite number > 0");
   require(o.fit.max_axis_spread >= 0 && o.fit.max_axis_spread <= 1, "fit.max_axis_spread must be in [0, 1]");

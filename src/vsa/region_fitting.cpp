@@ -149,11 +149,30 @@ RegionFit fit_region(const VsaState& s, std::span<const int> faces, const PlaneM
   return best;
 }
 
+RegionFit refit_keeping_type(const VsaState& s, std::span<const int> faces, const PlaneMoments& moments,
+                             const RegionProxy& previous) {
+  if (previous.shape.index() == 0) {
+    RegionFit plane{{fit_plane(moments, s.options.metric), false}, 0.0};
+    plane.energy = energy_of(s, faces, plane.proxy);
+    return plane;
+  }
+  const ProxyTypeTraits& t = traits(type_of(previous.shape));
+  RegionFit best = candidate(s, faces, previous.shape);
+  if (!t.refine || !s.options.fit.refine) return best;
+  FitOptions fit = s.options.fit;
+  if (t.warm_start) t.warm_start(fit);  // a start refined to nearly these faces
+  if (auto shape = t.refine({s.faces, s.least_curvature}, faces, previous.shape, fit)) {
+    RegionFit refined = candidate(s, faces, std::move(*shape));
+    if (refined.energy <= best.energy) best = std::move(refined);
+  }
+  return best;
+}
+
 void fit_proxies(VsaState& s) {
   s.face_error_valid = false;
   accumulate_moments(s);
   const int k = s.num_proxies();
-  if (!s.allowed.beyond_base()) {
+  if (!s.allowed.beyond_base()) {  // every proxy is a plane
     for (int i = 0; i < k; ++i) s.proxies[i] = {fit_plane(s.moments[i], s.options.metric), false};
     return;
   }
@@ -195,7 +214,8 @@ void fit_proxies(VsaState& s) {
   tbb::parallel_for(std::size_t(0), todo.size(), [&](std::size_t j) {
     const int i = todo[j];
     const std::span<const int> region(faces.data() + offsets[i], offsets[i + 1] - offsets[i]);
-    fitted[j] = fit_region(s, region, s.moments[i], true, small_change(i) ? &s.proxies[i] : nullptr).proxy;
+    fitted[j] = s.keep_types ? refit_keeping_type(s, region, s.moments[i], s.proxies[i]).proxy
+                             : fit_region(s, region, s.moments[i], true, small_change(i) ? &s.proxies[i] : nullptr).proxy;
   });
   for (std::size_t j = 0; j < todo.size(); ++j) {
     s.proxies[todo[j]] = std::move(fitted[j]);

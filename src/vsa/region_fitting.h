@@ -23,4 +23,9 @@ struct RegionFit {
 RegionFit fit_region(const VsaState& s, std::span<const int> faces, const PlaneMoments& moments,
                      bool refine, const RegionProxy* previous = nullptr);
 
+/// The region's proxy refined to its faces, of the same type (planes: the
+/// closed-form fit of the moments).
+RegionFit refit_keeping_type(const VsaState& s, std::span<const int> faces, const PlaneMoments& moments,
+                             const RegionProxy& previous);
+
 }  // namespace hvsa::detail

@@ -6,6 +6,9 @@
 #include <cstdint>
 #include <limits>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include "proxies/metric.h"
 
 namespace hvsa::detail {
@@ -55,11 +58,13 @@ void evaluate_energy(VsaState& s) {
   s.face_error_valid = true;
   s.face_error.resize(nf);
   s.region_energy.assign(s.num_proxies(), 0.0);
-  for (int f = 0; f < nf; ++f) {
-    const double e = s.cached_error(f, s.label[f]);
-    s.face_error[f] = e;
-    s.region_energy[s.label[f]] += e;
-  }
+  // Errors in parallel (each face writes only its own cache slots), sums in
+  // face order: the same energies for any number of threads.
+  if (s.error_key.size() != std::size_t(VsaState::kErrorSlots) * s.faces.size()) s.clear_error_cache();
+  tbb::parallel_for(tbb::blocked_range<int>(0, nf, 4096), [&](const tbb::blocked_range<int>& r) {
+    for (int f = r.begin(); f != r.end(); ++f) s.face_error[f] = s.cached_error(f, s.label[f]);
+  });
+  for (int f = 0; f < nf; ++f) s.region_energy[s.label[f]] += s.face_error[f];
   double total = 0;
   for (double e : s.region_energy) total += e;
   s.energy = total;

@@ -71,6 +71,9 @@ struct VsaState {
   std::vector<int> fit_label;
   std::vector<RegionProxy> proxies;  ///< per region, local frame
   AllowedTypes allowed;              ///< of the current phase
+  /// Each region keeps the type of its proxy and only refines it (the full
+  /// mesh after a coarse copy chose the types, see multiresolution.h).
+  bool keep_types = false;
   std::vector<Eigen::Vector3d> least_curvature;  ///< per vertex, filled when a type that needs it is first allowed
   std::vector<double> face_error;    ///< per face: error against its own proxy
   bool face_error_valid = false;     ///< face_error matches label and proxies

@@ -1,0 +1,167 @@
+// Coarse to fine (issue 11). Lloyd iteration on 10⁶ faces costs a flooding of
+// them all per step, and the hybrid phases take hundreds of steps. The
+// structure of a part (which regions, of which type) is already visible at
+// 5·10⁴ faces, so the whole of progressive partitioning, teleports included,
+// runs on a coarse copy. The full mesh then takes the coarse proxies: one
+// flooding from them labels it, and a few Lloyd iterations, in which each
+// region keeps its type and refines its proxy from the coarse one, move the
+// boundaries to the full mesh's faces.
+#include "vsa/multiresolution.h"
+
+#include <algorithm>
+#include <chrono>
+#include <limits>
+#include <string>
+
+#include <tbb/parallel_for.h>
+
+#include "hvsa/errors.h"
+#include "hvsa/remesh.h"
+#include "mesh/face_data.h"
+#include "mesh/vertex_clustering.h"
+#include "proxies/metric.h"
+#include "proxies/proxy_types.h"
+#include "vsa/engine.h"
+#include "vsa/flooding.h"
+#include "vsa/region_fitting.h"
+#include "vsa/regions.h"
+
+namespace hvsa::detail {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+// Per region of the coarse result: its face of least error density (the
+// seed its flooding would start from), or -1 for a region without area.
+std::vector<int> coarse_seeds(const Mesh& coarse, const Result& r, Metric metric) {
+  const FaceData faces = compute_face_data(coarse);
+  std::vector<int> seed(r.regions.size(), -1);
+  for (const Region& g : r.regions) {
+    const Proxy local = translated(g.proxy, -faces.origin);
+    double best = std::numeric_limits<double>::infinity();
+    for (int f : g.faces) {
+      const double a = faces.area[f];
+      if (!(a > 0)) continue;
+      const auto& t = faces.triangles[f];
+      const double e = metric == Metric::L21
+                           ? l21_error(local, faces.normal[f], faces.barycenter[f], a, g.normal_flipped)
+                           : l2_error(local, faces.positions[t[0]], faces.positions[t[1]], faces.positions[t[2]], a);
+      if (e / a < best) best = e / a, seed[g.id] = f;
+    }
+  }
+  return seed;
+}
+
+// Per coarse region: the full-mesh face nearest its coarse seed among those
+// whose normal is within 60° of the seed's (-1: none).
+std::vector<int> fine_seeds(const VsaState& s, const Mesh& coarse, const Result& r, Metric metric) {
+  const std::vector<int> seed = coarse_seeds(coarse, r, metric);
+  const FaceData cf = compute_face_data(coarse);
+  std::vector<int> out(r.regions.size(), -1);
+  tbb::parallel_for(std::size_t(0), r.regions.size(), [&](std::size_t i) {
+    if (seed[i] < 0) return;
+    const Eigen::Vector3d at = cf.barycenter[seed[i]] + cf.origin - s.faces.origin;
+    const Eigen::Vector3d& n = cf.normal[seed[i]];
+    double best = std::numeric_limits<double>::infinity();
+    for (int f = 0; f < s.num_faces(); ++f) {
+      if (!(s.faces.area[f] > 0) || s.faces.normal[f].dot(n) < 0.5) continue;
+      const double d = (s.faces.barycenter[f] - at).squaredNorm();
+      if (d < best) best = d, out[i] = f;
+    }
+  });
+  return out;
+}
+
+}  // namespace
+
+std::optional<Result> approximate_coarse_to_fine(const Mesh& mesh, const Options& options) {
+  const Multiresolution& mr = options.multiresolution;
+  if (!mr.enabled || mesh.num_faces() < mr.min_faces || mesh.num_faces() < 2 * mr.coarse_faces) return std::nullopt;
+  // The coarse copy must hold many faces per region, or it decides little.
+  if (std::size_t(options.proxies) * 20 > mr.coarse_faces) return std::nullopt;
+  validate(options);
+  validate(mesh);
+  const auto t0 = Clock::now();
+  Engine e;
+  Options fine_options = options;
+  fine_options.planar = fine_options.hybrid = mr.fine;
+  if (options.progress)
+    fine_options.progress = [&](const Progress& p) {
+      Progress q = p;
+      q.stage = "fine";
+      options.progress(q);
+    };
+  initialize(e.s, mesh, fine_options);
+  VsaState& s = e.s;
+
+  // Vertex clustering alone leaves slivers whose normals scatter (the L2,1
+  // energy of rocker-arm's copy was 2.5 times the mesh's); edge collapse
+  // from four times the target removes them, at a quarter of the cost of
+  // collapsing the full mesh.
+  Mesh coarse = simplify_qem(cluster_vertices(mesh, s.component, 8 * mr.coarse_faces).mesh, mr.coarse_faces);
+  if (count_components(coarse) != s.num_area_components) return std::nullopt;
+  Options coarse_options = options;
+  coarse_options.multiresolution.enabled = false;
+  if (options.progress)
+    coarse_options.progress = [&](const Progress& p) {
+      Progress q = p;
+      q.stage = "coarse" + (q.stage.empty() ? std::string() : " " + q.stage);
+      options.progress(q);
+    };
+  const double setup = seconds_since(t0);
+  Result coarse_result;
+  try {
+    coarse_result = approximate_directly(coarse, coarse_options);
+  } catch (const InputError&) {
+    return std::nullopt;  // k does not fit the coarse copy
+  }
+  const auto t1 = Clock::now();
+
+  // The full mesh takes the coarse proxies, each seeded at the full-mesh
+  // face its coarse seed came from, and the final phase's types.
+  const std::vector<int> forced = fine_seeds(s, coarse, coarse_result, options.metric);
+  for (const Region& g : coarse_result.regions)
+    s.proxies.push_back({translated(g.proxy, -s.faces.origin), g.normal_flipped});
+  if (std::find(forced.begin(), forced.end(), -1) != forced.end()) return std::nullopt;
+  // Every part of the mesh needs a seed of its own, or its faces would go to
+  // a proxy across a gap.
+  std::vector<char> seeded(s.num_components, 0);
+  for (int f : forced) seeded[s.component[f]] = 1;
+  for (int f = 0; f < s.num_faces(); ++f)
+    if (s.faces.area[f] > 0 && !seeded[s.component[f]]) return std::nullopt;
+  for (const ProxyTypeTraits& t : proxy_types())
+    s.allowed.type[static_cast<int>(t.type)] = t.phase == 0 || options.primitives.allows(t.type);
+  s.keep_types = true;
+  s.label.assign(s.num_faces(), -1);
+  choose_seeds(s, forced);
+  flood(s);
+  fit_proxies(s);
+  evaluate_energy(s);
+  ++s.iterations;
+  if (options.progress) options.progress({"lloyd", s.iterations, s.num_proxies(), s.energy, "fine", -1});
+  s.history.push_back(s.energy);
+  const bool converged = e.converge(mr.fine.max_iterations, true);
+  const double fine_seconds = seconds_since(t1);
+
+  Result r = make_result(e);
+  for (PhaseReport p : coarse_result.phases) {
+    p.name = "coarse " + p.name;
+    r.phases.push_back(std::move(p));
+  }
+  r.phases.push_back({"fine", s.iterations, 0, s.energy, fine_seconds});
+  r.iterations += coarse_result.iterations;
+  r.teleports = coarse_result.teleports;
+  r.teleports_tried = coarse_result.teleports_tried;
+  r.converged = converged;
+  r.coarse_faces = coarse.num_faces();
+  r.timings = coarse_result.timings;
+  r.timings.setup += setup;
+  r.timings.lloyd += fine_seconds;
+  return r;
+}
+
+}  // namespace hvsa::detail
