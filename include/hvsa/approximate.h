@@ -101,7 +101,8 @@ struct Convergence {
 struct Multiresolution {
   bool enabled = true;
   std::size_t min_faces = 200000;     ///< meshes with fewer triangles are partitioned directly
-  std::size_t coarse_faces = 50000;   ///< about this many triangles in the coarse copy
+  /// About this many triangles in the coarse copy, and at least 250 per proxy.
+  std::size_t coarse_faces = 50000;
   /// On the full mesh (no teleports there).
   Convergence fine{.max_iterations = 20, .tolerance = 1e-4, .patience = 1, .teleport_iterations = 1};
 };

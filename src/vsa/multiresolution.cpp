@@ -80,9 +80,12 @@ std::vector<int> fine_seeds(const VsaState& s, const Mesh& coarse, const Result&
 
 std::optional<Result> approximate_coarse_to_fine(const Mesh& mesh, const Options& options) {
   const Multiresolution& mr = options.multiresolution;
-  if (!mr.enabled || mesh.num_faces() < mr.min_faces || mesh.num_faces() < 2 * mr.coarse_faces) return std::nullopt;
-  // The coarse copy must hold many faces per region, or it decides little.
-  if (std::size_t(options.proxies) * 20 > mr.coarse_faces) return std::nullopt;
+  // The coarse copy holds at least kFacesPerRegion faces per region (fewer,
+  // and narrow patches such as fillets lose their type: measured on
+  // tests/multiresolution_test.cpp), and the mesh at least twice as many.
+  constexpr std::size_t kFacesPerRegion = 250;
+  const std::size_t target = std::max(mr.coarse_faces, kFacesPerRegion * std::size_t(std::max(options.proxies, 1)));
+  if (!mr.enabled || mesh.num_faces() < mr.min_faces || mesh.num_faces() < 2 * target) return std::nullopt;
   validate(options);
   validate(mesh);
   const auto t0 = Clock::now();
@@ -102,7 +105,7 @@ std::optional<Result> approximate_coarse_to_fine(const Mesh& mesh, const Options
   // energy of rocker-arm's copy was 2.5 times the mesh's); edge collapse
   // from four times the target removes them, at a quarter of the cost of
   // collapsing the full mesh.
-  Mesh coarse = simplify_qem(cluster_vertices(mesh, s.component, 8 * mr.coarse_faces).mesh, mr.coarse_faces);
+  Mesh coarse = simplify_qem(cluster_vertices(mesh, s.component, 8 * target).mesh, target);
   if (count_components(coarse) != s.num_area_components) return std::nullopt;
   Options coarse_options = options;
   coarse_options.multiresolution.enabled = false;
