@@ -48,7 +48,7 @@ struct Engine {
   /// The convergence rules of the current phase.
   const Convergence& convergence() const { return hybrid() ? s.options.hybrid : s.options.planar; }
   void report(const char* phase) const {
-    if (s.options.progress) s.options.progress({phase, s.iterations, s.num_proxies(), s.energy});
+    if (s.options.progress) s.options.progress({phase, s.iterations, s.num_proxies(), s.energy, "", -1});
   }
   /// One Lloyd iteration: seeds, flooding, fitting, energy.
   double step();
