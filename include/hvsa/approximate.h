@@ -104,7 +104,9 @@ struct Multiresolution {
   /// About this many triangles in the coarse copy, and at least 250 per proxy.
   std::size_t coarse_faces = 50000;
   /// On the full mesh (no teleports there).
-  Convergence fine{.max_iterations = 20, .tolerance = 1e-4, .patience = 1, .teleport_iterations = 1};
+  // 4: on the rocker arm at 1.3M triangles, 8 iterations lowered the energy
+  // by 0.05 % more than 4, at 1.7 times the time.
+  Convergence fine{.max_iterations = 4, .tolerance = 1e-4, .patience = 1, .teleport_iterations = 1};
 };
 
 struct Options {

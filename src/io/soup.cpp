@@ -36,7 +36,21 @@ std::size_t find_root(std::vector<std::size_t>& parent, std::size_t i) {
 
 }  // namespace
 
-void weld(Soup& soup) { PMP::merge_duplicate_points_in_polygon_soup(soup.points, soup.polygons); }
+void weld(Soup& soup) {
+  // Most files have no repeated point: found by one sort, and CGAL's merge
+  // (a std::map of all points) is skipped.
+  std::vector<std::size_t> order(soup.points.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  auto less = [&](std::size_t a, std::size_t b) {
+    const Point &p = soup.points[a], &q = soup.points[b];
+    return std::make_tuple(p.x(), p.y(), p.z()) < std::make_tuple(q.x(), q.y(), q.z());
+  };
+  std::sort(order.begin(), order.end(), less);
+  bool repeated = false;
+  for (std::size_t i = 1; i < order.size() && !repeated; ++i)
+    repeated = !less(order[i - 1], order[i]);
+  if (repeated) PMP::merge_duplicate_points_in_polygon_soup(soup.points, soup.polygons);
+}
 
 void orient(Soup& soup) {
   std::vector<std::size_t> original;  // position in soup.polygons of each oriented polygon
@@ -49,6 +63,39 @@ void orient(Soup& soup) {
     polygons.push_back(soup.polygons[f]);
   }
   if (polygons.empty()) return;
+
+  // An edge use: (smaller vertex, larger vertex, polygon, runs upwards).
+  using EdgeUse = std::tuple<std::size_t, std::size_t, std::size_t, bool>;
+  std::vector<EdgeUse> edges;
+  auto collect_edges = [&] {
+    edges.clear();
+    for (std::size_t p = 0; p < polygons.size(); ++p) {
+      const Polygon& polygon = polygons[p];
+      for (std::size_t k = 0; k < polygon.size(); ++k) {
+        const std::size_t u = polygon[k], v = polygon[(k + 1) % polygon.size()];
+        edges.emplace_back(std::min(u, v), std::max(u, v), p, u < v);
+      }
+    }
+    std::sort(edges.begin(), edges.end());
+  };
+  collect_edges();
+  // Already oriented (every edge used once, or twice in opposite
+  // directions): CGAL's orientation would reverse nothing, and its copies of
+  // non-manifold vertices are undone below anyway. The common case, and on a
+  // million triangles a fifth of the reading time.
+  bool oriented = true;
+  for (std::size_t i = 0; i < edges.size() && oriented;) {
+    std::size_t j = i;
+    while (j < edges.size() && std::get<0>(edges[j]) == std::get<0>(edges[i]) &&
+           std::get<1>(edges[j]) == std::get<1>(edges[i]))
+      ++j;
+    oriented = j - i == 1 || (j - i == 2 && std::get<3>(edges[i]) != std::get<3>(edges[i + 1]));
+    i = j;
+  }
+  if (oriented) {
+    for (std::size_t p = 0; p < polygons.size(); ++p) soup.polygons[original[p]] = std::move(polygons[p]);
+    return;
+  }
 
   const std::size_t vertex_count = soup.points.size();
   OrientationLog log;
@@ -65,17 +112,8 @@ void orient(Soup& soup) {
   soup.points.resize(vertex_count);
 
   // Components of polygons glued along edges used exactly twice, in opposite
-  // directions. An edge use: (smaller vertex, larger vertex, polygon, runs upwards).
-  using EdgeUse = std::tuple<std::size_t, std::size_t, std::size_t, bool>;
-  std::vector<EdgeUse> edges;
-  for (std::size_t p = 0; p < polygons.size(); ++p) {
-    const Polygon& polygon = polygons[p];
-    for (std::size_t k = 0; k < polygon.size(); ++k) {
-      const std::size_t u = polygon[k], v = polygon[(k + 1) % polygon.size()];
-      edges.emplace_back(std::min(u, v), std::max(u, v), p, u < v);
-    }
-  }
-  std::sort(edges.begin(), edges.end());
+  // directions.
+  collect_edges();
   std::vector<std::size_t> parent(polygons.size());
   for (std::size_t p = 0; p < parent.size(); ++p) parent[p] = p;
   for (std::size_t i = 0; i < edges.size();) {
