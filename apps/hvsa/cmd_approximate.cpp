@@ -70,20 +70,21 @@ Derived derive(const ApproximateArgs& a, const hvsa::Mesh& mesh, const hvsa::Res
     t = Clock::now();
     hvsa::DistanceOptions dopt = a.distance;
     bool shown = false;
-    const char* what = "projected.ply";
     if (!a.quiet)
       dopt.progress = [&, start = Clock::now(), last = Clock::now()](double part) mutable {
         if (since(last) < 0.5 && part < 1) return;
         if (!shown && since(start) < 1) return;  // short runs stay silent
         last = Clock::now();
         shown = true;
-        std::fprintf(stderr, "\r[errors] %s against the input %3.0f %%  %.1f s   ", what, 100 * part,
-                     since(t));
+        std::fprintf(stderr, "\r[errors] projected.ply and remeshed.ply against the input %3.0f %%  %.1f s   ",
+                     100 * part, since(t));
       };
-    d.projected_error = hvsa::measure_distance(mesh, d.projected, dopt);
-    what = "remeshed.ply";
-    if (d.remeshed.mesh.num_faces() > 0)
-      d.remeshed_error = hvsa::measure_distance(mesh, d.remeshed.mesh, dopt);
+    // One search tree of the input for both.
+    std::vector<const hvsa::Mesh*> others{&d.projected};
+    if (d.remeshed.mesh.num_faces() > 0) others.push_back(&d.remeshed.mesh);
+    const auto errors = hvsa::measure_distances(mesh, others, dopt);
+    d.projected_error = errors[0];
+    if (errors.size() > 1) d.remeshed_error = errors[1];
     if (shown) std::fprintf(stderr, "\r%119s\r", "");
     d.seconds_errors = since(t);
   }

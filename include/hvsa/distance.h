@@ -14,6 +14,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <span>
+#include <vector>
 
 #include "hvsa/mesh.h"
 
@@ -48,5 +50,10 @@ struct DistanceReport {
 /// \throw InputError when either mesh is invalid (see validate) or has no face
 /// of positive area (FaceData::area > 0).
 DistanceReport measure_distance(const Mesh& a, const Mesh& b, const DistanceOptions& options = {});
+
+/// measure_distance(a, *b) for each b of `others`, with a's search tree and
+/// samples built once: the same reports, in less time.
+std::vector<DistanceReport> measure_distances(const Mesh& a, std::span<const Mesh* const> others,
+                                              const DistanceOptions& options = {});
 
 }  // namespace hvsa

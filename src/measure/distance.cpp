@@ -188,32 +188,47 @@ Measured measure(const Samples& samples, const Eigen::Vector3d& shift, const Clo
 
 }  // namespace
 
-DistanceReport measure_distance(const Mesh& a, const Mesh& b, const DistanceOptions& options) {
+std::vector<DistanceReport> measure_distances(const Mesh& a, std::span<const Mesh* const> others,
+                                              const DistanceOptions& options) {
   validate(a, "first mesh");
-  validate(b, "second mesh");
-  // Progress: the two trees are about a fifth of the work, each direction
-  // of measurement two fifths.
+  for (const Mesh* b : others) validate(*b, "second mesh");
+  // Progress: each tree about a tenth of the work of one pair, each
+  // direction of measurement two fifths.
+  const double pairs = double(std::max<std::size_t>(others.size(), 1));
   auto report = [&](double from, double to) {
-    return [&options, from, to](double part) {
-      if (options.progress) options.progress(from + (to - from) * part);
+    return [&options, from, to, pairs](double part) {
+      if (options.progress) options.progress((from + (to - from) * part) / pairs);
     };
   };
-  const Surface sa(a), sb(b);
+  const Surface sa(a);
   const ClosestPoint ta(sa);
   report(0.0, 0.1)(1.0);
-  const ClosestPoint tb(sb);
-  report(0.1, 0.2)(1.0);
-  const Eigen::Vector3d a_in_b = sa.data.origin - sb.data.origin;
-  const Measured ab = measure(sample(sa, options.samples, options.seed, 1), a_in_b, tb, report(0.2, 0.6));
-  const Measured ba = measure(sample(sb, options.samples, options.seed, 2), -a_in_b, ta, report(0.6, 1.0));
+  // The first mesh's samples and tree serve every pair.
+  const Samples samples_a = sample(sa, options.samples, options.seed, 1);
+  const double diagonal = bounding_box_diagonal(a);
+  std::vector<DistanceReport> reports;
+  for (std::size_t i = 0; i < others.size(); ++i) {
+    const Surface sb(*others[i]);
+    const ClosestPoint tb(sb);
+    const double at = double(i);
+    report(at + 0.1, at + 0.2)(1.0);
+    const Eigen::Vector3d a_in_b = sa.data.origin - sb.data.origin;
+    const Measured ab = measure(samples_a, a_in_b, tb, report(at + 0.2, at + 0.6));
+    const Measured ba = measure(sample(sb, options.samples, options.seed, 2), -a_in_b, ta, report(at + 0.6, at + 1.0));
+    DistanceReport r;
+    r.a_to_b = ab.result;
+    r.b_to_a = ba.result;
+    r.hausdorff = std::max(ab.result.max, ba.result.max);
+    r.rms = std::sqrt((ab.sum_squares + ba.sum_squares) / double(ab.averaged + ba.averaged));
+    r.diagonal = diagonal;
+    reports.push_back(r);
+  }
+  return reports;
+}
 
-  DistanceReport r;
-  r.a_to_b = ab.result;
-  r.b_to_a = ba.result;
-  r.hausdorff = std::max(ab.result.max, ba.result.max);
-  r.rms = std::sqrt((ab.sum_squares + ba.sum_squares) / double(ab.averaged + ba.averaged));
-  r.diagonal = bounding_box_diagonal(a);
-  return r;
+DistanceReport measure_distance(const Mesh& a, const Mesh& b, const DistanceOptions& options) {
+  const Mesh* others[] = {&b};
+  return measure_distances(a, others, options).front();
 }
 
 }  // namespace hvsa
