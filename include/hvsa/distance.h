@@ -4,7 +4,8 @@
 // Only faces of positive area count: zero-area faces are neither sampled nor
 // measured against. The samples of a surface are its vertices and edge
 // midpoints (so that max is exact where it is reached at a vertex, and thin
-// features are not missed) plus `samples` points spread over the faces by
+// features are not missed; the midpoints only while the vertices do not
+// outnumber `samples`) plus `samples` points spread over the faces by
 // systematic sampling: each face gets floor or ceil of its share of the area,
 // each point uniform in its triangle. max is over all samples; mean and rms
 // are over the area samples, each weighted equally, which makes them estimates

@@ -6,6 +6,8 @@
 //     catch what a few random points miss (the far corner of a thin sliver, the
 //     tip of a spike) and make max exact where it is reached at a vertex, which
 //     is always the case from a piecewise-linear surface to a convex region;
+//     the midpoints only while the vertices are no more than `samples` (a
+//     denser surface's vertices already outnumber the area samples);
 //   - `samples` points spread over the faces by area, by systematic sampling:
 //     face f gets floor or ceil of samples * area_f / total_area (one seeded
 //     offset for the whole surface decides which), each point uniform in its
@@ -34,6 +36,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <memory>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -88,8 +92,12 @@ Samples sample(const Surface& s, std::size_t count, std::uint64_t seed, std::uin
   out.points.reserve(s.data.positions.size() + edges.size() + count);
   for (std::size_t v = 0; v < used.size(); ++v)
     if (used[v]) out.points.push_back(s.data.positions[v]);
-  for (const auto& [u, v] : edges)
-    out.points.push_back(0.5 * (s.data.positions[u] + s.data.positions[v]));
+  // A surface with more vertices than area samples is dense enough that its
+  // edge midpoints add nothing the vertices miss (and they would be three
+  // fifths of the queries of a mesh of a million triangles).
+  if (count == 0 || out.points.size() <= count)
+    for (const auto& [u, v] : edges)
+      out.points.push_back(0.5 * (s.data.positions[u] + s.data.positions[v]));
   out.first_area_sample = out.points.size();
   if (count == 0) return out;
 
@@ -200,21 +208,31 @@ std::vector<DistanceReport> measure_distances(const Mesh& a, std::span<const Mes
       if (options.progress) options.progress((from + (to - from) * part) / pairs);
     };
   };
-  const Surface sa(a);
-  const ClosestPoint ta(sa);
-  report(0.0, 0.1)(1.0);
-  // The first mesh's samples and tree serve every pair.
-  const Samples samples_a = sample(sa, options.samples, options.seed, 1);
+  // The first mesh's samples and tree serve every pair. The trees are
+  // built side by side (CGAL builds one on one thread).
+  std::optional<Surface> sa;
+  std::vector<std::optional<Surface>> sb(others.size());
+  std::unique_ptr<ClosestPoint> ta;
+  std::vector<std::unique_ptr<ClosestPoint>> tb(others.size());
+  tbb::parallel_for(std::size_t(0), others.size() + 1, [&](std::size_t i) {
+    if (i == 0) {
+      sa.emplace(a);
+      ta = std::make_unique<ClosestPoint>(*sa);
+    } else {
+      sb[i - 1].emplace(*others[i - 1]);
+      tb[i - 1] = std::make_unique<ClosestPoint>(*sb[i - 1]);
+    }
+  });
+  report(0.0, 0.2)(1.0);
+  const Samples samples_a = sample(*sa, options.samples, options.seed, 1);
   const double diagonal = bounding_box_diagonal(a);
   std::vector<DistanceReport> reports;
   for (std::size_t i = 0; i < others.size(); ++i) {
-    const Surface sb(*others[i]);
-    const ClosestPoint tb(sb);
     const double at = double(i);
-    report(at + 0.1, at + 0.2)(1.0);
-    const Eigen::Vector3d a_in_b = sa.data.origin - sb.data.origin;
-    const Measured ab = measure(samples_a, a_in_b, tb, report(at + 0.2, at + 0.6));
-    const Measured ba = measure(sample(sb, options.samples, options.seed, 2), -a_in_b, ta, report(at + 0.6, at + 1.0));
+    const Eigen::Vector3d a_in_b = sa->data.origin - sb[i]->data.origin;
+    const Measured ab = measure(samples_a, a_in_b, *tb[i], report(at + 0.2, at + 0.6));
+    const Measured ba =
+        measure(sample(*sb[i], options.samples, options.seed, 2), -a_in_b, *ta, report(at + 0.6, at + 1.0));
     DistanceReport r;
     r.a_to_b = ab.result;
     r.b_to_a = ba.result;
