@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
+
+#include <tbb/global_control.h>
 
 #include "hvsa/approximate.h"
 #include "mesh/face_adjacency.h"
@@ -96,6 +99,29 @@ TEST(Multiresolution, RoundedBoxFromACoarseCopyMatchesTheDirectRun) {
   EXPECT_GT(direct_types, 0.9);
   EXPECT_GE(multi_types, direct_types - 0.02) << "direct " << direct_types;
   EXPECT_LE(multi.energy, 1.25 * direct.energy) << "direct " << direct.energy;
+}
+
+TEST(Multiresolution, TheSameResultAtAnyThreadCount) {
+  // The clustering, the edge collapse, the coarse run and the fine
+  // refinement each run parallel loops; none may depend on the scheduling.
+  const auto shape = hvsa::test::rounded_box(1.0, 0.8, 0.6, 0.15, 60);
+  hvsa::Options o;
+  o.proxies = shape.num_patches();
+  o.multiresolution.min_faces = 10000;
+  o.multiresolution.coarse_faces = 8000;
+  std::optional<hvsa::Result> first;
+  for (int threads : {1, 2, 3}) {
+    const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    hvsa::Result r = hvsa::approximate(shape.mesh, o);
+    ASSERT_GT(r.coarse_faces, 0u);
+    if (!first) {
+      first = std::move(r);
+      continue;
+    }
+    EXPECT_EQ(r.labels, first->labels) << threads << " threads";
+    EXPECT_EQ(r.energy, first->energy) << threads << " threads";
+    EXPECT_EQ(r.coarse_faces, first->coarse_faces) << threads << " threads";
+  }
 }
 
 TEST(Multiresolution, SmallMeshesArePartitionedDirectly) {
