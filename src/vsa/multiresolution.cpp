@@ -103,8 +103,9 @@ std::optional<Result> approximate_coarse_to_fine(const Mesh& mesh, const Options
 
   // Vertex clustering alone leaves slivers whose normals scatter (the L2,1
   // energy of rocker-arm's copy was 2.5 times the mesh's); edge collapse
-  // from four times the target removes them, at a quarter of the cost of
-  // collapsing the full mesh.
+  // from eight times the target removes them, at a fraction of the cost of
+  // collapsing the full mesh (rocker-arm at 1.29M triangles: 4 s for the
+  // copy and the setup, against 10 s or more for the collapse alone).
   Mesh coarse = simplify_qem(cluster_vertices(mesh, s.component, 8 * target).mesh, target);
   if (count_components(coarse) != s.num_area_components) return std::nullopt;
   Options coarse_options = options;
@@ -124,8 +125,8 @@ std::optional<Result> approximate_coarse_to_fine(const Mesh& mesh, const Options
   }
   const auto t1 = Clock::now();
 
-  // The full mesh takes the coarse proxies, each seeded at the full-mesh
-  // face its coarse seed came from, and the final phase's types.
+  // The full mesh takes the coarse proxies, each seeded at the mesh face
+  // nearest its coarse seed (fine_seeds), and the final phase's types.
   const std::vector<int> forced = fine_seeds(s, coarse, coarse_result, options.metric);
   for (const Region& g : coarse_result.regions)
     s.proxies.push_back({translated(g.proxy, -s.faces.origin), g.normal_flipped});
