@@ -14,6 +14,7 @@
 #   MESHES="fandisk rocker-arm bunny00"
 #   LADDER=DIR      where the ladder meshes are made (default: a temporary directory)
 #   THREADS=0       --threads (0: every core)
+#   MULTIRES=auto   --multiresolution (auto: coarse to fine from 200K triangles; off, the default of hvsa)
 # rocker-arm comes from ../shared/data/meshes; rows whose mesh is missing say so.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -21,6 +22,7 @@ REPEAT=${REPEAT:-3}
 KS=${KS:-"200 30"}
 MESHES=${MESHES:-"fandisk rocker-arm bunny00"}
 THREADS=${THREADS:-0}
+MULTIRES=${MULTIRES:-auto}
 [ -x /usr/bin/time ] || { echo "run_scale.sh: /usr/bin/time is missing (apt-get install time)" >&2; exit 1; }
 cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build/release --target hvsa_cli -j "${JOBS:-2}" >/dev/null
@@ -65,7 +67,7 @@ for name in $MESHES; do
           out=$tmp/out_${name}_${variant}_${level}_${k}_$r
           echo "run_scale.sh: $(basename "$mesh") k=$k run $r/$REPEAT" >&2
           /usr/bin/time -v -o "$out.time" build/release/hvsa approximate "$mesh" -k "$k" -o "$out" \
-            --threads "$THREADS" -q
+            --threads "$THREADS" --multiresolution "$MULTIRES" -q
           echo -e "$name\t$variant\t$level\t$k\t$r\t$out" >>"$rows"
         done
       done
@@ -96,7 +98,7 @@ def energy_of(rep):
     return rep["energy"]
 
 out = []
-out.append("Wall time: median of the runs of `hvsa approximate MESH -k K -o OUT --threads T -q` at defaults (read, approximate, project, remesh, errors, write), by `/usr/bin/time -v`; the phases are `report.json`'s seconds of the median run (engine = setup + seeding + lloyd + teleport). KB/face: peak RSS / triangles. Exponent: log(t / t_prev) / log(n / n_prev) against the previous size of the same ladder. Energy and types (p/s/c/b = planes/spheres/cylinders/blends) against the original mesh's (level 0) at the same k; flat midpoint subdivision keeps the surface, so the plain ladder should keep them. Goal met (1.3M-face rocker arm): wall < 40 s and KB/face <= 1; every row: exponent <= 1.15; plain rows: energy within 2 % of the original's and the same types.")
+out.append("Wall time: median of the runs of `hvsa approximate MESH -k K -o OUT --threads T --multiresolution M -q`, other options at defaults (read, approximate, project, remesh, errors, write), by `/usr/bin/time -v`; the phases are `report.json`'s seconds of the median run (engine = setup + seeding + lloyd + teleport). KB/face: peak RSS / triangles. Exponent: log(t / t_prev) / log(n / n_prev) against the previous size of the same ladder. Energy and types (p/s/c/b = planes/spheres/cylinders/blends) against the original mesh's (level 0) at the same k; flat midpoint subdivision keeps the surface, so the plain ladder should keep them. Goal met (1.3M-face rocker arm): wall < 40 s and KB/face <= 1; every row: exponent <= 1.15; plain rows: energy within 2 % of the original's and the same types.")
 out.append("")
 out.append("| mesh | level | faces | k | runs | wall s | read | engine | of which fine | remesh | errors | KB/face | exponent | energy | /original | types p/s/c/b | coarse faces | goal met |")
 out.append("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|---|")
@@ -140,6 +142,6 @@ if missing:
     out.append("Not run (mesh not found): " + ", ".join(missing))
 open(out_path, "w").write("\n".join(out) + "\n")
 PY
-note="REPEAT=$REPEAT KS=\"$KS\" MESHES=\"$MESHES\" THREADS=$THREADS"
+note="REPEAT=$REPEAT KS=\"$KS\" MESHES=\"$MESHES\" THREADS=$THREADS MULTIRES=$MULTIRES"
 replace_section scale "$tmp/scale.md" "Scale: the full run on the ladder (issue 11)" "bash bench/run_scale.sh" "$note"
 echo "run_scale.sh: updated bench/RESULTS.md" >&2

@@ -107,6 +107,7 @@ TEST(Multiresolution, TheSameResultAtAnyThreadCount) {
   const auto shape = hvsa::test::rounded_box(1.0, 0.8, 0.6, 0.15, 60);
   hvsa::Options o;
   o.proxies = shape.num_patches();
+  o.multiresolution.enabled = true;
   o.multiresolution.min_faces = 10000;
   o.multiresolution.coarse_faces = 8000;
   std::optional<hvsa::Result> first;
@@ -128,6 +129,7 @@ TEST(Multiresolution, SmallMeshesArePartitionedDirectly) {
   const Mesh m = hvsa::test::cube(10);
   hvsa::Options o;
   o.proxies = 6;
+  o.multiresolution.enabled = true;
   EXPECT_EQ(hvsa::approximate(m, o).coarse_faces, 0u);
 }
 

@@ -99,7 +99,11 @@ struct Convergence {
 /// mesh by one flooding from the coarse proxies, then refined there by Lloyd
 /// iteration in which each region keeps the type the coarse run chose.
 struct Multiresolution {
-  bool enabled = true;
+  /// Off by default: on the rocker arm at 1.29M triangles it gives the
+  /// direct run's energy in a twelfth of the time, but on fandisk at 828K
+  /// the coarse copy is poor and the energy 14 times the direct run's
+  /// (bench/RESULTS.md, README "Known limitations").
+  bool enabled = false;
   std::size_t min_faces = 200000;     ///< meshes with fewer triangles are partitioned directly
   /// About this many triangles in the coarse copy, and at least 250 per proxy.
   std::size_t coarse_faces = 50000;
