@@ -37,19 +37,15 @@ double seconds_since(Clock::time_point t) {
 
 // Per region of the coarse result: its face of least error density (the
 // seed its flooding would start from), or -1 for a region without area.
-std::vector<int> coarse_seeds(const Mesh& coarse, const Result& r, Metric metric) {
-  const FaceData faces = compute_face_data(coarse);
+std::vector<int> coarse_seeds(const FaceData& faces, const Result& r, Metric metric) {
   std::vector<int> seed(r.regions.size(), -1);
   for (const Region& g : r.regions) {
-    const Proxy local = translated(g.proxy, -faces.origin);
+    const RegionProxy local{translated(g.proxy, -faces.origin), g.normal_flipped};
     double best = std::numeric_limits<double>::infinity();
     for (int f : g.faces) {
       const double a = faces.area[f];
       if (!(a > 0)) continue;
-      const auto& t = faces.triangles[f];
-      const double e = metric == Metric::L21
-                           ? l21_error(local, faces.normal[f], faces.barycenter[f], a, g.normal_flipped)
-                           : l2_error(local, faces.positions[t[0]], faces.positions[t[1]], faces.positions[t[2]], a);
+      const double e = face_error(faces, metric, f, local);
       if (e / a < best) best = e / a, seed[g.id] = f;
     }
   }
@@ -59,8 +55,8 @@ std::vector<int> coarse_seeds(const Mesh& coarse, const Result& r, Metric metric
 // Per coarse region: the full-mesh face nearest its coarse seed among those
 // whose normal is within 60° of the seed's (-1: none).
 std::vector<int> fine_seeds(const VsaState& s, const Mesh& coarse, const Result& r, Metric metric) {
-  const std::vector<int> seed = coarse_seeds(coarse, r, metric);
   const FaceData cf = compute_face_data(coarse);
+  const std::vector<int> seed = coarse_seeds(cf, r, metric);
   std::vector<int> out(r.regions.size(), -1);
   tbb::parallel_for(std::size_t(0), r.regions.size(), [&](std::size_t i) {
     if (seed[i] < 0) return;

@@ -66,6 +66,16 @@ RegionFit candidate(const VsaState& s, std::span<const int> faces, Proxy shape) 
   return {p, energy_of(s, faces, p)};
 }
 
+// Levenberg–Marquardt of `best`'s type from `best`, kept when no worse.
+void refine_in_place(const VsaState& s, std::span<const int> faces, const ProxyTypeTraits& type,
+                     const FitOptions& fit, RegionFit& best) {
+  if (!type.refine) return;
+  if (auto shape = type.refine({s.faces, s.least_curvature}, faces, best.proxy.shape, fit)) {
+    RegionFit refined = candidate(s, faces, std::move(*shape));
+    if (refined.energy <= best.energy) best = std::move(refined);
+  }
+}
+
 }  // namespace
 
 RegionFit fit_region(const VsaState& s, std::span<const int> faces, const PlaneMoments& moments,
@@ -123,11 +133,7 @@ RegionFit fit_region(const VsaState& s, std::span<const int> faces, const PlaneM
         if (winner.warm_start) winner.warm_start(fit);
       }
     }
-    if (winner.refine)
-      if (auto shape = winner.refine(in, faces, best.proxy.shape, fit)) {
-        RegionFit refined = candidate(s, faces, std::move(*shape));
-        if (refined.energy <= best.energy) best = std::move(refined);
-      }
+    refine_in_place(s, faces, winner, fit, best);
     FitOptions runner_fit = s.options.fit;
     // The unrefined blend is a crude start: on exact fillets refinement
     // lowers its energy 5-12 times (the quadratic B-spline path through
@@ -158,13 +164,10 @@ RegionFit refit_keeping_type(const VsaState& s, std::span<const int> faces, cons
   }
   const ProxyTypeTraits& t = traits(type_of(previous.shape));
   RegionFit best = candidate(s, faces, previous.shape);
-  if (!t.refine || !s.options.fit.refine) return best;
+  if (!s.options.fit.refine) return best;
   FitOptions fit = s.options.fit;
   if (t.warm_start) t.warm_start(fit);  // a start refined to nearly these faces
-  if (auto shape = t.refine({s.faces, s.least_curvature}, faces, previous.shape, fit)) {
-    RegionFit refined = candidate(s, faces, std::move(*shape));
-    if (refined.energy <= best.energy) best = std::move(refined);
-  }
+  refine_in_place(s, faces, t, fit, best);
   return best;
 }
 

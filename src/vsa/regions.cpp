@@ -13,12 +13,16 @@
 
 namespace hvsa::detail {
 
-double VsaState::error(int f, const RegionProxy& proxy) const {
-  if (options.metric == Metric::L21)
+double face_error(const FaceData& faces, Metric metric, int f, const RegionProxy& proxy) {
+  if (metric == Metric::L21)
     return l21_error(proxy.shape, faces.normal[f], faces.barycenter[f], faces.area[f], proxy.flip);
   const auto& t = faces.triangles[f];
   return l2_error(proxy.shape, faces.positions[t[0]], faces.positions[t[1]], faces.positions[t[2]],
                   faces.area[f]);
+}
+
+double VsaState::error(int f, const RegionProxy& proxy) const {
+  return detail::face_error(faces, options.metric, f, proxy);
 }
 
 double VsaState::cached_error(int f, int i) {

@@ -115,6 +115,10 @@ struct VsaState {
   }
 };
 
+/// Error of face f against a proxy under the metric (VsaState::error
+/// without the state: also for a mesh the engine does not hold).
+double face_error(const FaceData& faces, Metric metric, int f, const RegionProxy& proxy);
+
 /// Fills the state for a mesh: face data, adjacency, components, polygons.
 /// \throw InputError when k does not fit the mesh (see approximate()).
 void initialize(VsaState& s, const Mesh& mesh, const Options& options);
