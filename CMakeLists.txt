@@ -78,6 +78,7 @@ add_library(hvsa
   src/approximation/edge_collapse.cpp
   src/approximation/fit_to_input.cpp
   src/approximation/remesh.cpp
+  src/approximation/simplify_qem.cpp
   src/approximation/self_intersection.cpp
   # Measurement: Hausdorff and RMS distances
   src/measure/distance.cpp

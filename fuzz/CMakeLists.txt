@@ -5,7 +5,8 @@
 # reaches. Instead two static libraries are built from hvsa's own source list,
 # with the fuzzing and sanitizer instrumentation:
 #   hvsa_fuzz_io      the readers (src/io/) and the mesh basics;
-#   hvsa_fuzz_engine  everything but the readers, distances and remeshing.
+#   hvsa_fuzz_engine  everything but the readers, distances and remeshing (the
+#                     plain decimator is in, for the coarse copy).
 # A harness links only the archive members it needs.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "HVSA_BUILD_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++-14")
@@ -29,7 +30,9 @@ foreach(source IN LISTS hvsa_sources)
   if(source MATCHES "(^|/)io/" OR source MATCHES "(^|/)mesh\\.cpp$")
     list(APPEND io_sources ${file})
   endif()
-  if(NOT source MATCHES "(^|/)io/|(^|/)io_|distance|approximation/")
+  # The plain decimator is in: multi-resolution's coarse copy uses it.
+  if(NOT source MATCHES "(^|/)io/|(^|/)io_|distance|approximation/" OR
+     source MATCHES "approximation/(simplify_qem|edge_collapse|decimator_build|collapse_rules)\\.cpp$")
     list(APPEND engine_sources ${file})
   endif()
 endforeach()

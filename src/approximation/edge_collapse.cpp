@@ -3,11 +3,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_sort.h>
 
 #include "approximation/decimator.h"
+#include "hvsa/errors.h"
 
 namespace hvsa::detail {
 namespace collapse {
@@ -208,6 +210,21 @@ CollapseResult Decimator::extract() const {
 CollapseResult collapse_edges(const Mesh& mesh, const CollapseOptions& options) {
   collapse::Decimator d(mesh, options);
   return d.run();
+}
+
+void check_collapse_size(const Mesh& mesh, const char* what) {
+  validate(mesh, what);
+  if (mesh.num_faces() > 500'000'000 || mesh.num_vertices() > 500'000'000)
+    throw InputError(std::string(what) + ": more than 500 million triangles or vertices");
+}
+
+std::function<void(std::size_t)> collapse_progress(std::size_t start, std::size_t target,
+                                                   std::function<void(double)> report) {
+  const std::size_t goal = std::min(target, start);
+  return [=](std::size_t faces) {
+    const double span = double(start - goal);
+    report(span > 0 ? std::clamp(double(start - faces) / span, 0.0, 1.0) : 1.0);
+  };
 }
 
 }  // namespace hvsa::detail

@@ -86,4 +86,12 @@ struct CollapseResult {
 /// processed relative to the bounding-box centre (precision of the quadrics).
 CollapseResult collapse_edges(const Mesh& mesh, const CollapseOptions& options);
 
+/// The decimator's flat arrays index triangles' corners with 32 bits.
+/// \throw InputError naming `what` when the mesh is invalid or too large.
+void check_collapse_size(const Mesh& mesh, const char* what);
+
+/// The decimator's triangle count as the fraction of the way to the target.
+std::function<void(std::size_t)> collapse_progress(std::size_t start, std::size_t target,
+                                                   std::function<void(double)> report);
+
 }  // namespace hvsa::detail

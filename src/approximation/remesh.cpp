@@ -51,29 +51,9 @@ RemeshOptions RemeshOptions::paper(std::size_t target_faces) {
   return o;
 }
 
-namespace {
-
-/// The decimator's flat arrays index triangles' corners with 32 bits.
-void check_size(const Mesh& mesh, const char* what) {
-  validate(mesh, what);
-  if (mesh.num_faces() > 500'000'000 || mesh.num_vertices() > 500'000'000)
-    throw InputError(std::string(what) + ": more than 500 million triangles or vertices");
-}
-
-/// The decimator's triangle count as the fraction of the way to the target.
-std::function<void(std::size_t)> collapse_progress(std::size_t start, std::size_t target,
-                                                   std::function<void(double)> report) {
-  const std::size_t goal = std::min(target, start);
-  return [=](std::size_t faces) {
-    const double span = double(start - goal);
-    report(span > 0 ? std::clamp(double(start - faces) / span, 0.0, 1.0) : 1.0);
-  };
-}
-
-}  // namespace
 
 RemeshResult remesh(const Mesh& mesh, const Result& result, const RemeshOptions& options) {
-  check_size(mesh, "remesh");
+  detail::check_collapse_size(mesh, "remesh");
   if (result.labels.size() != mesh.num_faces())
     throw InputError("remesh: " + std::to_string(result.labels.size()) + " labels for " +
                      std::to_string(mesh.num_faces()) + " triangles");
@@ -102,7 +82,7 @@ RemeshResult remesh(const Mesh& mesh, const Result& result, const RemeshOptions&
       return count >= 2 ? onto_both(a, result.regions[ids[1]].proxy, x) : project(a, x);
     };
   if (options.progress)
-    co.progress = collapse_progress(source.num_faces(), options.target_faces,
+    co.progress = detail::collapse_progress(source.num_faces(), options.target_faces,
                                     [&](double f) { options.progress({"collapse", f}); });
   detail::CollapseResult c = detail::collapse_edges(source, co);
 
@@ -137,16 +117,5 @@ RemeshResult remesh(const Mesh& mesh, const Result& result, const RemeshOptions&
   return out;
 }
 
-Mesh simplify_qem(const Mesh& mesh, std::size_t target_faces, const std::function<void(double)>& progress) {
-  check_size(mesh, "simplify");
-  detail::CollapseOptions co;
-  co.target_faces = target_faces;
-  if (progress) co.progress = collapse_progress(mesh.num_faces(), target_faces, progress);
-  detail::CollapseResult c = detail::collapse_edges(mesh, co);
-  Mesh out;
-  out.positions = std::move(c.positions);
-  out.triangles = std::move(c.triangles);
-  return out;
-}
 
 }  // namespace hvsa
