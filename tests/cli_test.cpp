@@ -142,7 +142,7 @@ TEST_F(Cli, UsageErrorsExitTwoWithOneLine) {
       {"approximate MESH -k 6 -o OUT --max-iters 0", "max-iters"},
       {"approximate MESH -k 6 -o OUT --tol -1", "tol"},
       {"approximate MESH -k 6 -o OUT --frobnicate", "frobnicate"},
-      {"approximate MESH -k 6 -o OUT --primitives plane,cone", "cone"},
+      {"approximate MESH -k 6 -o OUT --primitives plane,hyperboloid", "hyperboloid"},
       {"approximate MESH -k 6 -o OUT --color-by mood", "mood"},
       {"approximate MESH -k 6 -o OUT --seed -1", "non-negative"},
       {"approximate MESH -k 6 -o OUT --error-samples 99999999999999", "--error-samples"},

@@ -32,7 +32,13 @@ void expect_valid(const Result& r) {
     std::visit(
         [&](const auto& p) {
           using T = std::decay_t<decltype(p)>;
-          if constexpr (!std::is_same_v<T, Plane>) {
+          if constexpr (std::is_same_v<T, Cone>) {
+            EXPECT_GE(p.half_angle, kMinConeHalfAngle);
+            EXPECT_LE(p.half_angle, kMaxConeHalfAngle);
+          } else if constexpr (std::is_same_v<T, Torus>) {
+            EXPECT_GT(p.minor_radius, 0.0);
+            EXPECT_GE(p.major_radius, 0.0);
+          } else if constexpr (!std::is_same_v<T, Plane>) {
             EXPECT_GT(p.radius, 0.0);
             EXPECT_TRUE(std::isfinite(p.radius));
           }
@@ -67,7 +73,7 @@ TEST_P(RealMeshHybrid, L2EnergyBelowPlanarAtSameK) {
   // and the result uses them.
   ASSERT_EQ(h.phases.size(), 3u);
   EXPECT_EQ(h.phases[0].name, "planes");
-  EXPECT_EQ(h.phases[1].name, "spheres+cylinders");
+  EXPECT_EQ(h.phases[1].name, "spheres+cylinders+cones+tori");
   EXPECT_EQ(h.phases[2].name, "blends");
   EXPECT_EQ(h.phases[0].energy, p.energy) << "the planar phase is not the planar engine's run";
   EXPECT_LT(h.phases[1].energy, c.phase1_ratio * h.phases[0].energy)

@@ -325,7 +325,7 @@ TEST_F(RenderCli, BadDirectoriesExitOneWithOneLineAndNoPicture) {
        "projected.ply of another mesh"},
       {"proxies.json", "", "proxies.json: cannot open"},
       {"proxies.json", "{\n\"proxies\": [\n}", "proxies.json:3: invalid JSON"},
-      {"proxies.json", "{\"proxies\": [{\"type\": \"cone\", \"faces\": []}]}", "unknown type 'cone'"},
+      {"proxies.json", "{\"proxies\": [{\"type\": \"hyperboloid\", \"faces\": []}]}", "unknown type 'hyperboloid'"},
       {"proxies.json", "{\"proxies\": [{\"type\": \"plane\", \"faces\": [0, 1]}]}", "face 2 is in no proxy"},
       {"proxies.json", "{\"proxies\": [{\"type\": \"plane\", \"faces\": [192]}]}", "'192' is not a face index"},
       {"report.json", "", "report.json: cannot open"},

@@ -18,6 +18,11 @@ nlohmann::json proxy_parameters(const Proxy& proxy) {
           return {{"center", vec(p.center)}, {"radius", p.radius}};
         } else if constexpr (std::is_same_v<T, Cylinder>) {
           return {{"point", vec(p.point)}, {"axis", vec(p.axis)}, {"radius", p.radius}};
+        } else if constexpr (std::is_same_v<T, Cone>) {
+          return {{"apex", vec(p.apex)}, {"axis", vec(p.axis)}, {"half_angle", p.half_angle}};
+        } else if constexpr (std::is_same_v<T, Torus>) {
+          return {{"center", vec(p.center)}, {"axis", vec(p.axis)}, {"major_radius", p.major_radius},
+                  {"minor_radius", p.minor_radius}};
         } else {
           static_assert(std::is_same_v<T, Blend>);
           nlohmann::json control = nlohmann::json::array();

@@ -61,7 +61,7 @@ struct Progress {
   int iteration = 0;  ///< Lloyd iterations done so far
   int proxies = 0;    ///< current number of proxies
   double energy = 0;  ///< current total energy
-  /// The phase of progressive partitioning ("planes", "spheres+cylinders",
+  /// The phase of progressive partitioning ("planes", "spheres+cylinders+cones+tori",
   /// "blends"), as in Result::phases; empty during seeding.
   std::string stage;
   /// Part of the step's work done, in [0, 1], where it is known in advance
@@ -150,7 +150,7 @@ struct Region {
 
 /// One phase of progressive partitioning.
 struct PhaseReport {
-  std::string name;      ///< "planes", "spheres+cylinders", "blends"
+  std::string name;      ///< "planes", "spheres+cylinders+cones+tori", "blends"
   int iterations = 0;    ///< Lloyd iterations (teleport runs included)
   int teleports = 0;     ///< teleports kept
   double energy = 0;     ///< at the end of the phase

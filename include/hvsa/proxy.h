@@ -37,6 +37,38 @@ struct Cylinder {
   double radius = 1.0;
 };
 
+/// One nappe of a right circular cone: the points x with x − apex at
+/// `half_angle` (radians, in [kMinConeHalfAngle, kMaxConeHalfAngle]) from the
+/// unit `axis`, which points from the apex into the nappe. Signed distance of
+/// x (exact): in the half-plane through the axis and x, with h = axis·(x −
+/// apex) and ρ the distance of x to the axis line, the distance to the ray
+/// t(cos θ, sin θ), t ≥ 0, positive when ρ cos θ > h sin θ (outside the solid
+/// cone, which includes every point behind the apex). A point beyond the
+/// apex is measured to the apex, the nearest point of the nappe.
+struct Cone {
+  Eigen::Vector3d apex = Eigen::Vector3d::Zero();
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
+  double half_angle = 0.7853981633974483;  // 45°
+};
+
+/// A cone nearer a cylinder (0) or a plane (π/2) than these bounds is not a
+/// cone: its fit is rejected and the simpler type takes the region.
+inline constexpr double kMinConeHalfAngle = 0.017453292519943295;  // 1°
+inline constexpr double kMaxConeHalfAngle = 1.5533430342749532;    // 89°
+
+/// Torus: the points at `minor_radius` > 0 from the circle of
+/// `major_radius` ≥ 0 about the unit `axis` through `center`, in the plane
+/// ⟂ axis through `center`. Signed distance of x (exact):
+/// sqrt((ρ − R)² + h²) − r with h = axis·(x − center) and ρ the distance of x
+/// to the axis line, positive outside the tube. R < r (a spindle torus) is
+/// allowed: the formula is still the distance to the tube's surface.
+struct Torus {
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
+  double major_radius = 2.0;
+  double minor_radius = 1.0;
+};
+
 /// Rolling-ball blend (paper §3.3): the envelope of a ball of `radius` > 0
 /// whose centre runs along c(t), a uniform quadratic B-spline clamped at both
 /// ends (knots 0,0,0,1,2,…,m,m,m over m = #control − 2 segments, mapped to
@@ -48,14 +80,15 @@ struct Blend {
   double radius = 1.0;
 };
 
-using Proxy = std::variant<Plane, Sphere, Cylinder, Blend>;
+using Proxy = std::variant<Plane, Sphere, Cylinder, Cone, Torus, Blend>;
 
-enum class ProxyType { Plane = 0, Sphere = 1, Cylinder = 2, Blend = 3 };
+enum class ProxyType { Plane = 0, Sphere = 1, Cylinder = 2, Cone = 3, Torus = 4, Blend = 5 };
 
 inline ProxyType type_of(const Proxy& proxy) { return static_cast<ProxyType>(proxy.index()); }
 
 /// Signed distance from p to the proxy surface (positive on the normal side:
-/// the plane's normal side, outside the sphere, cylinder or blend tube).
+/// the plane's normal side, outside the sphere, cylinder, cone, torus tube
+/// or blend tube).
 double signed_distance(const Proxy& proxy, const Eigen::Vector3d& p);
 
 /// Unit normal of the proxy at (the projection of) p, pointing to the
@@ -72,21 +105,25 @@ Proxy translated(const Proxy& proxy, const Eigen::Vector3d& offset);
 /// Every proxy type, simplest first.
 std::span<const ProxyType> all_proxy_types();
 
-/// "plane", "sphere", "cylinder", "blend".
+/// "plane", "sphere", "cylinder", "cone", "torus", "blend".
 std::string_view type_name(const Proxy& proxy);
 std::string_view type_name(ProxyType type);
 /// The type of that name; empty for an unknown name.
 std::optional<ProxyType> proxy_type_named(std::string_view name);
+/// "planes", "spheres", "cylinders", "cones", "tori", "blends".
+std::string_view type_plural(ProxyType type);
 
 /// The phase of progressive partitioning (paper §3) that brings the type in:
-/// 0 planes, 1 spheres and cylinders, 2 blends.
+/// 0 planes, 1 spheres, cylinders, cones and tori, 2 blends.
 int proxy_type_phase(ProxyType type);
 
 /// The paper's colour of the type (RGB): gray planes, red spheres, green
-/// cylinders, blue blends.
+/// cylinders, blue blends; beyond the paper, orange cones and purple tori.
 std::array<std::uint8_t, 3> type_colour(ProxyType type);
 
-/// True when every parameter is finite and radii are positive.
+/// True when every parameter is finite, radii are positive (a torus's
+/// major radius non-negative), axes have unit length and a cone's
+/// half-angle is within its bounds.
 bool is_valid(const Proxy& proxy);
 
 }  // namespace hvsa

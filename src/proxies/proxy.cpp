@@ -20,6 +20,40 @@ Eigen::Vector3d radial(const Cylinder& c, const Eigen::Vector3d& p) {
   return v - c.axis * c.axis.dot(v);
 }
 
+// Coordinates of p about an axis line: h along the unit axis, the radial
+// offset w (⟂ axis) and its length ρ.
+struct AxisCoordinates {
+  double h;
+  Eigen::Vector3d w;
+  double rho;
+};
+AxisCoordinates about_axis(const Eigen::Vector3d& origin, const Eigen::Vector3d& axis,
+                           const Eigen::Vector3d& p) {
+  const Eigen::Vector3d v = p - origin;
+  const double h = axis.dot(v);
+  const Eigen::Vector3d w = v - axis * h;
+  return {h, w, w.norm()};
+}
+
+// The cone in the half-plane of p: the signed distance to the ray
+// t(cos θ, sin θ), t ≥ 0, and the unit normal there (see proxy.h).
+struct ConeFoot {
+  double distance;
+  Eigen::Vector3d normal;
+};
+ConeFoot cone_foot(const Cone& c, const Eigen::Vector3d& p) {
+  const AxisCoordinates q = about_axis(c.apex, c.axis, p);
+  const double cs = std::cos(c.half_angle), sn = std::sin(c.half_angle);
+  const double across = q.rho * cs - q.h * sn;  // signed distance to the generator's line
+  // Radial unit vector; on the axis every direction is as near: pick one.
+  const Eigen::Vector3d radial = q.rho > 0 ? Eigen::Vector3d(q.w / q.rho) : c.axis.unitOrthogonal();
+  if (q.h * cs + q.rho * sn >= 0) return {across, radial * cs - c.axis * sn};
+  // Beyond the apex: the apex is nearest, and the point is outside.
+  const Eigen::Vector3d v = p - c.apex;
+  const double len = v.norm();
+  return {len, len > 0 ? Eigen::Vector3d(v / len) : Eigen::Vector3d(radial * cs - c.axis * sn)};
+}
+
 Eigen::Vector3d unit_or_any(const Eigen::Vector3d& v, const Eigen::Vector3d& fallback_axis) {
   const double n = v.norm();
   if (n > 0) return v / n;
@@ -32,6 +66,11 @@ double signed_distance(const Proxy& proxy, const Eigen::Vector3d& p) {
       overloaded{[&](const Plane& s) { return s.normal.dot(p - s.point); },
                  [&](const Sphere& s) { return (p - s.center).norm() - s.radius; },
                  [&](const Cylinder& s) { return radial(s, p).norm() - s.radius; },
+                 [&](const Cone& s) { return cone_foot(s, p).distance; },
+                 [&](const Torus& s) {
+                   const AxisCoordinates q = about_axis(s.center, s.axis, p);
+                   return std::hypot(q.rho - s.major_radius, q.h) - s.minor_radius;
+                 },
                  [&](const Blend& s) {
                    return detail::closest_on_extended_curve(s.control, p).distance - s.radius;
                  }},
@@ -45,6 +84,15 @@ Eigen::Vector3d normal_at(const Proxy& proxy, const Eigen::Vector3d& p) {
                    return unit_or_any(p - s.center, Eigen::Vector3d::UnitZ());
                  },
                  [&](const Cylinder& s) -> Eigen::Vector3d { return unit_or_any(radial(s, p), s.axis); },
+                 [&](const Cone& s) -> Eigen::Vector3d { return cone_foot(s, p).normal; },
+                 [&](const Torus& s) -> Eigen::Vector3d {
+                   const AxisCoordinates q = about_axis(s.center, s.axis, p);
+                   // The nearest point of the centre circle, in the plane of p and the axis.
+                   const Eigen::Vector3d radial =
+                       q.rho > 0 ? Eigen::Vector3d(q.w / q.rho) : s.axis.unitOrthogonal();
+                   const Eigen::Vector3d off = p - (s.center + s.major_radius * radial);
+                   return unit_or_any(off, s.axis.cross(radial));
+                 },
                  [&](const Blend& s) -> Eigen::Vector3d {
                    const auto c = detail::closest_on_extended_curve(s.control, p);
                    return unit_or_any(p - c.point, Eigen::Vector3d::UnitZ());
@@ -61,6 +109,12 @@ Proxy translated(const Proxy& proxy, const Eigen::Vector3d& offset) {
                                [&](const Sphere& s) -> Proxy { return Sphere{s.center + offset, s.radius}; },
                                [&](const Cylinder& s) -> Proxy {
                                  return Cylinder{s.point + offset, s.axis, s.radius};
+                               },
+                               [&](const Cone& s) -> Proxy {
+                                 return Cone{s.apex + offset, s.axis, s.half_angle};
+                               },
+                               [&](const Torus& s) -> Proxy {
+                                 return Torus{s.center + offset, s.axis, s.major_radius, s.minor_radius};
                                },
                                [&](const Blend& s) -> Proxy {
                                  Blend b = s;
@@ -80,6 +134,7 @@ std::span<const ProxyType> all_proxy_types() {
 }
 
 std::string_view type_name(ProxyType type) { return detail::traits(type).name; }
+std::string_view type_plural(ProxyType type) { return detail::traits(type).plural; }
 
 std::optional<ProxyType> proxy_type_named(std::string_view name) {
   for (const auto& t : detail::proxy_types())
@@ -102,6 +157,16 @@ bool is_valid(const Proxy& proxy) {
                  [](const Cylinder& s) {
                    return s.point.allFinite() && s.axis.allFinite() && std::isfinite(s.radius) &&
                           s.radius > 0;
+                 },
+                 [](const Cone& s) {
+                   return s.apex.allFinite() && s.axis.allFinite() &&
+                          std::abs(s.axis.squaredNorm() - 1) < 1e-9 &&
+                          s.half_angle >= kMinConeHalfAngle && s.half_angle <= kMaxConeHalfAngle;
+                 },
+                 [](const Torus& s) {
+                   return s.center.allFinite() && s.axis.allFinite() &&
+                          std::abs(s.axis.squaredNorm() - 1) < 1e-9 && std::isfinite(s.major_radius) &&
+                          s.major_radius >= 0 && std::isfinite(s.minor_radius) && s.minor_radius > 0;
                  },
                  [](const Blend& s) {
                    if (s.control.size() < 3 || !std::isfinite(s.radius) || !(s.radius > 0)) return false;

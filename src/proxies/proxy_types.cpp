@@ -13,8 +13,10 @@ namespace {
 static_assert(std::is_same_v<std::variant_alternative_t<0, Proxy>, Plane>);
 static_assert(std::is_same_v<std::variant_alternative_t<1, Proxy>, Sphere>);
 static_assert(std::is_same_v<std::variant_alternative_t<2, Proxy>, Cylinder>);
-static_assert(std::is_same_v<std::variant_alternative_t<3, Proxy>, Blend>);
-static_assert(kProxyTypes == 4, "a new proxy type needs its entry in the table below");
+static_assert(std::is_same_v<std::variant_alternative_t<3, Proxy>, Cone>);
+static_assert(std::is_same_v<std::variant_alternative_t<4, Proxy>, Torus>);
+static_assert(std::is_same_v<std::variant_alternative_t<5, Proxy>, Blend>);
+static_assert(kProxyTypes == 6, "a new proxy type needs its entry in the table below");
 
 template <class T>
 std::optional<Proxy> wrap(std::optional<T> fitted) {
@@ -22,11 +24,11 @@ std::optional<Proxy> wrap(std::optional<T> fitted) {
   return Proxy(std::move(*fitted));
 }
 
-constexpr ProxyTypeTraits plane{.type = ProxyType::Plane, .name = "plane", .phase = 0,
+constexpr ProxyTypeTraits plane{.type = ProxyType::Plane, .name = "plane", .plural = "planes", .phase = 0,
                                 .colour = {160, 160, 160}};
 
 constexpr ProxyTypeTraits sphere{
-    .type = ProxyType::Sphere, .name = "sphere", .phase = 1, .colour = {220, 40, 40},
+    .type = ProxyType::Sphere, .name = "sphere", .plural = "spheres", .phase = 1, .colour = {220, 40, 40},
     .fit = [](const FitInput& in, std::span<const int> faces, const FitOptions& o) {
       return wrap(fit_sphere(in.faces, faces, o));
     },
@@ -36,7 +38,7 @@ constexpr ProxyTypeTraits sphere{
     }};
 
 constexpr ProxyTypeTraits cylinder{
-    .type = ProxyType::Cylinder, .name = "cylinder", .phase = 1, .colour = {40, 180, 60},
+    .type = ProxyType::Cylinder, .name = "cylinder", .plural = "cylinders", .phase = 1, .colour = {40, 180, 60},
     .needs_curvature = true,
     .fit = [](const FitInput& in, std::span<const int> faces, const FitOptions& o) {
       return wrap(fit_cylinder(in.faces, faces, in.least_curvature, o));
@@ -46,12 +48,16 @@ constexpr ProxyTypeTraits cylinder{
       return refine_cylinder(in.faces, faces, std::get<Cylinder>(start), o);
     }};
 
+constexpr ProxyTypeTraits cone{.type = ProxyType::Cone, .name = "cone", .plural = "cones", .phase = 1, .colour = {240, 150, 30}};
+
+constexpr ProxyTypeTraits torus{.type = ProxyType::Torus, .name = "torus", .plural = "tori", .phase = 1, .colour = {150, 60, 190}};
+
 // Levenberg–Marquardt steps of a blend refined from a blend already refined
 // to nearly the same faces (instead of FitOptions::blend_refine_iterations).
 constexpr int kWarmBlendIterations = 5;
 
 constexpr ProxyTypeTraits blend{
-    .type = ProxyType::Blend, .name = "blend", .phase = 2, .colour = {50, 80, 220},
+    .type = ProxyType::Blend, .name = "blend", .plural = "blends", .phase = 2, .colour = {50, 80, 220},
     .costly = true,
     .fit = [](const FitInput& in, std::span<const int> faces, const FitOptions& o) {
       return wrap(fit_blend(in.faces, faces, o));
@@ -62,7 +68,7 @@ constexpr ProxyTypeTraits blend{
     .refine = [](const FitInput& in, std::span<const int> faces, const Proxy& start,
                  const FitOptions& o) { return wrap(refine_blend(in.faces, faces, std::get<Blend>(start), o)); }};
 
-constexpr std::array<ProxyTypeTraits, kProxyTypes> table{plane, sphere, cylinder, blend};
+constexpr std::array<ProxyTypeTraits, kProxyTypes> table{plane, sphere, cylinder, cone, torus, blend};
 
 constexpr bool in_variant_order() {
   for (int i = 0; i < kProxyTypes; ++i)

@@ -27,6 +27,7 @@ struct FitInput {
 struct ProxyTypeTraits {
   ProxyType type;
   std::string_view name;               ///< in --primitives, proxies.json, reports
+  std::string_view plural;             ///< in phase names ("spheres+cylinders+cones+tori")
   int phase;                           ///< progressive partitioning phase that brings it in
   std::array<std::uint8_t, 3> colour;  ///< --color-by type
   /// Its fit reads FitInput::least_curvature.

@@ -86,7 +86,7 @@ Result approximate_directly(const Mesh& mesh, const Options& options) {
   };
   // Progressive partitioning (paper §3): planes, then spheres and cylinders,
   // then blends, each until the energy is stable.
-  // A phase is named for its types ("spheres+cylinders") and runs when
+  // A phase is named for its types ("spheres+cylinders+cones+tori") and runs when
   // options.primitives allows one of them.
   int last_phase = 0;
   for (ProxyType t : all_proxy_types()) last_phase = std::max(last_phase, proxy_type_phase(t));
@@ -96,8 +96,7 @@ Result approximate_directly(const Mesh& mesh, const Options& options) {
     for (ProxyType t : all_proxy_types())
       if (proxy_type_phase(t) == phase) {
         if (!name.empty()) name += '+';
-        name += type_name(t);
-        name += 's';
+        name += type_plural(t);
         allowed = allowed || options.primitives.allows(t);
       }
     if (!allowed) continue;
