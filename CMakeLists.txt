@@ -54,9 +54,11 @@ add_library(hvsa
   src/proxies/proxy_types.cpp
   src/proxies/proxy.cpp
   src/proxies/metric.cpp
+  src/proxies/pratt.cpp
   src/proxies/plane.cpp
   src/proxies/sphere.cpp
   src/proxies/cylinder.cpp
+  src/proxies/cone.cpp
   src/proxies/bspline.cpp
   src/proxies/blend.cpp
   # The variational partition (paper §2): seeding, flooding, fitting, Lloyd, teleports

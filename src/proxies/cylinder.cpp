@@ -5,6 +5,7 @@
 #include "proxies/l2_residuals.h"
 #include "proxies/levenberg_marquardt.h"
 #include "proxies/pratt.h"
+#include "proxies/region_samples.h"
 #include "proxies/cylinder.h"
 #include "proxies/metric.h"
 
@@ -36,18 +37,6 @@ bool mean_direction(const std::vector<Eigen::Vector3d>& dirs, const std::vector<
 }
 
 Cylinder refine_cylinder(Cylinder c, const detail::L2Residuals& l2);
-
-// RMS distance of the region's barycentres (faces with area) to their
-// area-weighted centroid: the scale of the radius bound.
-double region_size(const std::vector<Eigen::Vector3d>& g, const std::vector<double>& w) {
-  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-  double wsum = 0;
-  for (std::size_t i = 0; i < g.size(); ++i) centroid += w[i] * g[i], wsum += w[i];
-  centroid /= wsum;
-  double spread2 = 0;
-  for (std::size_t i = 0; i < g.size(); ++i) spread2 += w[i] * (g[i] - centroid).squaredNorm();
-  return std::sqrt(spread2 / wsum);
-}
 
 // Circle fit in the plane ⟂ axis (no refinement).
 std::optional<Cylinder> cylinder_for_axis(const std::vector<Eigen::Vector3d>& g,
@@ -133,7 +122,7 @@ std::optional<Cylinder> fit_cylinder(const FaceData& d, std::span<const int> fac
   }
   if (g.size() < 5) return std::nullopt;
   // RMS size of the region, for the radius bound.
-  const double size = region_size(g, w);
+  const double size = detail::rms_size(g, w);
   if (!(size > 0)) return std::nullopt;
 
   std::vector<Eigen::Vector3d> axes;
@@ -178,7 +167,7 @@ Cylinder refine_cylinder(const FaceData& d, std::span<const int> face_ids, const
   for (int f : face_ids)
     if (d.area[f] > 0) g.push_back(d.barycenter[f]), w.push_back(d.area[f]);
   if (g.empty()) return start;
-  const double size = region_size(g, w);
+  const double size = detail::rms_size(g, w);
   const L2Residuals l2(d, face_ids);
   const Cylinder refined = hvsa::refine_cylinder(start, l2);
   return refined.radius <= options.max_radius_ratio * size ? refined : start;

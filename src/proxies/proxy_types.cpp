@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "proxies/blend.h"
+#include "proxies/cone.h"
 #include "proxies/cylinder.h"
 #include "proxies/sphere.h"
 
@@ -48,7 +49,15 @@ constexpr ProxyTypeTraits cylinder{
       return refine_cylinder(in.faces, faces, std::get<Cylinder>(start), o);
     }};
 
-constexpr ProxyTypeTraits cone{.type = ProxyType::Cone, .name = "cone", .plural = "cones", .phase = 1, .colour = {240, 150, 30}};
+constexpr ProxyTypeTraits cone{
+    .type = ProxyType::Cone, .name = "cone", .plural = "cones", .phase = 1, .colour = {240, 150, 30},
+    .fit = [](const FitInput& in, std::span<const int> faces, const FitOptions& o) {
+      return wrap(fit_cone(in.faces, faces, o));
+    },
+    .refine = [](const FitInput& in, std::span<const int> faces, const Proxy& start,
+                 const FitOptions& o) -> std::optional<Proxy> {
+      return detail::refine_cone(in.faces, faces, std::get<Cone>(start), o);
+    }};
 
 constexpr ProxyTypeTraits torus{.type = ProxyType::Torus, .name = "torus", .plural = "tori", .phase = 1, .colour = {150, 60, 190}};
 
