@@ -3,110 +3,17 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdint>
 #include <fstream>
 #include <stdexcept>
-#include <unordered_map>
 #include <utility>
 
+#include "support/cad_builder.h"
 #include "support/shapes.h"
 
 namespace hvsa::test {
 namespace {
 
-using V = Eigen::Vector3d;
-constexpr double kPi = 3.14159265358979323846;
-
-// Segments for a length at `res` segments per unit length.
-int segments(double length, double res, int at_least = 1) {
-  return std::max(at_least, static_cast<int>(std::lround(length * res)));
-}
-
-// Collects vertices (welded across patches by position) and triangles
-// (oriented by the current patch's outward normal).
-class Builder {
- public:
-  explicit Builder(std::string name) { out_.name = std::move(name); }
-
-  void begin_patch(ProxyType type, double radius, std::function<V(const V&)> outward,
-                   std::function<double(const V&)> distance) {
-    out_.patch_type.push_back(type);
-    out_.patch_radius.push_back(radius);
-    out_.patch_distance.push_back(std::move(distance));
-    outward_ = std::move(outward);
-  }
-
-  // The vertex at p: an existing one within kWeld of p (a seam sample that
-  // the neighbouring patch computed by its own formula), or a new one.
-  int vertex(const V& p) {
-    const std::array<std::int64_t, 3> c = cell(p);
-    for (int dx = -1; dx <= 1; ++dx)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dz = -1; dz <= 1; ++dz) {
-          const auto it = cells_.find(Key{c[0] + dx, c[1] + dy, c[2] + dz});
-          if (it != cells_.end() && (out_.mesh.positions[it->second] - p).norm() <= kWeld)
-            return it->second;
-        }
-    const int id = static_cast<int>(out_.mesh.positions.size());
-    out_.mesh.positions.push_back(p);
-    if (!cells_.emplace(Key{c[0], c[1], c[2]}, id).second)
-      throw std::logic_error(out_.name + ": two distinct vertices in one weld cell");
-    return id;
-  }
-
-  void triangle(int a, int b, int c) {
-    if (a == b || b == c || a == c) throw std::logic_error(out_.name + ": degenerate triangle");
-    const auto& P = out_.mesh.positions;
-    const V n = (P[b] - P[a]).cross(P[c] - P[a]);
-    if (!(n.norm() > 0)) throw std::logic_error(out_.name + ": zero-area triangle");
-    const V g = (P[a] + P[b] + P[c]) / 3.0;
-    if (n.dot(outward_(g)) < 0) std::swap(b, c);
-    out_.mesh.triangles.push_back({a, b, c});
-    out_.patch.push_back(static_cast<int>(out_.patch_type.size()) - 1);
-  }
-
-  LabelledMesh finish(double area, double volume) {
-    out_.exact_area = area;
-    out_.exact_volume = volume;
-    return std::move(out_);
-  }
-
- private:
-  static constexpr double kCell = 1e-7, kWeld = 1e-9;
-  struct Key {
-    std::int64_t x, y, z;
-    bool operator==(const Key&) const = default;
-  };
-  struct KeyHash {
-    std::size_t operator()(const Key& k) const {
-      std::uint64_t h = static_cast<std::uint64_t>(k.x) * 0x9E3779B97F4A7C15ull;
-      h ^= static_cast<std::uint64_t>(k.y) + 0x7F4A7C159E3779B9ull + (h << 6) + (h >> 2);
-      h ^= static_cast<std::uint64_t>(k.z) + 0x94D049BB133111EBull + (h << 6) + (h >> 2);
-      return static_cast<std::size_t>(h);
-    }
-  };
-  static std::array<std::int64_t, 3> cell(const V& p) {
-    return {std::llround(p.x() / kCell), std::llround(p.y() / kCell), std::llround(p.z() / kCell)};
-  }
-
-  LabelledMesh out_;
-  std::function<V(const V&)> outward_;
-  std::unordered_map<Key, int, KeyHash> cells_;
-};
-
-// (nu+1) × (nv+1) samples point(i, j), two triangles per cell.
-template <class F>
-void grid(Builder& b, int nu, int nv, F&& point) {
-  std::vector<int> id((nu + 1) * (nv + 1));
-  for (int j = 0; j <= nv; ++j)
-    for (int i = 0; i <= nu; ++i) id[j * (nu + 1) + i] = b.vertex(point(i, j));
-  auto at = [&](int i, int j) { return id[j * (nu + 1) + i]; };
-  for (int j = 0; j < nv; ++j)
-    for (int i = 0; i < nu; ++i) {
-      b.triangle(at(i, j), at(i + 1, j), at(i + 1, j + 1));
-      b.triangle(at(i, j), at(i + 1, j + 1), at(i, j + 1));
-    }
-}
+using namespace cad;
 
 // One eighth of the sphere |x − centre| = r, in the octant of `sign` (±1 per
 // axis), as a triangular grid with n segments on each of its three boundary
@@ -129,34 +36,6 @@ void sphere_octant(Builder& b, const V& centre, double r, const V& sign, int n) 
       b.triangle(id[i][j], id[i + 1][j], id[i][j + 1]);
       if (i + j + 1 < n) b.triangle(id[i + 1][j], id[i + 1][j + 1], id[i][j + 1]);
     }
-}
-
-// The band between two closed loops around a common centre, each given by
-// its vertex ids and their angles (ascending in [0, 2π), the first at 0).
-// A loop of one vertex is a centre: the band is then a fan.
-void zip(Builder& b, const std::vector<int>& inner, const std::vector<double>& inner_angle,
-         const std::vector<int>& outer, const std::vector<double>& outer_angle) {
-  const int n = static_cast<int>(inner.size()), m = static_cast<int>(outer.size());
-  auto angle = [](const std::vector<double>& a, int i) {
-    const int size = static_cast<int>(a.size());
-    return i < size ? a[i] : a[i - size] + 2 * kPi;
-  };
-  int i = n == 1 ? 1 : 0, j = 0;  // a centre has no edge of its own to walk
-  while (i < n || j < m) {
-    const bool inner_next =
-        n > 1 && i < n && (j == m || angle(inner_angle, i + 1) <= angle(outer_angle, j + 1));
-    if (inner_next) {
-      b.triangle(inner[i % n], inner[(i + 1) % n], outer[j % m]);
-      ++i;
-    } else {
-      b.triangle(inner[i % n], outer[(j + 1) % m], outer[j % m]);
-      ++j;
-    }
-  }
-}
-
-V on_circle(double radius, double phi, double z) {
-  return V(radius * std::cos(phi), radius * std::sin(phi), z);
 }
 
 // Planar disk of radius R at height z, bounded by the m samples at angles
@@ -221,7 +100,7 @@ LabelledMesh rounded_box(double a, double b, double c, double r, double res) {
       normal[d] = s;
       V point = V::Zero();
       point[d] = s * (H[d] + r);
-      bld.begin_patch(ProxyType::Plane, 0, [normal](const V&) { return normal; },
+      bld.begin_patch(ProxyType::Plane, 0, Plane{point, normal}, 1, [normal](const V&) { return normal; },
                       plane_distance(point, normal));
       grid(bld, N[u], N[v], [&](int i, int j) {
         V p;
@@ -240,7 +119,7 @@ LabelledMesh rounded_box(double a, double b, double c, double r, double res) {
         axis[d] = 1;
         point[u] = su * H[u];
         point[v] = sv * H[v];
-        bld.begin_patch(ProxyType::Cylinder, r,
+        bld.begin_patch(ProxyType::Cylinder, r, Cylinder{point, axis, r}, 1,
                         [point, axis](const V& p) {
                           const V w = p - point;
                           return V(w - axis * axis.dot(w));
@@ -260,8 +139,8 @@ LabelledMesh rounded_box(double a, double b, double c, double r, double res) {
     for (double sy : {-1.0, 1.0})
       for (double sz : {-1.0, 1.0}) {
         const V sign(sx, sy, sz), centre = H.cwiseProduct(sign);
-        bld.begin_patch(ProxyType::Sphere, r, [centre](const V& p) { return V(p - centre); },
-                        sphere_distance(centre, r));
+        bld.begin_patch(ProxyType::Sphere, r, Sphere{centre, r}, 1,
+                        [centre](const V& p) { return V(p - centre); }, sphere_distance(centre, r));
         sphere_octant(bld, centre, r, sign, na);
       }
   const double flat = H.x() * H.y() + H.x() * H.z() + H.y() * H.z();
@@ -275,12 +154,13 @@ LabelledMesh rounded_box(double a, double b, double c, double r, double res) {
 LabelledMesh capped_cylinder(double r, double h, double res) {
   const int m = segments(2 * kPi * r, res, 3), rows = segments(h, res), rings = segments(r, res);
   Builder bld("capped_cylinder");
-  bld.begin_patch(ProxyType::Cylinder, r, radial_z, cylinder_distance(V::Zero(), V::UnitZ(), r));
+  bld.begin_patch(ProxyType::Cylinder, r, Cylinder{V::Zero(), V::UnitZ(), r}, 1, radial_z,
+                  cylinder_distance(V::Zero(), V::UnitZ(), r));
   cylinder_side(bld, r, -h / 2, h / 2, m, rows);
   for (double s : {-1.0, 1.0}) {
     const V normal(0, 0, s);
-    bld.begin_patch(ProxyType::Plane, 0, [normal](const V&) { return normal; },
-                    plane_distance(V(0, 0, s * h / 2), normal));
+    bld.begin_patch(ProxyType::Plane, 0, Plane{V(0, 0, s * h / 2), normal}, 1,
+                    [normal](const V&) { return normal; }, plane_distance(V(0, 0, s * h / 2), normal));
     disk(bld, r, s * h / 2, m, rings);
   }
   return bld.finish(2 * kPi * r * h + 2 * kPi * r * r, kPi * r * r * h);
@@ -289,12 +169,13 @@ LabelledMesh capped_cylinder(double r, double h, double res) {
 LabelledMesh ball_ended_rod(double r, double length, double res) {
   const int na = segments(0.5 * kPi * r, res, 2), m = 4 * na, rows = segments(length, res);
   Builder bld("ball_ended_rod");
-  bld.begin_patch(ProxyType::Cylinder, r, radial_z, cylinder_distance(V::Zero(), V::UnitZ(), r));
+  bld.begin_patch(ProxyType::Cylinder, r, Cylinder{V::Zero(), V::UnitZ(), r}, 1, radial_z,
+                  cylinder_distance(V::Zero(), V::UnitZ(), r));
   cylinder_side(bld, r, -length / 2, length / 2, m, rows);
   for (double sz : {-1.0, 1.0}) {
     const V centre(0, 0, sz * length / 2);
-    bld.begin_patch(ProxyType::Sphere, r, [centre](const V& p) { return V(p - centre); },
-                    sphere_distance(centre, r));
+    bld.begin_patch(ProxyType::Sphere, r, Sphere{centre, r}, 1,
+                    [centre](const V& p) { return V(p - centre); }, sphere_distance(centre, r));
     for (double sx : {-1.0, 1.0})
       for (double sy : {-1.0, 1.0}) sphere_octant(bld, centre, r, V(sx, sy, sz), na);
   }
@@ -314,14 +195,15 @@ LabelledMesh filleted_boss(double w, double t, double rb, double hb, double rf, 
   auto lerp = [&](int i) { return -w + 2 * w * i / ns; };
 
   // Plate bottom z = 0 and the four sides.
-  bld.begin_patch(ProxyType::Plane, 0, [](const V&) { return V(0, 0, -1); },
-                  plane_distance(V::Zero(), V(0, 0, -1)));
+  bld.begin_patch(ProxyType::Plane, 0, Plane{V::Zero(), V(0, 0, -1)}, 1,
+                  [](const V&) { return V(0, 0, -1); }, plane_distance(V::Zero(), V(0, 0, -1)));
   grid(bld, ns, ns, [&](int i, int j) { return V(lerp(i), lerp(j), 0); });
   for (int d = 0; d < 2; ++d)
     for (double s : {-1.0, 1.0}) {
       V normal = V::Zero();
       normal[d] = s;
-      bld.begin_patch(ProxyType::Plane, 0, [normal](const V&) { return normal; },
+      bld.begin_patch(ProxyType::Plane, 0, Plane{s * w * normal.cwiseAbs(), normal}, 1,
+                      [normal](const V&) { return normal; },
                       plane_distance(s * w * normal.cwiseAbs(), normal));
       grid(bld, ns, nt, [&](int i, int j) {
         V p(0, 0, t * j / nt);
@@ -334,8 +216,8 @@ LabelledMesh filleted_boss(double w, double t, double rb, double hb, double rf, 
   // Plate top z = t: between the circle of radius rho (m samples at 2πj/m)
   // and the square boundary (4·ns samples, those of the sides), on rings
   // that blend the two star-shaped curves.
-  bld.begin_patch(ProxyType::Plane, 0, [](const V&) { return V(0, 0, 1); },
-                  plane_distance(V(0, 0, t), V(0, 0, 1)));
+  bld.begin_patch(ProxyType::Plane, 0, Plane{V(0, 0, t), V(0, 0, 1)}, 1,
+                  [](const V&) { return V(0, 0, 1); }, plane_distance(V(0, 0, t), V(0, 0, 1)));
   {
     const int outer = 4 * ns;
     // Point of the square's boundary at arc length 8w·u, from (w, 0) anticlockwise.
@@ -392,7 +274,9 @@ LabelledMesh filleted_boss(double w, double t, double rb, double hb, double rf, 
       const double phi = std::atan2(p.y(), p.x());
       return on_circle(rho, phi, zc);
     };
-    bld.begin_patch(ProxyType::Blend, rf, [centre_of](const V& p) { return V(centre_of(p) - p); },
+    // Labelled Blend (what the fitter is expected to find); its exact
+    // surface is the torus, the solid outside the tube.
+    bld.begin_patch(ProxyType::Blend, rf, Torus{V(0, 0, zc), V::UnitZ(), rho, rf}, -1, [centre_of](const V& p) { return V(centre_of(p) - p); },
                     [rho, zc, rf](const V& p) {
                       const double q = std::hypot(p.x(), p.y()) - rho, z = p.z() - zc;
                       return std::abs(std::hypot(q, z) - rf);
@@ -403,10 +287,11 @@ LabelledMesh filleted_boss(double w, double t, double rb, double hb, double rf, 
     });
   }
   // Boss side and top.
-  bld.begin_patch(ProxyType::Cylinder, rb, radial_z, cylinder_distance(V::Zero(), V::UnitZ(), rb));
+  bld.begin_patch(ProxyType::Cylinder, rb, Cylinder{V::Zero(), V::UnitZ(), rb}, 1, radial_z,
+                  cylinder_distance(V::Zero(), V::UnitZ(), rb));
   cylinder_side(bld, rb, t + rf, t + hb, m, nb);
-  bld.begin_patch(ProxyType::Plane, 0, [](const V&) { return V(0, 0, 1); },
-                  plane_distance(V(0, 0, t + hb), V(0, 0, 1)));
+  bld.begin_patch(ProxyType::Plane, 0, Plane{V(0, 0, t + hb), V(0, 0, 1)}, 1,
+                  [](const V&) { return V(0, 0, 1); }, plane_distance(V(0, 0, t + hb), V(0, 0, 1)));
   disk(bld, rb, t + hb, m, segments(rb, res));
 
   const double area = 4 * w * w + 8 * w * t + (4 * w * w - kPi * rho * rho) +
