@@ -59,6 +59,7 @@ add_library(hvsa
   src/proxies/sphere.cpp
   src/proxies/cylinder.cpp
   src/proxies/cone.cpp
+  src/proxies/torus.cpp
   src/proxies/bspline.cpp
   src/proxies/blend.cpp
   # The variational partition (paper §2): seeding, flooding, fitting, Lloyd, teleports

@@ -6,14 +6,29 @@ include(GoogleTest)
 set(HVSA_CGAL_MESHES "${PROJECT_SOURCE_DIR}/data/cgal/data/meshes" CACHE PATH "CGAL's meshes")
 set(HVSA_SHARED_MESHES "${PROJECT_SOURCE_DIR}/../shared/data/meshes" CACHE PATH "Developer meshes")
 
+# Label "slow" marks real-mesh runs that the sanitizer build skips (they
+# exercise no code the fast tests do not); OFF leaves them out of the build.
+option(HVSA_SLOW_TESTS "Build the tests labelled slow (real-mesh hybrid runs)" ON)
+
+# The generated shapes and the mesh finder, compiled once for every test.
+add_library(hvsa_test_support STATIC support/shapes.cpp support/cad_shapes.cpp support/cad_parts.cpp
+            support/meshes.cpp)
+target_link_libraries(hvsa_test_support PUBLIC hvsa)
+target_include_directories(hvsa_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
+target_compile_options(hvsa_test_support PRIVATE ${HVSA_WARNINGS})
+target_compile_definitions(hvsa_test_support PRIVATE
+  HVSA_CGAL_MESHES="${HVSA_CGAL_MESHES}" HVSA_SHARED_MESHES="${HVSA_SHARED_MESHES}")
+
 # hvsa_test(NAME sources... [LABELS l...]): one GoogleTest executable, its
-# tests discovered by CTest. Label "slow" marks real-mesh runs that the
-# sanitizer build skips (they exercise no code the fast tests do not).
+# tests discovered by CTest.
 function(hvsa_test name)
   cmake_parse_arguments(T "" "FILTER" "LABELS" ${ARGN})
   set(ARGN ${T_UNPARSED_ARGUMENTS})
+  if("slow" IN_LIST T_LABELS AND NOT HVSA_SLOW_TESTS)
+    return()
+  endif()
   add_executable(${name} ${name}.cpp ${ARGN})
-  target_link_libraries(${name} PRIVATE hvsa GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE hvsa hvsa_test_support GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
   target_compile_options(${name} PRIVATE ${HVSA_WARNINGS})
   target_compile_definitions(${name} PRIVATE
@@ -26,39 +41,43 @@ function(hvsa_test name)
                        PROPERTIES TIMEOUT 900 LABELS "${T_LABELS}")
 endfunction()
 
-hvsa_test(fit_test support/shapes.cpp)
-hvsa_test(metric_test support/shapes.cpp)
-hvsa_test(partition_test support/shapes.cpp support/meshes.cpp)
-hvsa_test(primitive_fit_test support/shapes.cpp)
-hvsa_test(cone_fit_test support/shapes.cpp)
-hvsa_test(blend_fit_test support/shapes.cpp)
-hvsa_test(hybrid_test support/shapes.cpp support/meshes.cpp LABELS slow)
-hvsa_test(determinism_test support/shapes.cpp)
+hvsa_test(fit_test)
+hvsa_test(metric_test)
+hvsa_test(partition_test)
+hvsa_test(primitive_fit_test)
+hvsa_test(cone_fit_test)
+hvsa_test(torus_fit_test)
+hvsa_test(blend_fit_test)
+hvsa_test(hybrid_test LABELS slow)
+hvsa_test(determinism_test)
 target_link_libraries(determinism_test PRIVATE TBB::tbb)
 hvsa_test(io_test)
 # Crash inputs of the fuzzers (fuzz/regressions), replayed with gcc.
 hvsa_test(io_regression_test)
 target_include_directories(io_regression_test PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
 target_compile_definitions(io_regression_test PRIVATE HVSA_FUZZ_REGRESSIONS="${PROJECT_SOURCE_DIR}/fuzz/regressions")
-hvsa_test(distance_test support/shapes.cpp)
-hvsa_test(remesh_test support/shapes.cpp support/cad_shapes.cpp)
-hvsa_test(remesh_structure_test support/shapes.cpp support/cad_shapes.cpp)
+hvsa_test(distance_test)
+hvsa_test(remesh_test)
+hvsa_test(remesh_structure_test)
 target_link_libraries(remesh_structure_test PRIVATE CGAL::CGAL)
 target_link_libraries(distance_test PRIVATE TBB::tbb)
-hvsa_test(cli_test support/shapes.cpp)
-hvsa_test(structure_test support/shapes.cpp support/cad_shapes.cpp)
-hvsa_test(regression_test support/shapes.cpp support/cad_shapes.cpp support/meshes.cpp)
-hvsa_test(golden_test support/meshes.cpp LABELS slow)
-hvsa_test(multiresolution_test support/shapes.cpp support/cad_shapes.cpp)
+hvsa_test(cli_test)
+hvsa_test(structure_test)
+hvsa_test(regression_test)
+hvsa_test(golden_test LABELS slow)
+hvsa_test(multiresolution_test)
+hvsa_test(cad_shapes_test)
 target_link_libraries(multiresolution_test PRIVATE TBB::tbb)
-hvsa_test(threads_test support/meshes.cpp LABELS slow)
-target_link_libraries(threads_test PRIVATE nlohmann_json::nlohmann_json)
-add_dependencies(threads_test hvsa_cli)
+hvsa_test(threads_test LABELS slow)
+if(TARGET threads_test)
+  target_link_libraries(threads_test PRIVATE nlohmann_json::nlohmann_json)
+  add_dependencies(threads_test hvsa_cli)
+endif()
 target_link_libraries(cli_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(cli_test hvsa_cli)
 # The renderer is part of the CLI, not of the library: its sources are
 # compiled in here.
-hvsa_test(render_test support/shapes.cpp ${PROJECT_SOURCE_DIR}/apps/hvsa/render.cpp
+hvsa_test(render_test ${PROJECT_SOURCE_DIR}/apps/hvsa/render.cpp
           ${PROJECT_SOURCE_DIR}/apps/hvsa/png_image.cpp ${PROJECT_SOURCE_DIR}/apps/hvsa/atomic_file.cpp)
 target_include_directories(render_test PRIVATE ${PROJECT_SOURCE_DIR}/apps/hvsa ${OSMESA_INCLUDE_DIR})
 target_link_libraries(render_test PRIVATE ${OSMESA_LIBRARY} PNG::PNG)

@@ -274,9 +274,9 @@ LabelledMesh filleted_boss(double w, double t, double rb, double hb, double rf, 
       const double phi = std::atan2(p.y(), p.x());
       return on_circle(rho, phi, zc);
     };
-    // Labelled Blend (what the fitter is expected to find); its exact
-    // surface is the torus, the solid outside the tube.
-    bld.begin_patch(ProxyType::Blend, rf, Torus{V(0, 0, zc), V::UnitZ(), rho, rf}, -1, [centre_of](const V& p) { return V(centre_of(p) - p); },
+    // A ball rolled around a circle sweeps a torus: labelled Torus, the
+    // solid outside the tube.
+    bld.begin_patch(ProxyType::Torus, rf, Torus{V(0, 0, zc), V::UnitZ(), rho, rf}, -1, [centre_of](const V& p) { return V(centre_of(p) - p); },
                     [rho, zc, rf](const V& p) {
                       const double q = std::hypot(p.x(), p.y()) - rho, z = p.z() - zc;
                       return std::abs(std::hypot(q, z) - rf);

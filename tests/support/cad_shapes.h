@@ -1,6 +1,6 @@
 // Closed CAD-like test meshes made of analytic patches, with the ground-truth
-// patch of every face: planes, spheres, cylinders and a rolling-ball fillet
-// (more parts, with cones and tori, in cad_parts.h).
+// patch of every face: planes, spheres, cylinders and a torus fillet (more
+// parts, with cones and tori, in cad_parts.h).
 //
 // Every mesh is closed, watertight (seam vertices are welded, so each edge has
 // exactly two faces), consistently oriented with outward normals, and its
@@ -30,9 +30,7 @@ struct LabelledMesh {
   std::vector<double> patch_radius;
   /// Per patch id: the exact analytic surface the patch lies on, in mesh
   /// coordinates (unbounded: the patch is the part of it its faces cover).
-  /// Its type is patch_type's, except where a patch is labelled Blend and
-  /// its surface is a Torus: filleted_boss's fillet (a rolling ball around a
-  /// circle is a torus; the label is what the fitter is expected to find).
+  /// Its type is patch_type's.
   std::vector<Proxy> patch_proxy;
   /// Per patch id: +1 where the solid is on the negative side of patch_proxy
   /// (the surface's outward normal is normal_at(patch_proxy)), −1 where it is
@@ -59,10 +57,11 @@ LabelledMesh capped_cylinder(double r, double h, double res = 28);
 /// standing on it up to z = t + hb, and a concave fillet of radius rf between
 /// the boss side and the plate top (a ball of radius rf rolled around the
 /// boss: its centre runs on the circle of radius rb + rf at height t + rf).
-/// Patches: plate bottom, 4 plate sides, plate top (planes), fillet (labelled
-/// blend, patch_proxy the torus about z through (0, 0, t + rf) of radii
-/// rb + rf and rf, orientation −1), boss side (cylinder), boss top (plane):
-/// 9 patches. cylinder_with_fillet (cad_parts.h) is the same part typed Torus.
+/// Patches: plate bottom, 4 plate sides, plate top (planes), fillet (a
+/// rolling ball around a circle: the torus about z through (0, 0, t + rf) of
+/// radii rb + rf and rf, orientation −1), boss side (cylinder), boss top
+/// (plane): 9 patches. cylinder_with_fillet (cad_parts.h) is the same part
+/// sampled in rings.
 /// \pre rb + rf < w, rf < hb
 LabelledMesh filleted_boss(double w = 1.0, double t = 0.3, double rb = 0.4, double hb = 0.6,
                            double rf = 0.15, double res = 20);

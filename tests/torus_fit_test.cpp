@@ -1,0 +1,270 @@
+// Torus fit against analytic answers: grids in the torus's angles (u around
+// the axis, v around the tube), vertices exactly on the surface unless noise
+// is asked for (along the normal). Each test prints its measured errors.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numeric>
+#include <random>
+
+#include "mesh/face_data.h"
+#include "proxies/metric.h"
+#include "proxies/torus.h"
+#include "support/shapes.h"
+
+using namespace hvsa;
+using Eigen::Vector3d;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+std::vector<int> all(const Mesh& m) {
+  std::vector<int> ids(m.num_faces());
+  std::iota(ids.begin(), ids.end(), 0);
+  return ids;
+}
+
+// u in [u0, u1] (nu quads), v in [v0, v1] (nv quads); a full turn wraps.
+// Vertex (u, v): center + (R + r cos v)(cos u e1 + sin u e2) + r sin v axis,
+// moved by N(0, sigma²) along the normal when sigma > 0.
+Mesh torus_mesh(const Torus& t, double u0, double u1, int nu, double v0, double v1, int nv,
+                double sigma = 0, unsigned seed = 1) {
+  const bool wrap_u = std::abs(u1 - u0 - 2 * kPi) < 1e-12, wrap_v = std::abs(v1 - v0 - 2 * kPi) < 1e-12;
+  const int cu = wrap_u ? nu : nu + 1, cv = wrap_v ? nv : nv + 1;
+  const Vector3d e1 = t.axis.unitOrthogonal(), e2 = t.axis.cross(e1);
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> noise(0, 1);
+  Mesh m;
+  for (int j = 0; j < cv; ++j)
+    for (int i = 0; i < cu; ++i) {
+      const double u = u0 + (u1 - u0) * i / nu, v = v0 + (v1 - v0) * j / nv;
+      const Vector3d radial = std::cos(u) * e1 + std::sin(u) * e2;
+      const Vector3d n = std::cos(v) * radial + std::sin(v) * t.axis;
+      Vector3d p = t.center + t.major_radius * radial + t.minor_radius * n;
+      if (sigma > 0) p += sigma * noise(rng) * n;
+      m.positions.push_back(p);
+    }
+  auto id = [&](int i, int j) { return (j % cv) * cu + (i % cu); };
+  for (int j = 0; j < nv; ++j)
+    for (int i = 0; i < nu; ++i) {
+      m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  return m;
+}
+
+// Fit in input coordinates (FaceData works in a centred frame).
+std::optional<Torus> torus_of(const Mesh& m, const FitOptions& options = {}) {
+  const FaceData d = compute_face_data(m);
+  auto t = fit_torus(d, all(m), options);
+  if (t) t->center += d.origin;
+  return t;
+}
+
+double angle_between_lines(const Vector3d& a, const Vector3d& b) {
+  return std::atan2(a.cross(b).norm(), std::abs(a.dot(b)));  // accurate near 0, unlike acos
+}
+
+struct Errors {
+  double center, axis, major, minor;  // absolute: lengths and radians
+};
+
+Errors errors(const Torus& fit, const Torus& truth) {
+  return {(fit.center - truth.center).norm(), angle_between_lines(fit.axis, truth.axis),
+          std::abs(fit.major_radius - truth.major_radius), std::abs(fit.minor_radius - truth.minor_radius)};
+}
+
+void print(const char* what, const Errors& e, double diag) {
+  std::printf("[%s] centre %.2e diag, axis %.2e rad, R %.2e diag, r %.2e diag\n", what, e.center / diag,
+              e.axis, e.major / diag, e.minor / diag);
+}
+
+// The exact-data tolerances: 1e-9 × the diagonal for lengths, 1e-9 rad for angles.
+void expect_exact(const Torus& fit, const Torus& truth, double diag, const char* what) {
+  const Errors e = errors(fit, truth);
+  print(what, e, diag);
+  EXPECT_TRUE(is_valid(fit));
+  EXPECT_LT(e.center, 1e-9 * diag) << what;
+  EXPECT_LT(e.axis, 1e-9) << what;
+  EXPECT_LT(e.major, 1e-9 * diag) << what;
+  EXPECT_LT(e.minor, 1e-9 * diag) << what;
+}
+
+const Eigen::Matrix3d kRotation =
+    Eigen::AngleAxisd(0.7, Vector3d(1, 2, -0.5).normalized()).toRotationMatrix();
+// R = 2.5, r = 0.8 about a tilted axis, off the origin.
+const Torus kTruth{Vector3d(1.3, -0.7, 2.1), kRotation * Vector3d::UnitZ(), 2.5, 0.8};
+// The quarter of the tube a concave fillet between a plate (below the
+// torus's plane) and a boss (inside the ring) uses: nearest the axis, below
+// the centre, where the Gaussian curvature is negative.
+constexpr double kFilletV0 = kPi, kFilletV1 = 1.5 * kPi;
+
+}  // namespace
+
+TEST(TorusFit, FullTorusExactRecoversCentreAxisAndRadii) {
+  const Mesh m = torus_mesh(kTruth, 0, 2 * kPi, 48, 0, 2 * kPi, 24);
+  const auto t = torus_of(m);
+  ASSERT_TRUE(t);
+  expect_exact(*t, kTruth, bounding_box_diagonal(m), "full torus");
+}
+
+TEST(TorusFit, FilletBandFullTurnExactRecoversTorus) {
+  // The concave fillet quarter, and the convex one (a rounded outer edge).
+  for (double v0 : {kFilletV0, 0.0}) {
+    const Mesh m = torus_mesh(kTruth, 0, 2 * kPi, 64, v0, v0 + 0.5 * kPi, 6);
+    const auto t = torus_of(m);
+    ASSERT_TRUE(t) << v0;
+    expect_exact(*t, kTruth, bounding_box_diagonal(m), v0 > 0 ? "fillet 360x90 concave" : "fillet 360x90 convex");
+  }
+}
+
+TEST(TorusFit, FilletBandQuarterTurnExactRecoversTorus) {
+  const Mesh m = torus_mesh(kTruth, 0.3, 0.3 + 0.5 * kPi, 16, kFilletV0, kFilletV1, 6);
+  const auto t = torus_of(m);
+  ASSERT_TRUE(t);
+  expect_exact(*t, kTruth, bounding_box_diagonal(m), "fillet 90x90");
+}
+
+TEST(TorusFit, OnePercentNormalNoiseRadiiWithinTwoPercentAxisWithinOneDegree) {
+  const Torus truth{Vector3d(-0.4, 0.9, 0.2), kRotation * Vector3d(1, 0, 0), 3.0, 1.0};
+  const Mesh m = torus_mesh(truth, 0, 2 * kPi, 60, 0, 2 * kPi, 24, 0.01 * truth.minor_radius, 7);
+  const auto t = torus_of(m);
+  ASSERT_TRUE(t);
+  const Errors e = errors(*t, truth);
+  std::printf("[noisy ring R=3r] centre %.2e r, axis %.2e deg, R %.2e rel, r %.2e rel\n",
+              e.center / truth.minor_radius, e.axis * 180 / kPi, e.major / truth.major_radius,
+              e.minor / truth.minor_radius);
+  EXPECT_LT(e.major, 0.02 * truth.major_radius);
+  EXPECT_LT(e.minor, 0.02 * truth.minor_radius);
+  EXPECT_LT(e.axis, kPi / 180);
+  EXPECT_LT(e.center, 0.02 * truth.minor_radius);
+}
+
+TEST(TorusFit, NoisyFilletBandRadiiWithinTwoPercentAxisWithinOneDegree) {
+  const Mesh m = torus_mesh(kTruth, 0, 2 * kPi, 64, kFilletV0, kFilletV1, 8, 0.01 * kTruth.minor_radius, 3);
+  const auto t = torus_of(m);
+  ASSERT_TRUE(t);
+  const Errors e = errors(*t, kTruth);
+  std::printf("[noisy fillet 360x90] centre %.2e r, axis %.2e deg, R %.2e rel, r %.2e rel\n",
+              e.center / kTruth.minor_radius, e.axis * 180 / kPi, e.major / kTruth.major_radius,
+              e.minor / kTruth.minor_radius);
+  EXPECT_LT(e.major, 0.02 * kTruth.major_radius);
+  EXPECT_LT(e.minor, 0.02 * kTruth.minor_radius);
+  EXPECT_LT(e.axis, kPi / 180);
+}
+
+TEST(TorusFit, SmallTorusFarFromOriginExact) {
+  const Torus truth{Vector3d(1e3, -2e3, 5e2), kRotation * Vector3d(0, 1, 0), 0.02, 0.005};
+  {
+    const Mesh m = torus_mesh(truth, 0, 2 * kPi, 48, 0, 2 * kPi, 24);
+    const auto t = torus_of(m);
+    ASSERT_TRUE(t);
+    expect_exact(*t, truth, bounding_box_diagonal(m), "small far full");
+  }
+  {
+    const Mesh m = torus_mesh(truth, 0, 2 * kPi, 64, kFilletV0, kFilletV1, 6);
+    const auto t = torus_of(m);
+    ASSERT_TRUE(t);
+    expect_exact(*t, truth, bounding_box_diagonal(m), "small far fillet 360x90");
+  }
+}
+
+TEST(TorusFit, UnrefinedFitIsNearTheTruth) {
+  // The start LM gets: wrong signs (h₀) or swapped radii would be far off.
+  FitOptions unrefined;
+  unrefined.refine = false;
+  const struct {
+    const char* what;
+    Mesh mesh;
+  } cases[] = {{"unrefined full", torus_mesh(kTruth, 0, 2 * kPi, 96, 0, 2 * kPi, 48)},
+               {"unrefined fillet 360x90", torus_mesh(kTruth, 0, 2 * kPi, 96, kFilletV0, kFilletV1, 12)},
+               {"unrefined fillet 90x90", torus_mesh(kTruth, 0.3, 0.3 + 0.5 * kPi, 24, kFilletV0, kFilletV1, 12)}};
+  for (const auto& c : cases) {
+    const auto t = torus_of(c.mesh, unrefined);
+    ASSERT_TRUE(t) << c.what;
+    const Errors e = errors(*t, kTruth);
+    print(c.what, e, bounding_box_diagonal(c.mesh));
+    EXPECT_LT(e.center, 0.01 * kTruth.minor_radius) << c.what;
+    EXPECT_LT(e.axis, kPi / 180) << c.what;
+    EXPECT_LT(e.major, 0.01 * kTruth.minor_radius) << c.what;
+    EXPECT_LT(e.minor, 0.01 * kTruth.minor_radius) << c.what;
+  }
+}
+
+TEST(TorusFit, RefineFromPerturbedStartConvergesToTruth) {
+  const Mesh m = torus_mesh(kTruth, 0, 2 * kPi, 64, kFilletV0, kFilletV1, 6);
+  const FaceData d = compute_face_data(m);
+  const Vector3d tilt_axis = kTruth.axis.unitOrthogonal();
+  const Torus start{kTruth.center - d.origin, Eigen::AngleAxisd(3 * kPi / 180, tilt_axis) * kTruth.axis,
+                    1.05 * kTruth.major_radius, kTruth.minor_radius};
+  auto t = detail::refine_torus(d, all(m), start, FitOptions{});
+  ASSERT_TRUE(t);
+  t->center += d.origin;
+  expect_exact(*t, kTruth, bounding_box_diagonal(m), "refined from R+5%, 3 deg");
+}
+
+TEST(TorusFit, RefinementNeverRaisesTheEnergyAndEqualsFitWithRefine) {
+  FitOptions unrefined;
+  unrefined.refine = false;
+  const Mesh meshes[] = {
+      torus_mesh(kTruth, 0, 2 * kPi, 48, 0, 2 * kPi, 24),
+      torus_mesh(kTruth, 0, 2 * kPi, 64, kFilletV0, kFilletV1, 8, 0.01 * kTruth.minor_radius, 5),
+      torus_mesh(kTruth, 0.3, 0.3 + 0.5 * kPi, 16, kFilletV0, kFilletV1, 6, 0.01 * kTruth.minor_radius, 9),
+      test::sphere_cap(Vector3d(0.5, 0, 0), 1.0, 1.0, 12, 24)};
+  for (const Mesh& m : meshes) {
+    const FaceData d = compute_face_data(m);
+    const auto ids = all(m);
+    const auto start = fit_torus(d, ids, unrefined);
+    if (!start) continue;  // the sphere cap may give none
+    const auto refined = detail::refine_torus(d, ids, *start, FitOptions{});
+    ASSERT_TRUE(refined);
+    const double before = l2_energy(d, ids, *start), after = l2_energy(d, ids, *refined);
+    std::printf("[energy] before %.3e after %.3e\n", before, after);
+    EXPECT_LE(after, before);
+    const auto direct = fit_torus(d, ids);
+    ASSERT_TRUE(direct);
+    EXPECT_EQ(direct->center, refined->center);
+    EXPECT_EQ(direct->axis, refined->axis);
+    EXPECT_EQ(direct->major_radius, refined->major_radius);
+    EXPECT_EQ(direct->minor_radius, refined->minor_radius);
+  }
+}
+
+TEST(TorusFit, PlaneGivesNone) {
+  EXPECT_FALSE(torus_of(test::plane_grid(8, Vector3d(0, 0, 0), Vector3d(1, 0, 0), Vector3d(0, 1, 0))));
+  EXPECT_FALSE(torus_of(test::transformed(
+      test::plane_grid(8, Vector3d(0, 0, 0), Vector3d(1, 0, 0), Vector3d(0, 1, 0)), kRotation, 10,
+      Vector3d(1e5, 0, 0))));
+}
+
+TEST(TorusFit, CylinderStripGivesNoneOrAValidTorus) {
+  for (double angle : {0.8, 2.0, 5.0}) {
+    const Mesh m = test::transformed(test::cylinder_strip(1.5, angle, 4.0, 24, 10), kRotation, 1.0,
+                                     Vector3d(1, 2, 3));
+    const auto t = torus_of(m);
+    std::printf("[cylinder %.1f rad] %s\n", angle, t ? "torus" : "none");
+    if (t) EXPECT_TRUE(is_valid(*t)) << angle;
+  }
+}
+
+TEST(TorusFit, SphereCapGivesNoneOrAValidTorus) {
+  const Mesh m = test::transformed(test::sphere_cap(Vector3d::Zero(), 1.0, 1.0, 12, 24), kRotation, 2.0,
+                                   Vector3d(-3, 1, 4));
+  const auto t = torus_of(m);
+  if (t) {
+    std::printf("[sphere cap r=2] R %.3e r %.6f\n", t->major_radius, t->minor_radius);
+    EXPECT_TRUE(is_valid(*t));
+  } else {
+    std::printf("[sphere cap r=2] none\n");
+  }
+}
+
+TEST(TorusFit, FewerThanSevenFacesWithAreaGiveNone) {
+  Mesh m = torus_mesh(kTruth, 0, 0.6, 3, kFilletV0, kFilletV0 + 0.6, 1);  // 6 faces
+  ASSERT_EQ(m.num_faces(), 6u);
+  EXPECT_FALSE(torus_of(m));
+  m.triangles.push_back({0, 0, 1});  // a seventh face without area
+  EXPECT_FALSE(torus_of(m));
+}
