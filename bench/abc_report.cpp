@@ -1,7 +1,8 @@
 // How the ground-truth patches of an annotated ABC model are recovered
 // (issue: hybrid proxies): for each patch, the region holding most of its
-// area, that share, and the region's proxy type. Cones are not among the
-// paper's types; the report shows what they become.
+// area, that share, the region's proxy type and, for a cone patch typed
+// cone, the fitted half-angle against the true one (surfaces.txt).
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -16,7 +17,7 @@
 int main(int argc, char** argv) {
   const std::string base = argc > 1 ? argv[1]
                                     : std::string(HVSA_BENCH_SHARED_MESHES) + "/annotated/00000006_0";
-  const std::string obj = base + ".obj", labels = base + ".facelabels.txt";
+  const std::string obj = base + ".obj", labels = base + ".facelabels.txt", surfaces = base + ".surfaces.txt";
   if (!std::filesystem::exists(obj) || !std::filesystem::exists(labels)) {
     std::fprintf(stderr, "missing: %s or %s (the ABC part is only in ../shared)\n", obj.c_str(),
                  labels.c_str());
@@ -35,6 +36,22 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "%s: %zu labels for %zu faces\n", labels.c_str(), patch.size(), mesh.num_faces());
     return 1;
   }
+  // True half-angles of the cone patches (radians), from surfaces.txt.
+  std::map<int, double> true_angle;
+  {
+    std::ifstream in(surfaces);
+    std::string line;
+    while (std::getline(in, line)) {
+      if (line.empty() || line[0] == '#') continue;
+      std::istringstream fields(line);
+      int id, n;
+      std::string type, radius, angle;
+      double x[6];
+      if (fields >> id >> type >> n >> x[0] >> x[1] >> x[2] >> x[3] >> x[4] >> x[5] >> radius >> angle &&
+          type == "Cone")
+        true_angle[id] = std::stod(angle);
+    }
+  }
   const std::vector<double> area = hvsa::face_areas(mesh);
   const int patches = static_cast<int>(patch_type.size());
   std::printf("ABC 00000006_0: %zu faces, %d ground-truth patches\n\n", mesh.num_faces(), patches);
@@ -43,6 +60,7 @@ int main(int argc, char** argv) {
       hvsa::Options o;
       o.proxies = k;
       o.metric = metric;
+      o.primitives = hvsa::Primitives::all();  // cones are what the chamfers are
       const hvsa::Result r = hvsa::approximate(mesh, o);
       // Overlap areas patch × region.
       std::map<std::pair<int, int>, double> overlap;
@@ -51,10 +69,12 @@ int main(int argc, char** argv) {
         overlap[{patch[f], r.labels[f]}] += area[f];
         patch_area[patch[f]] += area[f];
       }
-      std::printf("### k = %d, metric %s (energy %.6g)\n\n", k,
+      std::printf("### k = %d, metric %s, every type allowed (energy %.6g)\n\n", k,
                   metric == hvsa::Metric::L21 ? "L2,1" : "L2", r.energy);
-      std::printf("| patch | type | area | main region | share | region type |\n|---:|---|---:|---:|---:|---|\n");
-      double right = 0, total = 0;
+      std::printf("| patch | type | area | main region | share | region type | half-angle (true) |\n"
+                  "|---:|---|---:|---:|---:|---|---|\n");
+      double right = 0, total = 0, worst_angle = 0;
+      int cones = 0, cones_typed = 0;
       for (const auto& [id, type] : patch_type) {
         int best = -1;
         double best_area = 0;
@@ -65,11 +85,25 @@ int main(int argc, char** argv) {
         for (char& c : lower) c = static_cast<char>(std::tolower(c));
         if (lower == rtype) right += best_area;
         total += patch_area[id];
-        std::printf("| %d | %s | %.4g | %d | %.1f %% | %s |\n", id, type.c_str(), patch_area[id], best,
-                    100 * best_area / patch_area[id], rtype.c_str());
+        std::string angle;
+        if (type == "Cone") {
+          ++cones;
+          const auto* cone = std::get_if<hvsa::Cone>(&r.regions[best].proxy);
+          if (cone && true_angle.count(id)) {
+            ++cones_typed;
+            const double deg = 180 / M_PI;
+            worst_angle = std::max(worst_angle, std::abs(cone->half_angle - true_angle[id]) * deg);
+            char buf[64];
+            std::snprintf(buf, sizeof buf, "%.3f° (%.3f°)", cone->half_angle * deg, true_angle[id] * deg);
+            angle = buf;
+          }
+        }
+        std::printf("| %d | %s | %.4g | %d | %.1f %% | %s | %s |\n", id, type.c_str(), patch_area[id], best,
+                    100 * best_area / patch_area[id], rtype.c_str(), angle.c_str());
       }
-      std::printf("\nArea in its patch's main region with the patch's type: %.1f %% "
-                  "(cones count as wrong: no cone type).\n\n", 100 * right / total);
+      std::printf("\nArea in its patch's main region with the patch's type: %.1f %%. Cone patches typed "
+                  "cone: %d of %d, largest half-angle error %.3f°.\n\n",
+                  100 * right / total, cones_typed, cones, worst_angle);
     }
   }
   return 0;

@@ -5,7 +5,13 @@
 // regression (this test fails).
 //
 // Measured at a6f5732 (Release, GCC, the defaults of Options but k and the
-// metric; 1.0, 1.6 and 2.5 s) with
+// metric; 1.0, 1.6 and 2.5 s), and again when Options::type_margin came in
+// (0.1: a type must fit 10 % better than a simpler type it generalises).
+// That moved mech-holes-shark from 0.0713 to 0.0869 and cheese from 1.070e-6
+// to 1.088e-6 at the default seeds; both are chaotic in the seeds: over 5
+// random seedings the shark's mean energy is 0.0797 with the margin against
+// 0.0799 without (spread 0.074-0.087), so the margin does not cost energy,
+// the default seeds were lucky before. Fandisk is unchanged. Re-measure with
 //   build/release/tests/golden_test | grep golden:
 // which prints one "golden:" line per case; the values are pasted below.
 // Region counts are compared exactly (the engine is deterministic, also
@@ -30,7 +36,7 @@ struct Golden {
   const char* mesh;
   int k;
   Metric metric;
-  std::array<int, 4> by_type;  // planes, spheres, cylinders, blends
+  std::array<int, 6> by_type;  // planes, spheres, cylinders, cones, tori, blends
   double energy;
 };
 
@@ -48,21 +54,23 @@ TEST_P(GoldenSummary, TypesAndEnergy) {
   o.metric = g.metric;
   const Result r = approximate(m, o);
   test::expect_partition_invariants(m, r, o);
-  std::array<int, 4> by_type{};
+  std::array<int, 6> by_type{};
+  static_assert(std::tuple_size_v<decltype(by_type)> == std::variant_size_v<Proxy>);
   for (const auto& region : r.regions) ++by_type[static_cast<int>(type_of(region.proxy))];
   std::cout << "golden: " << g.mesh << " k " << g.k << " metric "
             << (g.metric == Metric::L21 ? "L21" : "L2") << " types {" << by_type[0] << ", "
-            << by_type[1] << ", " << by_type[2] << ", " << by_type[3] << "} energy "
+            << by_type[1] << ", " << by_type[2] << ", " << by_type[3] << ", " << by_type[4] << ", "
+            << by_type[5] << "} energy "
             << std::setprecision(10) << r.energy << std::endl;
-  EXPECT_EQ(by_type, g.by_type) << "regions by type: plane, sphere, cylinder, blend";
+  EXPECT_EQ(by_type, g.by_type) << "regions by type: plane, sphere, cylinder, cone, torus, blend";
   EXPECT_LE(r.energy, 1.01 * g.energy) << "energy above 1.01x the golden value";
 }
 
 INSTANTIATE_TEST_SUITE_P(
     CgalMeshes, GoldenSummary,
-    ::testing::Values(Golden{"fandisk.off", 24, Metric::L21, {10, 2, 10, 2}, 0.0006742621936},
-                      Golden{"mech-holes-shark.off", 30, Metric::L21, {2, 4, 24, 0}, 0.07125517892},
-                      Golden{"cheese.off", 30, Metric::L2, {13, 13, 4, 0}, 1.070404542e-06}),
+    ::testing::Values(Golden{"fandisk.off", 24, Metric::L21, {10, 2, 10, 0, 0, 2}, 0.0006742621936},
+                      Golden{"mech-holes-shark.off", 30, Metric::L21, {4, 6, 20, 0, 0, 0}, 0.08692063963},
+                      Golden{"cheese.off", 30, Metric::L2, {25, 3, 2, 0, 0, 0}, 1.087739295e-06}),
     [](const auto& param_info) {
       std::string n = param_info.param.mesh;
       n = n.substr(0, n.find('.'));

@@ -71,10 +71,12 @@ TEST_P(RealMeshHybrid, L2EnergyBelowPlanarAtSameK) {
   // is exactly the planar engine's run (same seeding, deterministic); the
   // spheres and cylinders of the second lower the energy by a stated margin,
   // and the result uses them.
-  ASSERT_EQ(h.phases.size(), 3u);
+  ASSERT_EQ(h.phases.size(), 3u);  // cones and tori are opt-in
   EXPECT_EQ(h.phases[0].name, "planes");
-  EXPECT_EQ(h.phases[1].name, "spheres+cylinders+cones+tori");
+  EXPECT_EQ(h.phases[1].name, "spheres+cylinders");
   EXPECT_EQ(h.phases[2].name, "blends");
+  for (std::size_t i = 1; i < h.phases.size(); ++i)
+    EXPECT_LE(h.phases[i].energy, h.phases[i - 1].energy) << "phase " << h.phases[i].name << " raised the energy";
   EXPECT_EQ(h.phases[0].energy, p.energy) << "the planar phase is not the planar engine's run";
   EXPECT_LT(h.phases[1].energy, c.phase1_ratio * h.phases[0].energy)
       << c.mesh << ": spheres+cylinders " << h.phases[1].energy << " planes " << h.phases[0].energy

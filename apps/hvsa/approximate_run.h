@@ -18,7 +18,7 @@ struct ApproximateArgs {
   Options opt;
   RemeshOptions remesh;
   DistanceOptions distance;
-  std::string primitives = "plane,sphere,cylinder,blend";
+  std::string primitives;  // empty: every type of the table
   std::string teleports = "all";  // or a count; -1 is the old spelling of all
   std::string faces = "auto";     // or a count; 0 is the old spelling of auto
   std::string color_by = "region";

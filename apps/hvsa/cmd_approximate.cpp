@@ -359,23 +359,33 @@ Command add_approximate_command(CLI::App& parent) {
       ->check(at_least(1))
       ->capture_default_str();
   approx->add_option("--max-radius-ratio", o.fit.max_radius_ratio,
-                     "A sphere, cylinder or blend whose radius exceeds this many times the RMS "
+                     "A sphere, cylinder, cone, torus or blend whose radius (a cone: its apex's "
+                     "distance) exceeds this many times the RMS "
                      "spread of its region's barycentres is rejected (a plane serves the region)")
       ->check(finite_above(0))
+      ->capture_default_str();
+  approx->add_option("--type-margin", o.type_margin,
+                     "Occam's razor: a type with more parameters (plane < sphere < cylinder < cone "
+                     "< torus < blend) replaces a simpler one only when its energy is lower by "
+                     "this factor, (1 + margin) times; 0: the lower energy wins")
+      ->check(finite_non_negative())
       ->capture_default_str();
   approx->add_option("--max-axis-spread", o.fit.max_axis_spread,
                      "Curvature-axis spread (1 - lambda_max / trace) above which a region is "
                      "isotropic and gets no curvature-axis cylinder")
       ->check(finite_above(0, 1, true))
       ->capture_default_str();
+  for (ProxyType t : all_proxy_types())
+    if (Primitives{}.allows(t)) a.primitives += (a.primitives.empty() ? "" : ",") + std::string(type_name(t));
   approx->add_option("--primitives", a.primitives,
                      "Comma-separated proxy types a region may take after the planar phase: " +
                          type_names(", ") +
-                         " (progressive: planes, then spheres and cylinders, then blends)")
+                         " (progressive: planes, then spheres and cylinders, then cones and tori, then "
+                         "blends; cones and tori are opt-in)")
       ->capture_default_str();
   approx->add_option("--color-by", a.color_by,
-                     "Face colours of segmentation.ply: region (one colour per region) or type "
-                     "(gray plane, red sphere, green cylinder, blue blend)")
+                     "Face colours of segmentation.ply: region (one colour per region) or type (" +
+                         type_colours() + ")")
       ->check(CLI::IsMember({"region", "type"}))
       ->capture_default_str();
   approx->add_option("--faces", a.faces,

@@ -182,7 +182,7 @@ Command add_render_command(CLI::App& parent) {
       "render",
       "Draw PNG pictures. PATH an `approximate` output directory: writes "
       "segmentation_region.png (a colour per region, from labels.txt), segmentation_type.png "
-      "(gray plane, red sphere, green cylinder, blue blend, from proxies.json), and projected.png "
+      "(" + hvsa::cli::type_colours() + ", from proxies.json), and projected.png "
       "and remeshed.png when projected.ply and remeshed.ply are there, all from one camera; the "
       "mesh is the one report.json names. PATH a mesh file: one gray picture");
   cmd->add_option("PATH", a.path, "An `hvsa approximate` output directory, or a mesh file")

@@ -50,6 +50,16 @@ std::string type_names(const std::string& last_separator) {
   return names;
 }
 
+std::string type_colours() {
+  std::string list;
+  for (ProxyType t : all_proxy_types()) {
+    const auto c = type_colour(t);
+    list += (list.empty() ? "" : ", ") + std::string(type_name(t)) + " RGB " + std::to_string(c[0]) + "," +
+            std::to_string(c[1]) + "," + std::to_string(c[2]);
+  }
+  return list;
+}
+
 void write_segmentation(const std::string& path, const Mesh& mesh, const Result& result,
                         bool by_type) {
   std::vector<std::array<std::uint8_t, 3>> colors(mesh.num_faces());

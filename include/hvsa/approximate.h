@@ -61,7 +61,7 @@ struct Progress {
   int iteration = 0;  ///< Lloyd iterations done so far
   int proxies = 0;    ///< current number of proxies
   double energy = 0;  ///< current total energy
-  /// The phase of progressive partitioning ("planes", "spheres+cylinders+cones+tori",
+  /// The phase of progressive partitioning ("planes", "spheres+cylinders", "cones+tori",
   /// "blends"), as in Result::phases; empty during seeding.
   std::string stage;
   /// Part of the step's work done, in [0, 1], where it is known in advance
@@ -72,12 +72,21 @@ struct Progress {
 
 /// The proxy types a region may take (paper §3). Planes start every run.
 struct Primitives {
-  std::uint32_t types = ~0u;  ///< bit t allows ProxyType t (all by default)
+  /// The paper's types: cones and tori are opt-in (allow them, or
+  /// --primitives plane,sphere,cylinder,cone,torus,blend). On coarse or mixed
+  /// regions they lower the energy by covering two patches with one region:
+  /// on the generated rounded box at res 14 (26 patches), 12 regions became
+  /// tori and 4 cones (README, "Known limitations").
+  static constexpr std::uint32_t kDefault =
+      ~((1u << static_cast<unsigned>(ProxyType::Cone)) | (1u << static_cast<unsigned>(ProxyType::Torus)));
+  std::uint32_t types = kDefault;  ///< bit t allows ProxyType t
   bool allows(ProxyType t) const { return (types >> static_cast<unsigned>(t)) & 1u; }
   void allow(ProxyType t, bool on = true) {
     const std::uint32_t bit = 1u << static_cast<unsigned>(t);
     types = on ? types | bit : types & ~bit;
   }
+  /// Every type of the table.
+  static Primitives all() { return Primitives{~0u}; }
   /// These types and no other, e.g. only({ProxyType::Plane}) for CSAD04's planar engine.
   static Primitives only(std::initializer_list<ProxyType> allowed) {
     Primitives p{0};
@@ -130,9 +139,21 @@ struct Options {
   /// partition (measured on tests/structure_test.cpp).
   Convergence hybrid{.max_iterations = 200, .tolerance = 1e-6, .patience = 6, .teleport_iterations = 10};
   /// Types allowed after the planar phase (progressive partitioning, paper §3:
-  /// planes until stable, then + spheres and cylinders, then + blends).
+  /// planes until stable, then + spheres and cylinders, then + cones and tori,
+  /// then + blends).
   Primitives primitives;
   FitOptions fit;                          ///< sphere, cylinder and blend fits
+  /// Occam's razor between proxy types, scale-free: a type that generalises
+  /// a simpler one (sphere, cylinder ⊃ plane; cone ⊃ plane, cylinder; torus
+  /// ⊃ plane, sphere, cylinder; blend ⊃ plane, sphere, cylinder, torus)
+  /// replaces it only when max(E, ε)·(1 + type_margin) < max(E_simpler, ε),
+  /// ε = 1e-12·A² under L2 and 1e-12·A under L2,1 (A the region's area: two
+  /// exact fits tie, and the simpler wins). So a blend on a straight path
+  /// stays a cylinder, a cone of tiny angle a cylinder and a sphere of huge
+  /// radius a plane, also on noisy faces, where the extra parameters fit the
+  /// noise. Types that do not nest (sphere, cylinder, cone) compare by
+  /// energy alone. >= 0; 0: the strictly lower energy.
+  double type_margin = 0.1;
   int curvature_rings = 2;                 ///< neighbourhood of the curvature tensor (cylinder axes)
   Multiresolution multiresolution;          ///< coarse-to-fine for large meshes
   std::function<void(const Progress&)> progress;  ///< called after each step; may be empty
@@ -150,7 +171,7 @@ struct Region {
 
 /// One phase of progressive partitioning.
 struct PhaseReport {
-  std::string name;      ///< "planes", "spheres+cylinders+cones+tori", "blends"
+  std::string name;      ///< "planes", "spheres+cylinders", "cones+tori", "blends"
   int iterations = 0;    ///< Lloyd iterations (teleport runs included)
   int teleports = 0;     ///< teleports kept
   double energy = 0;     ///< at the end of the phase

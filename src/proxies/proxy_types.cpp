@@ -6,6 +6,7 @@
 #include "proxies/cone.h"
 #include "proxies/cylinder.h"
 #include "proxies/sphere.h"
+#include "proxies/torus.h"
 
 namespace hvsa::detail {
 namespace {
@@ -30,6 +31,7 @@ constexpr ProxyTypeTraits plane{.type = ProxyType::Plane, .name = "plane", .plur
 
 constexpr ProxyTypeTraits sphere{
     .type = ProxyType::Sphere, .name = "sphere", .plural = "spheres", .phase = 1, .colour = {220, 40, 40},
+    .generalises = type_bit(ProxyType::Plane),  // infinite radius
     .fit = [](const FitInput& in, std::span<const int> faces, const FitOptions& o) {
       return wrap(fit_sphere(in.faces, faces, o));
     },
@@ -41,6 +43,7 @@ constexpr ProxyTypeTraits sphere{
 constexpr ProxyTypeTraits cylinder{
     .type = ProxyType::Cylinder, .name = "cylinder", .plural = "cylinders", .phase = 1, .colour = {40, 180, 60},
     .needs_curvature = true,
+    .generalises = type_bit(ProxyType::Plane),  // infinite radius
     .fit = [](const FitInput& in, std::span<const int> faces, const FitOptions& o) {
       return wrap(fit_cylinder(in.faces, faces, in.least_curvature, o));
     },
@@ -50,7 +53,9 @@ constexpr ProxyTypeTraits cylinder{
     }};
 
 constexpr ProxyTypeTraits cone{
-    .type = ProxyType::Cone, .name = "cone", .plural = "cones", .phase = 1, .colour = {240, 150, 30},
+    .type = ProxyType::Cone, .name = "cone", .plural = "cones", .phase = 2, .colour = {240, 150, 30},
+    // Half-angle 90° (a plane), 0° with the apex at infinity (a cylinder).
+    .generalises = type_bit(ProxyType::Plane) | type_bit(ProxyType::Cylinder),
     .fit = [](const FitInput& in, std::span<const int> faces, const FitOptions& o) {
       return wrap(fit_cone(in.faces, faces, o));
     },
@@ -59,15 +64,29 @@ constexpr ProxyTypeTraits cone{
       return detail::refine_cone(in.faces, faces, std::get<Cone>(start), o);
     }};
 
-constexpr ProxyTypeTraits torus{.type = ProxyType::Torus, .name = "torus", .plural = "tori", .phase = 1, .colour = {150, 60, 190}};
+constexpr ProxyTypeTraits torus{
+    .type = ProxyType::Torus, .name = "torus", .plural = "tori", .phase = 2, .colour = {150, 60, 190},
+    // R = 0: a sphere; R → ∞: a cylinder; both → ∞: a plane.
+    .generalises = type_bit(ProxyType::Plane) | type_bit(ProxyType::Sphere) | type_bit(ProxyType::Cylinder),
+    .fit = [](const FitInput& in, std::span<const int> faces, const FitOptions& o) {
+      return wrap(fit_torus(in.faces, faces, o));
+    },
+    .refine = [](const FitInput& in, std::span<const int> faces, const Proxy& start,
+                 const FitOptions& o) -> std::optional<Proxy> {
+      return detail::refine_torus(in.faces, faces, std::get<Torus>(start), o);
+    }};
 
 // Levenberg–Marquardt steps of a blend refined from a blend already refined
 // to nearly the same faces (instead of FitOptions::blend_refine_iterations).
 constexpr int kWarmBlendIterations = 5;
 
 constexpr ProxyTypeTraits blend{
-    .type = ProxyType::Blend, .name = "blend", .plural = "blends", .phase = 2, .colour = {50, 80, 220},
+    .type = ProxyType::Blend, .name = "blend", .plural = "blends", .phase = 3, .colour = {50, 80, 220},
     .costly = true,
+    // A straight path: a cylinder; a circle: a torus; a point: a sphere;
+    // infinite radius: a plane.
+    .generalises = type_bit(ProxyType::Plane) | type_bit(ProxyType::Sphere) | type_bit(ProxyType::Cylinder) |
+                   type_bit(ProxyType::Torus),
     .fit = [](const FitInput& in, std::span<const int> faces, const FitOptions& o) {
       return wrap(fit_blend(in.faces, faces, o));
     },

@@ -27,7 +27,7 @@ struct FitInput {
 struct ProxyTypeTraits {
   ProxyType type;
   std::string_view name;               ///< in --primitives, proxies.json, reports
-  std::string_view plural;             ///< in phase names ("spheres+cylinders+cones+tori")
+  std::string_view plural;             ///< in phase names ("spheres+cylinders", "cones+tori")
   int phase;                           ///< progressive partitioning phase that brings it in
   std::array<std::uint8_t, 3> colour;  ///< --color-by type
   /// Its fit reads FitInput::least_curvature.
@@ -37,6 +37,11 @@ struct ProxyTypeTraits {
   /// when it lost unrefined by less than a factor, refined and compared
   /// refined against refined.
   bool costly = false;
+  /// Bit t set: every proxy of type t is a limit of this type (a plane is a
+  /// sphere of infinite radius, a cylinder a cone of angle 0 or a blend on a
+  /// straight path, ...). Against such a simpler type this one must win by
+  /// Options::type_margin (Occam's razor); against the others, by any amount.
+  std::uint32_t generalises = 0;
   /// Fit without refinement to the faces; empty when the type does not
   /// apply. Null for the plane, whose closed-form fit comes from the
   /// region's moments.
@@ -57,5 +62,6 @@ constexpr int kProxyTypes = static_cast<int>(std::variant_size_v<Proxy>);
 /// must fit strictly better to be chosen).
 const std::array<ProxyTypeTraits, kProxyTypes>& proxy_types();
 inline const ProxyTypeTraits& traits(ProxyType type) { return proxy_types()[static_cast<int>(type)]; }
+constexpr std::uint32_t type_bit(ProxyType t) { return 1u << static_cast<unsigned>(t); }
 
 }  // namespace hvsa::detail

@@ -86,7 +86,7 @@ Result approximate_directly(const Mesh& mesh, const Options& options) {
   };
   // Progressive partitioning (paper §3): planes, then spheres and cylinders,
   // then blends, each until the energy is stable.
-  // A phase is named for its types ("spheres+cylinders+cones+tori") and runs when
+  // A phase is named for its types ("spheres+cylinders", "cones+tori") and runs when
   // options.primitives allows one of them.
   int last_phase = 0;
   for (ProxyType t : all_proxy_types()) last_phase = std::max(last_phase, proxy_type_phase(t));

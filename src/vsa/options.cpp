@@ -34,6 +34,7 @@ void validate(const Options& o) {
   require(o.multiresolution.coarse_faces >= 1000, "multiresolution.coarse_faces must be at least 1000");
   require(o.fit.max_radius_ratio > 0 && std::isfinite(o.fit.max_radius_ratio),
           "fit.max_radius_ratio must be a finite number > 0");
+  require(o.type_margin >= 0 && std::isfinite(o.type_margin), "type_margin must be a finite number >= 0");
   require(o.fit.max_axis_spread >= 0 && o.fit.max_axis_spread <= 1, "fit.max_axis_spread must be in [0, 1]");
 }
 

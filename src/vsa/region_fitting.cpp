@@ -59,6 +59,16 @@ double energy_of(const VsaState& s, std::span<const int> faces, const RegionProx
   return e;
 }
 
+// Whether candidate `c` (of a type after `best`'s in the table) replaces
+// `best`: by Occam's margin (Options::type_margin) when its type generalises
+// best's, else by any amount; below `tie` two energies are equal (two exact
+// fits: the simpler stays). `area` is the region's.
+bool beats(const VsaState& s, const RegionFit& c, const RegionFit& best, double area) {
+  const double tie = s.options.metric == Metric::L2 ? 1e-12 * area * area : 1e-12 * area;
+  const bool nested = traits(type_of(c.proxy.shape)).generalises & type_bit(type_of(best.proxy.shape));
+  return std::max(c.energy, tie) * (1.0 + (nested ? s.options.type_margin : 0.0)) < std::max(best.energy, tie);
+}
+
 RegionFit candidate(const VsaState& s, std::span<const int> faces, Proxy shape) {
   RegionProxy p{std::move(shape), false};
   // The base type (the plane) is fitted oriented; the others may need N flipped.
@@ -100,7 +110,7 @@ RegionFit fit_region(const VsaState& s, std::span<const int> faces, const PlaneM
     if (!t.costly) {
       if (auto shape = t.fit(in, faces, quick)) {
         RegionFit c = candidate(s, faces, std::move(*shape));
-        if (c.energy < best.energy) best = std::move(c);
+        if (beats(s, c, best, moments.area)) best = std::move(c);
       }
       continue;
     }
@@ -112,7 +122,7 @@ RegionFit fit_region(const VsaState& s, std::span<const int> faces, const PlaneM
     }
     if (auto shape = t.fit(in, faces, quick)) {
       RegionFit c = candidate(s, faces, std::move(*shape));
-      if (c.energy < best.energy) best = std::move(c), costly_lost = false;
+      if (beats(s, c, best, moments.area)) best = std::move(c), costly_lost = false;
       else if (c.energy < kCostlyRefineFactor * best.energy) runner_up = std::move(c);
     }
   }
@@ -145,7 +155,7 @@ RegionFit fit_region(const VsaState& s, std::span<const int> faces, const PlaneM
       if (t.warm_start) t.warm_start(runner_fit);
       if (auto shape = t.refine(in, faces, runner_up->proxy.shape, runner_fit)) {
         RegionFit c = candidate(s, faces, std::move(*shape));
-        if (c.energy < best.energy) best = std::move(c), costly_lost = false;
+        if (beats(s, c, best, moments.area)) best = std::move(c), costly_lost = false;
       }
     }
   }
