@@ -13,6 +13,7 @@
 
 #include "hvsa/io.h"
 #include "support/bad_inputs.h"
+#include "support/cad_parts.h"
 #include "support/cli_run.h"
 #include "support/shapes.h"
 
@@ -416,4 +417,77 @@ TEST_F(Cli, SimplifyErrorsExitOneOrTwoWithOneLine) {
   EXPECT_FALSE(fs::exists(obj));
   expect_errors({{"simplify MISSING --faces 10 -o OUT", "missing.off"}}, 1,
                 {{"MISSING", missing}, {"OUT", out}}, out);
+}
+
+namespace {
+
+Eigen::Vector3d vec(const nlohmann::json& j) { return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()}; }
+
+// The signed distance of README's table, written here from the formulas
+// alone (not with the library's code).
+double readme_distance(const nlohmann::json& proxy, const Eigen::Vector3d& x) {
+  const auto& p = proxy["parameters"];
+  const std::string type = proxy["type"];
+  if (type == "cone") {
+    const Eigen::Vector3d q = vec(p["apex"]), a = vec(p["axis"]);
+    const double theta = p["half_angle"], h = a.dot(x - q), rho = ((x - q) - a * h).norm();
+    if (h * std::cos(theta) + rho * std::sin(theta) >= 0) return rho * std::cos(theta) - h * std::sin(theta);
+    return (x - q).norm();
+  }
+  const Eigen::Vector3d c = vec(p["center"]), a = vec(p["axis"]);
+  const double R = p["major_radius"], r = p["minor_radius"], h = a.dot(x - c), rho = ((x - c) - a * h).norm();
+  return std::hypot(rho - R, h) - r;
+}
+
+}  // namespace
+
+// Cones and tori, asked for, come out in proxies.json with the parameters
+// README lists, from which alone every distance is recomputed (to 1e-12 of
+// the diagonal) at points on, above and below each region; the margin is in
+// report.json.
+TEST_F(Cli, ConesAndToriInProxiesJsonGiveEveryDistance) {
+  struct Part {
+    const char* name;
+    hvsa::test::LabelledMesh shape;
+    const char* type;
+  };
+  const std::vector<Part> parts = {{"chamfered", hvsa::test::chamfered_box(), "cone"},
+                                   {"fillet", hvsa::test::cylinder_with_fillet(), "torus"}};
+  for (const Part& part : parts) {
+    const std::string mesh = (dir_ / (std::string(part.name) + ".off")).string();
+    const std::string out = (dir_ / part.name).string();
+    hvsa::test::write_off(mesh, part.shape.mesh);
+    const RunResult r = run("approximate " + mesh + " -k " + std::to_string(part.shape.num_patches()) +
+                            " --primitives plane,sphere,cylinder,cone,torus,blend --type-margin 0.3 -q -o " + out);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto report = nlohmann::json::parse(read_all(fs::path(out) / "report.json"));
+    EXPECT_EQ(report["options"]["type_margin"].get<double>(), 0.3);
+    EXPECT_EQ(report["options"]["primitives"].get<std::string>(), "plane,sphere,cylinder,cone,torus,blend");
+    const auto proxies = nlohmann::json::parse(read_all(fs::path(out) / "proxies.json"));
+    const hvsa::Mesh m = hvsa::read_mesh(mesh);
+    const double diag = hvsa::bounding_box_diagonal(m);
+    int found = 0;
+    for (const auto& proxy : proxies["proxies"]) {
+      const std::string type = proxy["type"];
+      if (type != "cone" && type != "torus") continue;
+      found += type == part.type;
+      // The library's proxy from the same numbers.
+      const auto& p = proxy["parameters"];
+      const hvsa::Proxy lib = type == "cone"
+                                  ? hvsa::Proxy(hvsa::Cone{vec(p["apex"]), vec(p["axis"]), p["half_angle"].get<double>()})
+                                  : hvsa::Proxy(hvsa::Torus{vec(p["center"]), vec(p["axis"]), p["major_radius"].get<double>(),
+                                                            p["minor_radius"].get<double>()});
+      for (int f : proxy["faces"]) {
+        const auto& t = m.triangles[f];
+        const Eigen::Vector3d g = (m.positions[t[0]] + m.positions[t[1]] + m.positions[t[2]]) / 3;
+        const Eigen::Vector3d n = (m.positions[t[1]] - m.positions[t[0]]).cross(m.positions[t[2]] - m.positions[t[0]]).normalized();
+        for (double offset : {0.0, 0.05, -0.05}) {
+          const Eigen::Vector3d x = g + offset * n;
+          ASSERT_NEAR(readme_distance(proxy, x), hvsa::signed_distance(lib, x), 1e-12 * diag)
+              << part.name << " " << type << " face " << f;
+        }
+      }
+    }
+    EXPECT_GE(found, 1) << part.name << ": no " << part.type << " in proxies.json";
+  }
 }
