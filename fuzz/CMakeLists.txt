@@ -17,8 +17,9 @@ if(HVSA_FUZZ_COVERAGE)
   set(HVSA_FUZZ_FLAGS -fprofile-instr-generate -fcoverage-mapping -g -O1 -DNDEBUG)
   set(HVSA_FUZZ_LINK -fsanitize=fuzzer -fprofile-instr-generate)
 else()
+  # -g1: line tables suffice for the sanitizers' stacks, at half the compile time of -g.
   set(HVSA_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined
-      -fno-omit-frame-pointer -g -O1 -DNDEBUG -D_GLIBCXX_ASSERTIONS)
+      -fno-omit-frame-pointer -g1 -O1 -DNDEBUG -D_GLIBCXX_ASSERTIONS)
   set(HVSA_FUZZ_LINK -fsanitize=fuzzer,address,undefined)
 endif()
 

@@ -8,8 +8,10 @@ jobs=$(nproc 2>/dev/null || echo 2)
 echo "== Release tests" >&2
 ctest --test-dir build/release --output-on-failure -j "$jobs"
 echo "== Debug tests under AddressSanitizer + UBSan" >&2
-# -O1 keeps the sanitizer run's Eigen code from crawling (asserts stay on).
-cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-g -O1" -DHVSA_SLOW_TESTS=OFF \
+# -O1 keeps the sanitizer run's Eigen code from crawling (asserts stay on); -g1
+# (line tables: file and line in the sanitizers' stacks) compiles CGAL's
+# translation units in half the time of -g (src/io/soup.cpp: 95 s against 194 s).
+cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-g1 -O1" -DHVSA_SLOW_TESTS=OFF \
   -DCGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE=TRUE -DHVSA_SANITIZE=ON >/dev/null
 cmake --build build/asan -j "$jobs"
 # The real-mesh hybrid runs (label "slow") take minutes under the sanitizers

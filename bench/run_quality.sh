@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# Quality per proxy (paper: hybrid k proxies approximate as well as 5k
+# planes): the vertex-projection RMS and Hausdorff errors, in % of the
+# bounding-box diagonal, of hybrid k (the default types, and every type
+# with cones and tori) against planar 5k, from `hvsa approximate` at
+# defaults otherwise. Replaces the section between <!-- quality-begin --> and
+# <!-- quality-end --> of bench/RESULTS.md. Meshes from data/cgal and
+# ../shared; a mesh that is not there is said to be missing.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+hvsa=build/release/hvsa
+[ -x "$hvsa" ] || { echo "run_quality.sh: build first (bash scripts/setup.sh)" >&2; exit 1; }
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+find_mesh() {
+  for d in data/cgal/data/meshes ../shared/data/meshes; do
+    [ -f "$d/$1" ] && { echo "$d/$1"; return; }
+  done
+}
+# "RMS / Hausdorff (types)" of one run, in % of the diagonal.
+run() {
+  local mesh=$1 k=$2 prims=$3 out=$tmp/out
+  rm -rf "$out"
+  "$hvsa" approximate "$mesh" -k "$k" --primitives "$prims" --faces 100 -q -o "$out"
+  /usr/bin/python3 - "$out/report.json" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+e = r["projected"]["error"]
+types = ", ".join(f"{n} {t}" for t, n in sorted(r["regions_by_type"].items()))
+print(f"{100 * e['rms_relative']:.3f} / {100 * e['hausdorff_relative']:.3f} ({types})")
+PY
+}
+body=$tmp/body.md
+{
+  echo "Vertex-projection error against the input (RMS / Hausdorff, % of the diagonal; \`report.json\` projected.error), metric L2,1."
+  echo "Default types: plane, sphere, cylinder, blend; every type: with cone and torus."
+  echo
+  echo "| mesh | k | hybrid k, default types | hybrid k, every type | planar 5k | hybrid RMS / planar 5k RMS (default; every) |"
+  echo "|---|---:|---|---|---|---|"
+  for spec in "fandisk.off 24" "rocker-arm.off 30" "mech-holes-shark.off 30" "anchor_dense.off 30" "blade.off 30"; do
+    set -- $spec
+    mesh=$(find_mesh "$1")
+    if [ -z "$mesh" ]; then echo "| $1 | $2 | missing | | | |"; continue; fi
+    echo "run_quality.sh: $1" >&2
+    d=$(run "$mesh" "$2" plane,sphere,cylinder,blend)
+    a=$(run "$mesh" "$2" plane,sphere,cylinder,cone,torus,blend)
+    p=$(run "$mesh" $((5 * $2)) plane)
+    ratio=$(/usr/bin/python3 -c "import sys; d, a, p = (float(x.split('/')[0]) for x in sys.argv[1:]); print(f'{d / p:.2f}; {a / p:.2f}')" "$d" "$a" "$p")
+    echo "| $1 | $2 | $d | $a | $p | $ratio |"
+  done
+} >"$body"
+. bench/replace_section.sh
+replace_section quality "$body" "Quality per proxy: hybrid k against planar 5k" "bash bench/run_quality.sh"
+echo "run_quality.sh: updated bench/RESULTS.md" >&2
