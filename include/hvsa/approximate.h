@@ -145,7 +145,7 @@ struct Options {
   FitOptions fit;                          ///< sphere, cylinder and blend fits
   /// Occam's razor between proxy types, scale-free: a type that generalises
   /// a simpler one (sphere, cylinder ⊃ plane; cone ⊃ plane, cylinder; torus
-  /// ⊃ plane, sphere, cylinder; blend ⊃ plane, sphere, cylinder, torus)
+  /// ⊃ plane, sphere, cylinder, cone; blend ⊃ all five)
   /// replaces it only when max(E, ε)·(1 + type_margin) < max(E_simpler, ε),
   /// ε = 1e-12·A² under L2 and 1e-12·A under L2,1 (A the region's area: two
   /// exact fits tie, and the simpler wins). So a blend on a straight path

@@ -66,8 +66,10 @@ constexpr ProxyTypeTraits cone{
 
 constexpr ProxyTypeTraits torus{
     .type = ProxyType::Torus, .name = "torus", .plural = "tori", .phase = 2, .colour = {150, 60, 190},
-    // R = 0: a sphere; R → ∞: a cylinder; both → ∞: a plane.
-    .generalises = type_bit(ProxyType::Plane) | type_bit(ProxyType::Sphere) | type_bit(ProxyType::Cylinder),
+    // R = 0: a sphere; R → ∞: a cylinder; r → ∞ with the meridian's arc
+    // tilted: a cone; both → ∞: a plane.
+    .generalises = type_bit(ProxyType::Plane) | type_bit(ProxyType::Sphere) | type_bit(ProxyType::Cylinder) |
+                   type_bit(ProxyType::Cone),
     .fit = [](const FitInput& in, std::span<const int> faces, const FitOptions& o) {
       return wrap(fit_torus(in.faces, faces, o));
     },
@@ -83,10 +85,10 @@ constexpr int kWarmBlendIterations = 5;
 constexpr ProxyTypeTraits blend{
     .type = ProxyType::Blend, .name = "blend", .plural = "blends", .phase = 3, .colour = {50, 80, 220},
     .costly = true,
-    // A straight path: a cylinder; a circle: a torus; a point: a sphere;
-    // infinite radius: a plane.
+    // A straight path: a cylinder; a circle: a torus (and so a cone); a
+    // point: a sphere; infinite radius: a plane.
     .generalises = type_bit(ProxyType::Plane) | type_bit(ProxyType::Sphere) | type_bit(ProxyType::Cylinder) |
-                   type_bit(ProxyType::Torus),
+                   type_bit(ProxyType::Cone) | type_bit(ProxyType::Torus),
     .fit = [](const FitInput& in, std::span<const int> faces, const FitOptions& o) {
       return wrap(fit_blend(in.faces, faces, o));
     },
