@@ -27,7 +27,7 @@ import json, sys
 r = json.load(open(sys.argv[1]))
 e = r["projected"]["error"]
 types = ", ".join(f"{n} {t}" for t, n in sorted(r["regions_by_type"].items()))
-print(f"{100 * e['rms_relative']:.3f} / {100 * e['hausdorff_relative']:.3f} ({types})")
+print(f"{100 * e['rms_relative']:.3g} / {100 * e['hausdorff_relative']:.3g} ({types})")
 PY
 }
 body=$tmp/body.md
@@ -45,7 +45,7 @@ body=$tmp/body.md
     d=$(run "$mesh" "$2" plane,sphere,cylinder,blend)
     a=$(run "$mesh" "$2" plane,sphere,cylinder,cone,torus,blend)
     p=$(run "$mesh" $((5 * $2)) plane)
-    ratio=$(/usr/bin/python3 -c "import sys; d, a, p = (float(x.split('/')[0]) for x in sys.argv[1:]); print(f'{d / p:.2f}; {a / p:.2f}')" "$d" "$a" "$p")
+    ratio=$(/usr/bin/python3 -c "import sys; d, a, p = (float(x.split('/')[0]) for x in sys.argv[1:]); print(f'{d / p:.2f}; {a / p:.2f}' if p > 1e-9 else 'planar 5k is exact')" "$d" "$a" "$p")
     echo "| $1 | $2 | $d | $a | $p | $ratio |"
   done
 } >"$body"
