@@ -18,5 +18,6 @@ cmake --build build/asan -j "$jobs"
 # and reach no code the other tests do not; the Release run has them.
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir build/asan --output-on-failure -j "$jobs" -LE slow
-echo "== Fuzz smoke run (libFuzzer, 20 s per harness; docs/fuzzing.md)" >&2
-bash scripts/fuzz.sh 20
+# 12 s per harness keeps the CI run under 30 minutes; long runs: docs/fuzzing.md.
+echo "== Fuzz smoke run (libFuzzer, 12 s per harness; docs/fuzzing.md)" >&2
+bash scripts/fuzz.sh 12
