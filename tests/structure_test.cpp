@@ -36,6 +36,7 @@
 #include "proxies/torus.h"
 #include "support/cad_parts.h"
 #include "support/cad_shapes.h"
+#include "support/ground_truth.h"
 #include "support/partition_invariants.h"
 
 using namespace hvsa;
@@ -94,53 +95,6 @@ double signed_volume(const Mesh& m) {
   for (const auto& t : m.triangles)
     v += m.positions[t[0]].dot(m.positions[t[1]].cross(m.positions[t[2]])) / 6.0;
   return v;
-}
-
-// Maximum-weight perfect matching on a square matrix by the Hungarian method
-// (shortest augmenting paths with row and column potentials), run on the
-// costs −weight. Returns the column of each row.
-std::vector<int> max_weight_matching(const std::vector<std::vector<double>>& weight) {
-  const int n = static_cast<int>(weight.size());
-  const double inf = std::numeric_limits<double>::infinity();
-  // 1-based; column 0 is the virtual start of each augmenting path.
-  std::vector<double> row_pot(n + 1, 0), col_pot(n + 1, 0);
-  std::vector<int> row_of_col(n + 1, 0), prev_col(n + 1, 0);
-  for (int row = 1; row <= n; ++row) {
-    row_of_col[0] = row;
-    int col = 0;
-    std::vector<double> slack(n + 1, inf);
-    std::vector<char> done(n + 1, 0);
-    while (row_of_col[col] != 0) {
-      done[col] = 1;
-      const int r = row_of_col[col];
-      double delta = inf;
-      int next = -1;
-      for (int c = 1; c <= n; ++c) {
-        if (done[c]) continue;
-        const double reduced = -weight[r - 1][c - 1] - row_pot[r] - col_pot[c];
-        if (reduced < slack[c]) slack[c] = reduced, prev_col[c] = col;
-        if (slack[c] < delta) delta = slack[c], next = c;
-      }
-      for (int c = 0; c <= n; ++c)
-        if (done[c]) {
-          row_pot[row_of_col[c]] += delta;
-          col_pot[c] -= delta;
-        } else {
-          slack[c] -= delta;
-        }
-      col = next;
-    }
-    // Flip the path back to the start.
-    while (col != 0) {
-      const int p = prev_col[col];
-      row_of_col[col] = row_of_col[p];
-      col = p;
-    }
-  }
-  std::vector<int> col_of_row(n, -1);
-  for (int c = 1; c <= n; ++c)
-    if (row_of_col[c] > 0) col_of_row[row_of_col[c] - 1] = c - 1;
-  return col_of_row;
 }
 
 // L2,1 energy of the faces against a proxy, N flipped by the majority of the
@@ -349,7 +303,7 @@ TEST_P(StructureRecovery, PatchesFoundWithTheirTypes) {
     patch_area[s.patch[f]] += d.area[f];
     total += d.area[f];
   }
-  const std::vector<int> match = max_weight_matching(overlap);
+  const std::vector<int> match = test::max_weight_matching(overlap);
   double recovered = 0, matched = 0;
   for (int p = 0; p < k; ++p) {
     const int g = match[p];
