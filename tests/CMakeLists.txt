@@ -13,7 +13,7 @@ option(HVSA_SLOW_TESTS "Build the tests labelled slow (real-mesh hybrid runs)" O
 # The generated shapes and the mesh finder, compiled once for every test.
 add_library(hvsa_test_support STATIC support/shapes.cpp support/cad_shapes.cpp support/cad_parts.cpp
             support/meshes.cpp
-            support/ground_truth.cpp)
+            support/ground_truth.cpp support/cad_generator.cpp)
 target_link_libraries(hvsa_test_support PUBLIC hvsa)
 target_include_directories(hvsa_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 target_compile_options(hvsa_test_support PRIVATE ${HVSA_WARNINGS})

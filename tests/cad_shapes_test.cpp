@@ -17,6 +17,7 @@
 #include <variant>
 #include <vector>
 
+#include "support/cad_generator.h"
 #include "support/cad_parts.h"
 #include "support/cad_shapes.h"
 
@@ -33,6 +34,18 @@ struct Case {
   double min_radius;  // of the curved patches: the chord error's scale
   std::function<test::LabelledMesh(double res)> make;
 };
+
+// Generated part `seed` (cad_generator.h) at its own resolution and stretch;
+// the least radius of curvature is the fillet's, the bore's or the step's.
+Case generated(std::uint64_t seed) {
+  const test::CadPartParameters p = test::cad_part_parameters(seed);
+  const double min_radius = std::min({p.fillet_radius, p.hole_radius, p.step_radius});
+  return {"generated_part_" + std::to_string(seed), 1, p.res, p.stretch, min_radius, [seed](double r) {
+            test::CadPartParameters q = test::cad_part_parameters(seed);
+            q.res = r;
+            return test::cad_part(q, "part_" + std::to_string(seed));
+          }};
+}
 
 const std::vector<Case>& cases() {
   using namespace hvsa::test;
@@ -54,6 +67,7 @@ const std::vector<Case>& cases() {
       {"cone_frustum_20", 0, 24, 1, 0.236, [](double r) { return cone_frustum_with_caps(20, 0.6, 1.0, r, 1); }},
       {"cone_frustum_35", 0, 24, 1, 0.18, [](double r) { return cone_frustum_with_caps(35, 0.6, 0.6, r, 1); }},
       {"cone_frustum_20_x5", 0, 24, 5, 0.236, [](double r) { return cone_frustum_with_caps(20, 0.6, 1.0, r, 5); }},
+      generated(0), generated(1), generated(2), generated(3),
   };
   return all;
 }
