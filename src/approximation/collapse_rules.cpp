@@ -200,7 +200,25 @@ bool Decimator::legal(const Plan& p) {
   };
   for_each_face(u, [&](int f) { check(f, u); });
   for_each_face(v, [&](int f) { check(f, v); });
-  return ok && survivors > 0;
+  if (!ok || survivors == 0) return false;
+  // The edge's triangles vanish: the corner opposite the edge must keep each
+  // of their regions in a triangle of its own, or it silently leaves that
+  // region (an anchor whose third region touched it by one triangle would
+  // become a boundary vertex, then collapse away).
+  if (structure_)
+    for_each_face(u, [&](int f) {
+      const auto& t = tri_[f];
+      if (!ok || !(t[0] == v || t[1] == v || t[2] == v)) return;
+      const int c = t[0] != u && t[0] != v ? t[0] : t[1] != u && t[1] != v ? t[1] : t[2];
+      bool kept = false;
+      for_each_face(c, [&](int g) {
+        const auto& w = tri_[g];
+        const bool on_edge = (w[0] == u || w[1] == u || w[2] == u) && (w[0] == v || w[1] == v || w[2] == v);
+        kept = kept || (!on_edge && region_[g] == region_[f]);
+      });
+      ok = kept;
+    });
+  return ok;
 }
 
 bool Decimator::fallback(Plan& p) {
