@@ -50,7 +50,10 @@ std::vector<std::pair<int, int>> merge_candidates(const Engine& e, const std::ve
   pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
   std::vector<std::pair<int, int>> candidates;
   for (auto [a, b] : pairs) {
-    if (is_worst[a] || is_worst[b]) continue;
+    // Beyond the planar phase a worst region may lose a neighbour to its own
+    // split (split_for_freed): a stray sliver beside a region that covers two
+    // patches is the cheapest proxy to free.
+    if (e.hybrid() ? is_worst[a] && is_worst[b] : is_worst[a] || is_worst[b]) continue;
     if (std::find(e.rejected.begin(), e.rejected.end(), std::make_pair(a, b)) != e.rejected.end())
       continue;
     candidates.emplace_back(a, b);
@@ -130,9 +133,54 @@ std::vector<Move> plan_moves(const VsaState& s, const std::vector<std::pair<int,
   return moves;
 }
 
-/// Merges, re-seeds each freed proxy as the plane of its worst face, and
+/// Beyond the planar phase, a freed proxy seeded as the plane of one face
+/// floods only the faces near that plane: on a region that one flexible
+/// proxy stretches over two patches (a torus over a bore and its chamfer),
+/// it stays a few faces wide and the teleport fails. So the region holding
+/// the worst face is split in two first: a proxy fitted to the faces around
+/// the worst face against the region's own, its faces shared by the lesser
+/// error and both refitted, a few times (2-means within the region). The
+/// freed proxy starts from the first, its faces labelled with it. Returns
+/// false (nothing changed) when the split leaves a side empty.
+bool split_for_freed(VsaState& s, int freed, int worst_face) {
+  constexpr int kRounds = 3;
+  const int region = s.label[worst_face];
+  std::vector<int> faces;
+  for (int f = 0; f < s.num_faces(); ++f)
+    if (s.label[f] == region) faces.push_back(f);
+  if (faces.size() < 8) return false;
+  // The faces around the worst one, breadth first, a tenth of the region.
+  const std::size_t want = std::max<std::size_t>(6, faces.size() / 10);
+  std::vector<int> near = {worst_face};
+  std::vector<char> seen(s.num_faces(), 0);
+  seen[worst_face] = 1;
+  for (std::size_t i = 0; i < near.size() && near.size() < want; ++i)
+    for (int g : s.adjacency.of(near[i]))
+      if (!seen[g] && s.label[g] == region && near.size() < want) seen[g] = 1, near.push_back(g);
+  RegionProxy a = fit_region(s, near, plane_moments(s.faces, near), false).proxy;
+  RegionProxy b = s.proxies[region];
+  std::vector<int> side_a, side_b;
+  for (int round = 0; round < kRounds; ++round) {
+    side_a.clear();
+    side_b.clear();
+    for (int f : faces) (s.error(f, a) < s.error(f, b) ? side_a : side_b).push_back(f);
+    if (side_a.empty() || side_b.empty()) return false;
+    a = fit_region(s, side_a, plane_moments(s.faces, side_a), false).proxy;
+    b = fit_region(s, side_b, plane_moments(s.faces, side_b), false).proxy;
+  }
+  a.fitted_to = b.fitted_to = 0;
+  a.id = b.id = 0;  // not in the error cache
+  s.proxies[freed] = a;
+  s.proxies[region] = b;
+  for (int f : side_a) s.label[f] = freed;
+  s.face_error_valid = false;
+  return true;
+}
+
+/// Merges, re-seeds each freed proxy (as the plane of its worst face, or
+/// beyond the planar phase from a split of the worst face's region), and
 /// runs one Lloyd iteration from there.
-void apply_moves(VsaState& s, const std::vector<Move>& moves) {
+void apply_moves(VsaState& s, const std::vector<Move>& moves, bool hybrid) {
   const int k = s.num_proxies();
   std::vector<int> into(k);
   for (int i = 0; i < k; ++i) into[i] = i;
@@ -142,6 +190,7 @@ void apply_moves(VsaState& s, const std::vector<Move>& moves) {
   fit_proxies(s);
   std::vector<int> forced(k, -1);
   for (const Move& m : moves) {
+    if (hybrid && split_for_freed(s, m.freed, m.worst_face)) continue;
     forced[m.freed] = m.worst_face;
     s.proxies[m.freed] = {plane_through_face(s.faces, m.worst_face), false};
   }
@@ -167,7 +216,7 @@ int teleport(Engine& e, int count) {
 
   e.teleports_tried += static_cast<int>(moves.size());
   Engine::Snapshot before = e.snapshot();
-  apply_moves(s, moves);
+  apply_moves(s, moves, e.hybrid());
   e.converge(e.convergence().teleport_iterations, false);
   if (s.energy < before.energy * (1.0 - 1e-12)) {
     e.teleports += static_cast<int>(moves.size());
