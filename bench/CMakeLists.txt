@@ -61,3 +61,15 @@ add_executable(micro_bench micro_bench.cpp)
 target_link_libraries(micro_bench PRIVATE hvsa benchmark::benchmark)
 target_compile_options(micro_bench PRIVATE ${HVSA_WARNINGS})
 target_compile_definitions(micro_bench PRIVATE HVSA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The generated CAD parts with ground truth, from the test support (no CGAL).
+add_library(bench_parts STATIC
+  ${PROJECT_SOURCE_DIR}/tests/support/shapes.cpp ${PROJECT_SOURCE_DIR}/tests/support/cad_shapes.cpp
+  ${PROJECT_SOURCE_DIR}/tests/support/cad_parts.cpp
+  ${PROJECT_SOURCE_DIR}/tests/support/cad_generator.cpp ${PROJECT_SOURCE_DIR}/tests/support/ground_truth.cpp)
+target_link_libraries(bench_parts PUBLIC hvsa)
+target_include_directories(bench_parts PUBLIC ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/src)
+target_compile_options(bench_parts PRIVATE ${HVSA_WARNINGS})
+add_executable(generated_parts generated_parts.cpp)
+target_link_libraries(generated_parts PRIVATE bench_parts)
+target_compile_options(generated_parts PRIVATE ${HVSA_WARNINGS})

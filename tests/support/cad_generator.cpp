@@ -77,6 +77,9 @@ LabelledMesh cad_part(const CadPartParameters& p, const std::string& name) {
     throw std::invalid_argument(name + ": bad dimensions");
 
   const double res = p.res, along = res / p.stretch;
+  // Along a curved profile at most 15° per segment, as CAD tessellators bound
+  // the angle: coarser, a fillet of two strips is two cones, not a torus.
+  auto arc_res = [&](double radius, double angle) { return std::max(along, angle / radians(15) / (radius * angle)); };
   int n = segments(2 * w, res);
   n += n % 2;  // holed_rectangle starts at (centre.x + w, 0)
   const int nt = segments(t, along);
@@ -93,7 +96,7 @@ LabelledMesh cad_part(const CadPartParameters& p, const std::string& name) {
 
   // The boss: θ = −π/2 on the fillet's arc touches the cylinder, θ = −π the plate.
   b.begin_surface(Torus{V(boss.x(), boss.y(), t + rf), V::UnitZ(), rho, rf}, rf, -1);
-  revolve(b, boss, arc(P2(rho, t + rf), rf, -kPi / 2, -kPi, P2(rb, t + rf), P2(rho, t), along), res);
+  revolve(b, boss, arc(P2(rho, t + rf), rf, -kPi / 2, -kPi, P2(rb, t + rf), P2(rho, t), arc_res(rf, kPi / 2)), res);
   b.begin_surface(Cylinder{V(boss.x(), boss.y(), 0), V::UnitZ(), rb}, rb, 1);
   revolve(b, boss, line(P2(rb, t + rf), P2(rb, z1), along), res);
   b.begin_surface(cone_through(boss, P2(r2, z2), P2(rb, z1)), 0, 1);
@@ -101,7 +104,7 @@ LabelledMesh cad_part(const CadPartParameters& p, const std::string& name) {
   b.begin_surface(Cylinder{V(boss.x(), boss.y(), 0), V::UnitZ(), r2}, r2, 1);
   revolve(b, boss, line(P2(r2, z2), P2(r2, z3), along), res);
   b.begin_surface(Sphere{V(boss.x(), boss.y(), zs), Rs}, Rs, 1);
-  revolve(b, boss, arc(P2(0, zs), Rs, 0, beta, P2(0, zs + Rs), P2(r2, z3), along), res);
+  revolve(b, boss, arc(P2(0, zs), Rs, 0, beta, P2(0, zs + Rs), P2(r2, z3), arc_res(Rs, beta)), res);
 
   // The hole, from the top face down.
   b.begin_surface(cone_through(hole, P2(r, t - depth), P2(R, t)), 0, -1);
