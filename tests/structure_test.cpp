@@ -436,8 +436,9 @@ TEST_P(StructureRecovery, PatchesFoundWithTheirTypes) {
 // KNOWN FAILURES with cones and tori allowed (left out below, see README
 // "Known limitations"): local minima where one flexible region covers two
 // patches at a lower energy than the partition's start lets Lloyd leave.
-//  - countersunk_plate L2,1 (94.0 %): a torus covers each bore and the inner
-//    73 % of its countersink.
+//  (countersunk_plate L2,1, 94.0 % with a torus over each bore and the inner
+//  73 % of its countersink, passes since teleports split the worst region,
+//  teleport.cpp split_for_freed.)
 //  - cone_frustum_with_caps L2 (76.9 %): two cones share the rod and a cap.
 std::vector<RecoveryCase> recovery_cases() {
   std::vector<RecoveryCase> cases;
@@ -445,7 +446,7 @@ std::vector<RecoveryCase> recovery_cases() {
                            "countersunk_plate", "cylinder_with_fillet", "cone_frustum_with_caps"})
     for (Metric m : {Metric::L21, Metric::L2}) {
       const std::string n = name;
-      if ((n == "countersunk_plate" && m == Metric::L21) || (n == "cone_frustum_with_caps" && m == Metric::L2))
+      if (n == "cone_frustum_with_caps" && m == Metric::L2)
         continue;
       cases.push_back({name, m});
     }
