@@ -1,7 +1,7 @@
 # Benchmarks against CGAL's Surface_mesh_approximation. Built only with
 # -DHVSA_BUILD_BENCH=ON; meant for Release (bench/run.sh configures build/bench).
-# CGAL is confined to vsa_compare.cpp, cgal_vsa_mesh.cpp and qem_baselines.cpp;
-# its headers come from system include directories, so their own warnings stay silent.
+# CGAL is confined to vsa_compare.cpp, cgal_vsa_mesh.cpp, qem_baselines.cpp and
+# ransac_reference.cpp; its headers come from system include directories, so their own warnings stay silent.
 
 set(HVSA_BENCH_CGAL_MESHES "${PROJECT_SOURCE_DIR}/data/cgal/data/meshes" CACHE PATH
     "CGAL's example meshes (unpacked by scripts/setup.sh)")
@@ -61,3 +61,19 @@ add_executable(micro_bench micro_bench.cpp)
 target_link_libraries(micro_bench PRIVATE hvsa benchmark::benchmark)
 target_compile_options(micro_bench PRIVATE ${HVSA_WARNINGS})
 target_compile_definitions(micro_bench PRIVATE HVSA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The ground-truth scorer of the tests (type accuracy, patch recovery), shared
+# with the benchmarks.
+add_library(bench_truth STATIC ${PROJECT_SOURCE_DIR}/tests/support/ground_truth.cpp)
+target_include_directories(bench_truth PUBLIC ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(bench_truth PUBLIC hvsa)
+target_compile_options(bench_truth PRIVATE ${HVSA_WARNINGS})
+
+# CGAL's Efficient RANSAC, swept for its best configuration on an annotated
+# mesh, and its report.
+add_library(ransac_reference STATIC ransac_reference.cpp)
+target_link_libraries(ransac_reference PUBLIC bench_truth PRIVATE CGAL::CGAL)
+target_compile_options(ransac_reference PRIVATE ${HVSA_WARNINGS})
+add_executable(ransac_report ransac_report.cpp)
+target_link_libraries(ransac_report PRIVATE ransac_reference)
+target_compile_options(ransac_report PRIVATE ${HVSA_WARNINGS})
