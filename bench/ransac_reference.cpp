@@ -84,8 +84,7 @@ Eigen::Vector3d unit_or(const Eigen::Vector3d& v, const Eigen::Vector3d& fallbac
 
 // The normal at each corner of each face: the sum of the cross products
 // (twice the areas, so large faces weigh more) of the faces around the
-// corner's vertex whose normal is within the crease angle of this face's
-// (cos_crease ≤ −1: all of them, the area-weighted vertex normal).
+// corner's vertex whose normal is within the crease angle of this face's.
 std::vector<std::array<Eigen::Vector3d, 3>> corner_normals(const hvsa::Mesh& mesh,
                                                            const std::vector<Eigen::Vector3d>& face_cross,
                                                            const std::vector<Eigen::Vector3d>& face_normal,
@@ -106,7 +105,7 @@ std::vector<std::array<Eigen::Vector3d, 3>> corner_normals(const hvsa::Mesh& mes
       Eigen::Vector3d sum = Eigen::Vector3d::Zero();
       for (int i = first[v]; i < first[v + 1]; ++i) {
         const int g = around[i];
-        if (cos_crease <= -1 || face_normal[g].dot(face_normal[f]) >= cos_crease) sum += face_cross[g];
+        if (face_normal[g].dot(face_normal[f]) >= cos_crease) sum += face_cross[g];
       }
       normal[f][c] = unit_or(sum, face_normal[f]);
     }
@@ -123,9 +122,7 @@ Samples make_samples(const hvsa::Mesh& mesh, const FaceSamples& where, SampleNor
     face_normal[f] = unit_or(face_cross[f], Eigen::Vector3d::UnitZ());  // a degenerate face has no area to score
   }
   std::vector<std::array<Eigen::Vector3d, 3>> corner;
-  if (normals != SampleNormals::Face)
-    corner = corner_normals(mesh, face_cross, face_normal,
-                            normals == SampleNormals::CreaseAware ? kCosCreaseAngle : -2.0);
+  if (normals == SampleNormals::CreaseAware) corner = corner_normals(mesh, face_cross, face_normal, kCosCreaseAngle);
   Samples samples;
   samples.reserve(where.barycentric.size());
   for (int f = 0; f < faces; ++f) {
@@ -228,12 +225,7 @@ bool better(const hvsa::test::TruthScore& a, const hvsa::test::TruthScore& b) {
 }  // namespace
 
 std::string_view sample_normals_name(SampleNormals normals) {
-  switch (normals) {
-    case SampleNormals::Interpolated: return "interpolated";
-    case SampleNormals::CreaseAware: return "crease-aware";
-    case SampleNormals::Face: return "face";
-  }
-  return "?";
+  return normals == SampleNormals::Face ? "face" : "crease-aware";
 }
 
 RansacResult ransac_best(const hvsa::Mesh& mesh, const std::vector<int>& patch,
@@ -249,13 +241,19 @@ RansacResult ransac_best(const hvsa::Mesh& mesh, const std::vector<int>& patch,
   for (double a : area) total_area += a;
   const double spacing = std::sqrt(total_area / n);  // mean distance between neighbouring samples
 
-  // The sweep (see the report for why these values).
+  // The sweep, 80 runs of about a second each with 100k samples. epsilon
+  // from tessellation-exact CAD (0.1 % of the diagonal) to coarse or noisy
+  // input (2 %); cluster_epsilon 2 and 4 mean sample spacings, so that a
+  // patch's samples connect (random sampling leaves gaps of about a spacing)
+  // without bridging narrow gaps between patches; min_points 0.2 % of the
+  // samples is small enough for chamfer-sized patches, 1 % keeps small
+  // spurious shapes out. probability 0.05 as CGAL's manual gives its default
+  // (the 5.5 header actually defaults to 0.01).
   const double epsilons[] = {0.001, 0.002, 0.005, 0.01, 0.02};  // × diagonal
   const double cluster_spacings[] = {2, 4};                      // × spacing
   const double normal_thresholds[] = {0.9, 0.95};
   const double min_point_shares[] = {0.002, 0.01};  // of the samples
-  const SampleNormals normal_sources[] = {SampleNormals::Interpolated, SampleNormals::CreaseAware,
-                                          SampleNormals::Face};
+  const SampleNormals normal_sources[] = {SampleNormals::CreaseAware, SampleNormals::Face};
   const int total_runs = int(std::size(normal_sources) * std::size(epsilons) * std::size(cluster_spacings) *
                              std::size(normal_thresholds) * std::size(min_point_shares));
 

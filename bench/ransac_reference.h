@@ -18,9 +18,14 @@ namespace hvsa::bench {
 
 /// Where the normal given to RANSAC with each sample comes from.
 enum class SampleNormals {
-  Interpolated,  ///< barycentric blend of area-weighted vertex normals: near-true on curved patches
-  CreaseAware,   ///< likewise, each corner averaging only the faces within 30° of its own: no blur across sharp edges
-  Face,          ///< the face's own normal: exact on planes, faceted on curved patches
+  /// Barycentric blend of area-weighted vertex normals, each corner averaging
+  /// only the faces within 30° of its own: near-true on curved patches, no
+  /// blur across sharp edges. (Plain vertex normals, averaging every face
+  /// around the vertex, were swept too and dropped: on the ABC nut, whose
+  /// long CAD triangles reach across the flat faces from edge to edge, they
+  /// tilted the planes' normals and scored worst in every configuration.)
+  CreaseAware,
+  Face,  ///< the face's own normal: exact on planes, faceted on curved patches
 };
 
 std::string_view sample_normals_name(SampleNormals normals);
@@ -33,7 +38,7 @@ struct RansacResult {
   double cluster_epsilon = 0;  ///< likewise
   double normal_threshold = 0;
   int min_points = 0;
-  SampleNormals normals = SampleNormals::Interpolated;
+  SampleNormals normals = SampleNormals::CreaseAware;
   int points = 0;              ///< samples actually drawn (at least one per face)
   int shapes = 0;
   double seconds = 0;          ///< of the chosen run (detection only)

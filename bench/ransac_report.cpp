@@ -105,19 +105,23 @@ int main(int argc, char** argv) try {
 
   // Where each patch went: its matched shape (one-to-one, by shared area).
   const std::vector<double> area = hvsa::face_areas(mesh);
-  std::vector<double> patch_area(labels.patch_type.size(), 0.0);
+  std::vector<double> patch_area(labels.patch_type.size(), 0.0), unassigned(labels.patch_type.size(), 0.0);
   double total = 0;
-  for (std::size_t f = 0; f < area.size(); ++f) patch_area[patch[f]] += area[f], total += area[f];
-  std::printf("\n| patch | type | area | matched shape | its type | coverage | recovered |\n"
-              "|---:|---|---:|---:|---|---:|---|\n");
+  for (std::size_t f = 0; f < area.size(); ++f) {
+    patch_area[patch[f]] += area[f], total += area[f];
+    if (r.face_shape[f] < 0) unassigned[patch[f]] += area[f];
+  }
+  std::printf("\n| patch | type | area | matched shape | its type | coverage | in no shape | recovered |\n"
+              "|---:|---|---:|---:|---|---:|---:|---|\n");
   for (std::size_t p = 0; p < labels.patch_type.size(); ++p) {
     const int g = r.score.match[p];
     const std::string shape = g < 0 ? "none" : std::to_string(g);
     const std::string type =
         g < 0 ? "" : r.shape_type[g] ? std::string(hvsa::type_name(*r.shape_type[g])) : "other";
-    std::printf("| %d | %s | %.2f %% | %s | %s | %.1f %% | %s |\n", labels.patch_id[p],
+    std::printf("| %d | %s | %.2f %% | %s | %s | %.1f %% | %.1f %% | %s |\n", labels.patch_id[p],
                 std::string(hvsa::type_name(labels.patch_type[p])).c_str(), 100 * patch_area[p] / total,
-                shape.c_str(), type.c_str(), 100 * r.score.coverage[p], r.score.patch_recovered[p] ? "yes" : "no");
+                shape.c_str(), type.c_str(), 100 * r.score.coverage[p], 100 * unassigned[p] / patch_area[p],
+                r.score.patch_recovered[p] ? "yes" : "no");
   }
   return 0;
 } catch (const std::exception& e) {
