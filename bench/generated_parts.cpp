@@ -4,8 +4,11 @@
 // issue's definitions, tests/support/ground_truth.h), hvsa's fitted cone
 // half-angles against the true ones, and the reference's figures beside.
 //
-//   generated_parts [--parts N] [--first S] [--seeds A B] [--write DIR] [--output FILE]
+//   generated_parts [--parts N] [--first S] [--seeds A B] [--no-ransac] [--write DIR] [--output FILE]
 //
+// The reference is CGAL's Efficient RANSAC at the best configuration of its
+// sweep per part (bench/ransac_reference.h: about a minute per part);
+// --no-ransac leaves it out.
 // --seeds A B runs hvsa with every Options::seed in [A, B] and reports the
 // worst; --write DIR writes each part as DIR/part_S.off with
 // DIR/part_S.facelabels.txt ("patch type" per face, the ABC files' format).
@@ -22,6 +25,7 @@
 
 #include "hvsa/approximate.h"
 #include "hvsa/io.h"
+#include "ransac_reference.h"
 #include "support/cad_generator.h"
 #include "support/shapes.h"
 #include "support/ground_truth.h"
@@ -108,15 +112,17 @@ void write_part(const hvsa::test::LabelledMesh& part, const std::string& dir) {
 int main(int argc, char** argv) {
   int parts = 10, first = 0, seed_lo = 0, seed_hi = 0;
   std::string write_dir, output;
+  bool ransac = true;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--parts" && i + 1 < argc) parts = std::atoi(argv[++i]);
     else if (a == "--first" && i + 1 < argc) first = std::atoi(argv[++i]);
     else if (a == "--seeds" && i + 2 < argc) seed_lo = std::atoi(argv[++i]), seed_hi = std::atoi(argv[++i]);
     else if (a == "--write" && i + 1 < argc) write_dir = argv[++i];
+    else if (a == "--no-ransac") ransac = false;
     else if (a == "--output" && i + 1 < argc) output = argv[++i];
     else {
-      std::fprintf(stderr, "usage: generated_parts [--parts N] [--first S] [--seeds A B] [--write DIR] "
+      std::fprintf(stderr, "usage: generated_parts [--parts N] [--first S] [--seeds A B] [--no-ransac] [--write DIR] "
                            "[--output FILE]\n");
       return 2;
     }
@@ -126,9 +132,11 @@ int main(int argc, char** argv) {
      << "patches, every type allowed";
   if (seed_hi > seed_lo) md << ", the worst of seeds " << seed_lo << "–" << seed_hi;
   md << ".\n\n| part | faces | patches | chamfers | stretch | L2,1 types | L2,1 patches | L2 types | L2 patches "
-        "| worst cone angle error | hvsa s |\n|---|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|\n";
+        "| worst cone angle error | hvsa s | RANSAC types | RANSAC patches | RANSAC ε, normals |\n"
+        "|---|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
   double sum_types[2] = {0, 0}, min_types[2] = {1, 1};
-  int rec[2] = {0, 0}, total_patches = 0;
+  int rec[2] = {0, 0}, total_patches = 0, ransac_rec = 0;
+  double ransac_types = 0, ransac_min = 1;
   for (int i = first; i < first + parts; ++i) {
     const auto params = hvsa::test::cad_part_parameters(static_cast<std::uint64_t>(i));
     const auto part = hvsa::test::random_cad_part(static_cast<std::uint64_t>(i));
@@ -143,16 +151,28 @@ int main(int argc, char** argv) {
       ++m;
     }
     total_patches += part.num_patches();
+    std::string reference = "| – | – | – |";
+    if (ransac) {
+      const hvsa::bench::RansacResult rr = hvsa::bench::ransac_best(part.mesh, part.patch, part.patch_type);
+      ransac_types += rr.score.type_accuracy;
+      ransac_min = std::min(ransac_min, rr.score.type_accuracy);
+      ransac_rec += rr.score.recovered;
+      char cell[200];
+      std::snprintf(cell, sizeof cell, " %.1f %% | %d/%d | %.3g diag, %s |", 100 * rr.score.type_accuracy,
+                    rr.score.recovered, rr.score.patches, rr.epsilon,
+                    std::string(hvsa::bench::sample_normals_name(rr.normals)).c_str());
+      reference = cell;
+    }
     char row[512];
     std::snprintf(row, sizeof row,
-                  "| %s | %zu | %d | %.0f°, %.0f°%s | %.2f | %.1f %% | %d/%d | %.1f %% | %d/%d | %.2f° | %.1f |\n",
+                  "| %s | %zu | %d | %.0f°, %.0f°%s | %.2f | %.1f %% | %d/%d | %.1f %% | %d/%d | %.2f° | %.1f |",
                   part.name.c_str(), part.mesh.num_faces(), part.num_patches(), params.chamfer_deg,
                   params.hole_chamfer_deg,
                   params.bottom_chamfer ? (", " + std::to_string(int(std::lround(params.bottom_chamfer_deg))) + "°").c_str() : "",
                   params.stretch, 100 * s[0].type_accuracy, s[0].recovered, s[0].patches, 100 * s[1].type_accuracy,
                   s[1].recovered, s[1].patches, std::max(s[0].worst_cone_deg, s[1].worst_cone_deg),
                   s[0].seconds + s[1].seconds);
-    md << row;
+    md << row << reference << '\n';
     std::fprintf(stderr, "generated_parts: %s done\n", part.name.c_str());
   }
   char sum[400];
@@ -163,6 +183,14 @@ int main(int argc, char** argv) {
                 rec[0], total_patches, 100.0 * rec[0] / total_patches, rec[1], total_patches,
                 100.0 * rec[1] / total_patches);
   md << sum;
+  if (ransac) {
+    std::snprintf(sum, sizeof sum,
+                  "CGAL Efficient RANSAC (best of its sweep per part): mean type accuracy %.1f %% (least %.1f %%), "
+                  "patches recovered %d/%d (%.1f %%).\n",
+                  100 * ransac_types / parts, 100 * ransac_min, ransac_rec, total_patches,
+                  100.0 * ransac_rec / total_patches);
+    md << sum;
+  }
   if (output.empty()) std::printf("%s", md.str().c_str());
   else bench::write_text_file(output, md.str());
   return 0;
