@@ -433,21 +433,16 @@ TEST_P(StructureRecovery, PatchesFoundWithTheirTypes) {
                             << " patches mis-typed, " << poorly_covered << " poorly covered";
 }
 
-// KNOWN FAILURES with cones and tori allowed (left out below, see README
-// "Known limitations"): local minima where one flexible region covers two
-// patches at a lower energy than the partition's start lets Lloyd leave.
-//  (countersunk_plate L2,1, 94.0 % with a torus over each bore and the inner
-//  73 % of its countersink, passes since teleports split the worst region,
-//  teleport.cpp split_for_freed.)
-//  - cone_frustum_with_caps L2 (76.9 %): two cones share the rod and a cap.
+// With cones and tori allowed, two local minima were left out here until
+// teleports split the worst region (teleport.cpp, split_for_freed) and could
+// re-split it with a neighbour: countersunk_plate L2,1 (94.0 %, a torus over
+// each bore and the inner 73 % of its countersink) and cone_frustum_with_caps
+// L2 (76.9 %, two cones over the rod and a cap).
 std::vector<RecoveryCase> recovery_cases() {
   std::vector<RecoveryCase> cases;
   for (const char* name : {"rounded_box", "capped_cylinder", "filleted_boss", "ball_ended_rod", "chamfered_box",
                            "countersunk_plate", "cylinder_with_fillet", "cone_frustum_with_caps"})
     for (Metric m : {Metric::L21, Metric::L2}) {
-      const std::string n = name;
-      if (n == "cone_frustum_with_caps" && m == Metric::L2)
-        continue;
       cases.push_back({name, m});
     }
   return cases;

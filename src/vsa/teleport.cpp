@@ -107,7 +107,7 @@ std::vector<double> merged_energies(Engine& e, const std::vector<std::pair<int, 
 /// merge is used only while it costs less than the region it frees a proxy
 /// for holds (else nothing is to win).
 std::vector<Move> plan_moves(const VsaState& s, const std::vector<std::pair<int, int>>& candidates,
-                             const std::vector<double>& merged, const std::vector<int>& worst) {
+                             const std::vector<double>& merged, const std::vector<int>& worst, bool hybrid) {
   std::vector<std::size_t> order(candidates.size());
   for (std::size_t j = 0; j < order.size(); ++j) order[j] = j;
   // A failed fit may leave a non-finite cost: never a candidate (and never
@@ -125,7 +125,15 @@ std::vector<Move> plan_moves(const VsaState& s, const std::vector<std::pair<int,
     if (moves.size() == worst.size()) break;
     const auto [a, b] = candidates[j];
     if (used[a] || used[b]) continue;
-    if (cost(j) >= s.region_energy[worst[moves.size()]]) break;
+    // A merge into the worst region itself is a re-split of the two
+    // (split_for_freed), whose gain the merge cost does not bound: the
+    // convergence judges it.
+    const int w = worst[moves.size()];
+    const bool resplit = hybrid && (a == w || b == w);
+    if (!resplit && cost(j) >= s.region_energy[w]) {
+      if (hybrid) continue;  // a re-split further down the order may still be tried
+      break;
+    }
     used[a] = used[b] = 1;
     moves.push_back({a, b, -1});
   }
@@ -211,7 +219,7 @@ int teleport(Engine& e, int count) {
   if (worst.empty()) return 0;
   const std::vector<std::pair<int, int>> candidates = merge_candidates(e, worst);
   const std::vector<double> merged = merged_energies(e, candidates);
-  const std::vector<Move> moves = plan_moves(s, candidates, merged, worst);
+  const std::vector<Move> moves = plan_moves(s, candidates, merged, worst, e.hybrid());
   if (moves.empty()) return 0;
 
   e.teleports_tried += static_cast<int>(moves.size());
