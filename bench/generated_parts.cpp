@@ -151,7 +151,7 @@ int main(int argc, char** argv) {
       ++m;
     }
     total_patches += part.num_patches();
-    std::string reference = "| – | – | – |";
+    std::string reference = " – | – | – |";
     if (ransac) {
       const hvsa::bench::RansacResult rr = hvsa::bench::ransac_best(part.mesh, part.patch, part.patch_type);
       ransac_types += rr.score.type_accuracy;

@@ -217,6 +217,10 @@ int teleport(Engine& e, int count) {
   accumulate_moments(s);
   const std::vector<int> worst = worst_regions(s, count);
   if (worst.empty()) return 0;
+  // The worst region is fitted exactly (below the tie of fit_region's
+  // ranking): every region is, and no teleport can lower the energy.
+  const double a = s.moments[worst[0]].area;
+  if (s.region_energy[worst[0]] <= (s.options.metric == Metric::L2 ? 1e-12 * a * a : 1e-12 * a)) return 0;
   const std::vector<std::pair<int, int>> candidates = merge_candidates(e, worst);
   const std::vector<double> merged = merged_energies(e, candidates);
   const std::vector<Move> moves = plan_moves(s, candidates, merged, worst, e.hybrid());

@@ -80,6 +80,9 @@ LabelledMesh cad_part(const CadPartParameters& p, const std::string& name) {
   // Along a curved profile at most 15° per segment, as CAD tessellators bound
   // the angle: coarser, a fillet of two strips is two cones, not a torus.
   auto arc_res = [&](double radius, double angle) { return std::max(along, angle / radians(15) / (radius * angle)); };
+  // Straight profiles at least two segments long: the three circles of one
+  // segment of a bore and one of its chamfer lie on a torus, which eq. (1)
+  // (distances at the corners) then measures as exact as the true pair.
   int n = segments(2 * w, res);
   n += n % 2;  // holed_rectangle starts at (centre.x + w, 0)
   const int nt = segments(t, along);
@@ -98,22 +101,22 @@ LabelledMesh cad_part(const CadPartParameters& p, const std::string& name) {
   b.begin_surface(Torus{V(boss.x(), boss.y(), t + rf), V::UnitZ(), rho, rf}, rf, -1);
   revolve(b, boss, arc(P2(rho, t + rf), rf, -kPi / 2, -kPi, P2(rb, t + rf), P2(rho, t), arc_res(rf, kPi / 2)), res);
   b.begin_surface(Cylinder{V(boss.x(), boss.y(), 0), V::UnitZ(), rb}, rb, 1);
-  revolve(b, boss, line(P2(rb, t + rf), P2(rb, z1), along), res);
+  revolve(b, boss, line(P2(rb, t + rf), P2(rb, z1), along, 2), res);
   b.begin_surface(cone_through(boss, P2(r2, z2), P2(rb, z1)), 0, 1);
-  revolve(b, boss, line(P2(rb, z1), P2(r2, z2), along), res);
+  revolve(b, boss, line(P2(rb, z1), P2(r2, z2), along, 2), res);
   b.begin_surface(Cylinder{V(boss.x(), boss.y(), 0), V::UnitZ(), r2}, r2, 1);
-  revolve(b, boss, line(P2(r2, z2), P2(r2, z3), along), res);
+  revolve(b, boss, line(P2(r2, z2), P2(r2, z3), along, 2), res);
   b.begin_surface(Sphere{V(boss.x(), boss.y(), zs), Rs}, Rs, 1);
   revolve(b, boss, arc(P2(0, zs), Rs, 0, beta, P2(0, zs + Rs), P2(r2, z3), arc_res(Rs, beta)), res);
 
   // The hole, from the top face down.
   b.begin_surface(cone_through(hole, P2(r, t - depth), P2(R, t)), 0, -1);
-  revolve(b, hole, line(P2(R, t), P2(r, t - depth), along), res);
+  revolve(b, hole, line(P2(R, t), P2(r, t - depth), along, 2), res);
   b.begin_surface(Cylinder{V(hole.x(), hole.y(), 0), V::UnitZ(), r}, r, -1);
-  revolve(b, hole, line(P2(r, t - depth), P2(r, depth_b), along), res);
+  revolve(b, hole, line(P2(r, t - depth), P2(r, depth_b), along, 2), res);
   if (p.bottom_chamfer) {
     b.begin_surface(cone_through(hole, P2(r, depth_b), P2(Rb, 0)), 0, -1);
-    revolve(b, hole, line(P2(r, depth_b), P2(Rb, 0), along), res);
+    revolve(b, hole, line(P2(r, depth_b), P2(Rb, 0), along, 2), res);
   }
 
   // Fillet by Pappus, as cylinder_with_fillet (cad_parts.cpp).

@@ -12,7 +12,8 @@
 // a stated range, and the tessellation is anisotropic: the surfaces of
 // revolution and the plate's sides are sampled `stretch` ∈ [1, 2.5] times
 // more coarsely along their profile than across it, but a curved profile
-// (the fillet's, the dome's) at most 15° per segment. The same seed gives the
+// (the fillet's, the dome's) at most 15° per segment and a straight one in
+// at least two segments (identifiable: see cad_generator.cpp). The same seed gives the
 // same part on every platform (mt19937_64's output is standard; no
 // std::*_distribution). Sizes: 13 or 14 patches, about 8k–20k faces.
 #pragma once

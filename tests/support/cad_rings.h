@@ -40,9 +40,10 @@ inline double angle_of(const P2& d) {
   return a < 0 ? a + 2 * kPi : a;
 }
 
-// n + 1 samples of the profile segment p → q, n from its length; ends exact.
-inline std::vector<P2> line(const P2& p, const P2& q, double res) {
-  const int n = segments((q - p).norm(), res);
+// n + 1 samples of the profile segment p → q, n from its length (at least
+// `at_least`); ends exact.
+inline std::vector<P2> line(const P2& p, const P2& q, double res, int at_least = 1) {
+  const int n = segments((q - p).norm(), res, at_least);
   std::vector<P2> out;
   for (int k = 0; k <= n; ++k) out.emplace_back(lin(p.x(), q.x(), k, n), lin(p.y(), q.y(), k, n));
   return out;

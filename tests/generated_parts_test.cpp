@@ -1,0 +1,129 @@
+// The cones-and-tori goals on generated parts with ground truth, checked by
+// running the engine (labelled slow: the sanitizer build leaves it out, it
+// exercises no code the fast tests do not):
+//  - the ten parts of the generator (support/cad_generator.h), all five types
+//    in each, at k = the number of patches with every type allowed: type
+//    accuracy >= 98 % and >= 95 % of the patches recovered, under each metric;
+//  - the parts with chamfers, countersinks and a torus fillet
+//    (support/cad_parts.h) from six random seedings (seeds 0 to 5): every
+//    patch recovered, cone half-angles within 0.5°, torus radii within 2 %.
+// Definitions in support/ground_truth.h. bench/generated_parts prints the
+// same figures per part, beside CGAL's Efficient RANSAC.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "hvsa/approximate.h"
+#include "support/cad_generator.h"
+#include "support/cad_parts.h"
+#include "support/ground_truth.h"
+
+using namespace hvsa;
+
+namespace {
+
+struct Outcome {
+  test::TruthScore score;
+  Result result;
+};
+
+Outcome run(const test::LabelledMesh& part, Metric metric, Seeding seeding, std::uint64_t seed) {
+  Options o;
+  o.proxies = part.num_patches();
+  o.metric = metric;
+  o.seeding = seeding;
+  o.seed = seed;
+  o.primitives = Primitives::all();
+  Outcome out{{}, approximate(part.mesh, o)};
+  std::vector<std::optional<ProxyType>> type;
+  for (const auto& g : out.result.regions) type.push_back(type_of(g.proxy));
+  out.score = test::score_against_truth(face_areas(part.mesh), part.patch, part.patch_type, out.result.labels, type);
+  return out;
+}
+
+// Parameters of every recovered cone and torus against the truth.
+void expect_parameters(const test::LabelledMesh& part, const Outcome& o, const std::string& what) {
+  for (int p = 0; p < part.num_patches(); ++p) {
+    if (!o.score.patch_recovered[p]) continue;
+    const Proxy& got = o.result.regions[o.score.match[p]].proxy;
+    if (const auto* cone = std::get_if<Cone>(&got)) {
+      const Cone& truth = std::get<Cone>(part.patch_proxy[p]);
+      EXPECT_NEAR(cone->half_angle, truth.half_angle, 0.5 * M_PI / 180) << what << " patch " << p;
+      EXPECT_GT(std::abs(cone->axis.dot(truth.axis)), std::cos(M_PI / 180)) << what << " patch " << p;
+    }
+    if (const auto* torus = std::get_if<Torus>(&got)) {
+      const Torus& truth = std::get<Torus>(part.patch_proxy[p]);
+      EXPECT_NEAR(torus->major_radius, truth.major_radius, 0.02 * truth.major_radius) << what << " patch " << p;
+      EXPECT_NEAR(torus->minor_radius, truth.minor_radius, 0.02 * truth.minor_radius) << what << " patch " << p;
+    }
+  }
+}
+
+class GeneratedParts : public ::testing::TestWithParam<Metric> {};
+
+TEST_P(GeneratedParts, TenPartsTypedAndRecovered) {
+  const Metric metric = GetParam();
+  double accuracy = 0;
+  int recovered = 0, patches = 0;
+  for (std::uint64_t i = 0; i < 10; ++i) {
+    const test::LabelledMesh part = test::random_cad_part(i);
+    const Outcome o = run(part, metric, Seeding::Hierarchical, 0);
+    accuracy += o.score.type_accuracy / 10;
+    recovered += o.score.recovered;
+    patches += o.score.patches;
+    expect_parameters(part, o, part.name);
+    std::printf("[ generated ] %s %s: %d patches, type accuracy %.1f %%, %d recovered\n", part.name.c_str(),
+                metric == Metric::L21 ? "L2,1" : "L2", part.num_patches(), 100 * o.score.type_accuracy,
+                o.score.recovered);
+  }
+  EXPECT_GE(accuracy, 0.98);
+  EXPECT_GE(recovered, 0.95 * patches) << recovered << " of " << patches << " patches recovered";
+}
+
+INSTANTIATE_TEST_SUITE_P(BothMetrics, GeneratedParts, ::testing::Values(Metric::L21, Metric::L2),
+                         [](const auto& p) { return p.param == Metric::L21 ? "L21" : "L2"; });
+
+struct SeededCase {
+  std::string name;
+  std::function<test::LabelledMesh()> make;
+  Metric metric;
+};
+
+std::vector<SeededCase> seeded_cases() {
+  const std::vector<std::pair<std::string, std::function<test::LabelledMesh()>>> parts = {
+      {"chamfered_box_30", [] { return test::chamfered_box(30); }},
+      {"chamfered_box_45", [] { return test::chamfered_box(45); }},
+      {"chamfered_box_60", [] { return test::chamfered_box(60); }},
+      {"countersunk_plate_82", [] { return test::countersunk_plate(82); }},
+      {"countersunk_plate_90", [] { return test::countersunk_plate(90); }},
+      {"cylinder_with_fillet", [] { return test::cylinder_with_fillet(); }},
+      {"cone_frustum_with_caps", [] { return test::cone_frustum_with_caps(); }},
+  };
+  std::vector<SeededCase> out;
+  for (const auto& [name, make] : parts)
+    for (Metric m : {Metric::L21, Metric::L2}) out.push_back({name, make, m});
+  return out;
+}
+
+class SeededCadPart : public ::testing::TestWithParam<SeededCase> {};
+
+TEST_P(SeededCadPart, EveryPatchRecoveredFromSixRandomSeedings) {
+  const SeededCase& c = GetParam();
+  const test::LabelledMesh part = c.make();
+  for (std::uint64_t seed = 0; seed <= 5; ++seed) {
+    const Outcome o = run(part, c.metric, Seeding::Random, seed);
+    const std::string what = c.name + " seed " + std::to_string(seed);
+    EXPECT_EQ(o.score.recovered, o.score.patches)
+        << what << ": type accuracy " << 100 * o.score.type_accuracy << " %";
+    expect_parameters(part, o, what);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Cad, SeededCadPart, ::testing::ValuesIn(seeded_cases()), [](const auto& p) {
+  return p.param.name + (p.param.metric == Metric::L21 ? "_L21" : "_L2");
+});
+
+}  // namespace
