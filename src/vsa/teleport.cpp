@@ -186,9 +186,9 @@ bool split_for_freed(VsaState& s, int freed, int worst_face) {
 }
 
 /// Merges, re-seeds each freed proxy (as the plane of its worst face, or
-/// beyond the planar phase from a split of the worst face's region), and
-/// runs one Lloyd iteration from there.
-void apply_moves(VsaState& s, const std::vector<Move>& moves, bool hybrid) {
+/// with `split` from a split of the worst face's region), and runs one Lloyd
+/// iteration from there. Returns whether a split was used.
+bool apply_moves(VsaState& s, const std::vector<Move>& moves, bool split) {
   const int k = s.num_proxies();
   std::vector<int> into(k);
   for (int i = 0; i < k; ++i) into[i] = i;
@@ -197,8 +197,12 @@ void apply_moves(VsaState& s, const std::vector<Move>& moves, bool hybrid) {
   s.face_error_valid = false;
   fit_proxies(s);
   std::vector<int> forced(k, -1);
+  bool used_split = false;
   for (const Move& m : moves) {
-    if (hybrid && split_for_freed(s, m.freed, m.worst_face)) continue;
+    if (split && split_for_freed(s, m.freed, m.worst_face)) {
+      used_split = true;
+      continue;
+    }
     forced[m.freed] = m.worst_face;
     s.proxies[m.freed] = {plane_through_face(s.faces, m.worst_face), false};
   }
@@ -207,6 +211,7 @@ void apply_moves(VsaState& s, const std::vector<Move>& moves, bool hybrid) {
   fit_proxies(s);
   evaluate_energy(s);
   ++s.iterations;
+  return used_split;
 }
 
 }  // namespace
@@ -227,17 +232,24 @@ int teleport(Engine& e, int count) {
   if (moves.empty()) return 0;
 
   e.teleports_tried += static_cast<int>(moves.size());
-  Engine::Snapshot before = e.snapshot();
-  apply_moves(s, moves, e.hybrid());
-  e.converge(e.convergence().teleport_iterations, false);
-  if (s.energy < before.energy * (1.0 - 1e-12)) {
-    e.teleports += static_cast<int>(moves.size());
-    s.history.push_back(s.energy);
-    e.rejected.clear();
-    e.report("teleport");
-    return static_cast<int>(moves.size());
+  // Beyond the planar phase the freed proxies start from splits first; when
+  // that fails, from the planes of the worst faces (CSAD04's start), which
+  // wins on other parts (a plane through a fillet's worst face on
+  // anchor_dense).
+  for (bool split : {e.hybrid(), false}) {
+    Engine::Snapshot before = e.snapshot();
+    const bool used_split = apply_moves(s, moves, split);
+    e.converge(e.convergence().teleport_iterations, false);
+    if (s.energy < before.energy * (1.0 - 1e-12)) {
+      e.teleports += static_cast<int>(moves.size());
+      s.history.push_back(s.energy);
+      e.rejected.clear();
+      e.report("teleport");
+      return static_cast<int>(moves.size());
+    }
+    e.restore(std::move(before));
+    if (!used_split) break;  // the plane start was just tried
   }
-  e.restore(std::move(before));
   // A single move that failed is not tried again until something changes.
   if (moves.size() == 1) e.rejected.emplace_back(moves[0].keep, moves[0].freed);
   return 0;
