@@ -9,6 +9,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <iterator>
 #include <random>
@@ -249,7 +250,7 @@ RansacResult ransac_best(const hvsa::Mesh& mesh, const std::vector<int>& patch,
   // samples is small enough for chamfer-sized patches, 1 % keeps small
   // spurious shapes out. probability 0.05 as CGAL's manual gives its default
   // (the 5.5 header actually defaults to 0.01).
-  const double epsilons[] = {0.001, 0.002, 0.005, 0.01, 0.02};  // × diagonal
+  const double epsilons[] = {0.0005, 0.001, 0.002, 0.005, 0.01, 0.02};  // × diagonal
   const double cluster_spacings[] = {2, 4};                      // × spacing
   const double normal_thresholds[] = {0.9, 0.95};
   const double min_point_shares[] = {0.002, 0.01};  // of the samples
@@ -268,7 +269,7 @@ RansacResult ransac_best(const hvsa::Mesh& mesh, const std::vector<int>& patch,
         for (double cosine : normal_thresholds)
           for (double share : min_point_shares) {
             Ransac::Parameters p;
-            p.probability = 0.05;
+            p.probability = std::getenv("RANSAC_P") ? std::atof(std::getenv("RANSAC_P")) : 0.05;
             p.epsilon = eps * diagonal;
             p.cluster_epsilon = cluster * spacing;
             p.normal_threshold = cosine;

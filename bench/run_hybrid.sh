@@ -7,7 +7,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 cmake -S . -B build/bench -DCMAKE_BUILD_TYPE=Release -DHVSA_BUILD_BENCH=ON \
   -DHVSA_BUILD_TESTS=OFF -DHVSA_BUILD_CLI=OFF >/dev/null
-cmake --build build/bench --target hybrid_compare abc_report generated_parts -j "${JOBS:-1}"
+cmake --build build/bench --target hybrid_compare abc_report generated_parts ransac_report -j "${JOBS:-1}"
 repeat=${REPEAT:-1}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -15,6 +15,12 @@ build/bench/bench/hybrid_compare --repeat "$repeat" --output "$tmp/hybrid.md"
 build/bench/bench/generated_parts --output "$tmp/generated.md"
 abc_status=0
 build/bench/bench/abc_report >"$tmp/abc.md" || abc_status=$?
+# The reference on the nut: CGAL's Efficient RANSAC at the best of its sweep.
+nut=../shared/data/meshes/annotated/00000006_0
+if [ "$abc_status" -eq 0 ] && [ -f "$nut.obj" ]; then
+  { echo "### CGAL Efficient RANSAC on the same part (best of its sweep, bench/ransac_reference.h)"; echo
+    build/bench/bench/ransac_report "$nut.obj" "$nut.facelabels.txt"; } >>"$tmp/abc.md" || abc_status=$?
+fi
 
 . bench/replace_section.sh
 replace_section hybrid "$tmp/hybrid.md" "Hybrid vs planar at the same k" "bash bench/run_hybrid.sh" \

@@ -15,6 +15,10 @@ struct Engine {
   VsaState s;
   int teleports = 0, teleports_tried = 0;
   std::vector<std::pair<int, int>> rejected;  // merge pairs whose teleport failed
+  // A re-split of the worst region (teleport.cpp) failed since the last kept
+  // teleport: no other is tried until one is kept (each costs a convergence,
+  // and a phase would otherwise end only after three of them).
+  bool resplit_failed = false;
   // Merge costs beyond the planar phase fit the union of two regions; the
   // fit depends only on the two face sets (in this order) and the phase, so
   // it is kept by the regions' fingerprints (RegionProxy::fitted_to): a

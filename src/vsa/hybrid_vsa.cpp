@@ -108,6 +108,7 @@ double HybridVsa::set_phase(int phase) {
       s.least_curvature.push_back(c.valid ? c.dir_least : Eigen::Vector3d::Zero());
   }
   impl_->rejected.clear();
+  impl_->resplit_failed = false;
   impl_->merged_fit.clear();
   for (auto& proxy : s.proxies) proxy.fitted_to = 0;  // new types: every region is refitted
   const double before = s.energy;

@@ -119,24 +119,28 @@ std::vector<Move> plan_moves(const VsaState& s, const std::vector<std::pair<int,
     return merged[j] - s.region_energy[candidates[j].first] - s.region_energy[candidates[j].second];
   };
   std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return cost(x) < cost(y); });
-  std::vector<char> used(s.num_proxies(), 0);
+  std::vector<char> used(s.num_proxies(), 0), is_worst(s.num_proxies(), 0);
+  for (int w : worst) is_worst[w] = 1;
   std::vector<Move> moves;
   for (std::size_t j : order) {
     if (moves.size() == worst.size()) break;
     const auto [a, b] = candidates[j];
-    if (used[a] || used[b]) continue;
-    // A merge into the worst region itself is a re-split of the two
-    // (split_for_freed), whose gain the merge cost does not bound: the
-    // convergence judges it.
-    const int w = worst[moves.size()];
-    const bool resplit = hybrid && (a == w || b == w);
-    if (!resplit && cost(j) >= s.region_energy[w]) {
-      if (hybrid) continue;  // a re-split further down the order may still be tried
-      break;
-    }
+    if (used[a] || used[b] || is_worst[a] || is_worst[b]) continue;
+    if (cost(j) >= s.region_energy[worst[moves.size()]]) break;
     used[a] = used[b] = 1;
     moves.push_back({a, b, -1});
   }
+  // Beyond the planar phase, when no merge elsewhere pays: a merge of the
+  // worst region with a neighbour, a re-split of the two (split_for_freed),
+  // whose gain the merge cost does not bound (the convergence judges it).
+  if (moves.empty() && hybrid)
+    for (std::size_t j : order) {
+      const auto [a, b] = candidates[j];
+      if (a == worst[0] || b == worst[0]) {
+        moves.push_back({a, b, -1});
+        break;
+      }
+    }
   for (std::size_t m = 0; m < moves.size(); ++m) moves[m].worst_face = worst_face(s, worst[m]);
   return moves;
 }
@@ -228,7 +232,7 @@ int teleport(Engine& e, int count) {
   if (s.region_energy[worst[0]] <= (s.options.metric == Metric::L2 ? 1e-12 * a * a : 1e-12 * a)) return 0;
   const std::vector<std::pair<int, int>> candidates = merge_candidates(e, worst);
   const std::vector<double> merged = merged_energies(e, candidates);
-  const std::vector<Move> moves = plan_moves(s, candidates, merged, worst, e.hybrid());
+  const std::vector<Move> moves = plan_moves(s, candidates, merged, worst, e.hybrid() && !e.resplit_failed);
   if (moves.empty()) return 0;
 
   e.teleports_tried += static_cast<int>(moves.size());
@@ -239,11 +243,12 @@ int teleport(Engine& e, int count) {
   for (bool split : {e.hybrid(), false}) {
     Engine::Snapshot before = e.snapshot();
     const bool used_split = apply_moves(s, moves, split);
-    e.converge(e.convergence().teleport_iterations, false);
+    e.converge(used_split ? std::max(1, e.convergence().teleport_iterations / 2) : e.convergence().teleport_iterations, false);
     if (s.energy < before.energy * (1.0 - 1e-12)) {
       e.teleports += static_cast<int>(moves.size());
       s.history.push_back(s.energy);
       e.rejected.clear();
+      e.resplit_failed = false;
       e.report("teleport");
       return static_cast<int>(moves.size());
     }
@@ -252,6 +257,7 @@ int teleport(Engine& e, int count) {
   }
   // A single move that failed is not tried again until something changes.
   if (moves.size() == 1) e.rejected.emplace_back(moves[0].keep, moves[0].freed);
+  if (moves.size() == 1 && (moves[0].keep == worst[0] || moves[0].freed == worst[0])) e.resplit_failed = true;
   return 0;
 }
 
