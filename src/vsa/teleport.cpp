@@ -1,7 +1,10 @@
 // Teleportation (CSAD04 §3.5): proxies are taken from the cheapest merges of
 // two adjacent regions and re-seeded at the worst faces of the worst
 // regions; the moves are kept only when the energy falls after a
-// re-convergence that judges them together.
+// re-convergence that judges them together. Beyond the planar phase a freed
+// proxy starts from a split of the worst region (split_for_freed), the
+// classic plane start being the fallback, and the worst region may be
+// re-split with a neighbour (docs/algorithm.md, "Teleportation").
 #include <algorithm>
 #include <cmath>
 
