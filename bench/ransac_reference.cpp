@@ -9,7 +9,6 @@
 #include <array>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <cstdio>
 #include <iterator>
 #include <random>
@@ -269,7 +268,7 @@ RansacResult ransac_best(const hvsa::Mesh& mesh, const std::vector<int>& patch,
         for (double cosine : normal_thresholds)
           for (double share : min_point_shares) {
             Ransac::Parameters p;
-            p.probability = std::getenv("RANSAC_P") ? std::atof(std::getenv("RANSAC_P")) : 0.05;
+            p.probability = 0.05;
             p.epsilon = eps * diagonal;
             p.cluster_epsilon = cluster * spacing;
             p.normal_threshold = cosine;
