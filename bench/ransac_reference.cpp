@@ -241,8 +241,9 @@ RansacResult ransac_best(const hvsa::Mesh& mesh, const std::vector<int>& patch,
   for (double a : area) total_area += a;
   const double spacing = std::sqrt(total_area / n);  // mean distance between neighbouring samples
 
-  // The sweep, 80 runs of about a second each with 100k samples. epsilon
-  // from tessellation-exact CAD (0.1 % of the diagonal) to coarse or noisy
+  // The sweep, 96 runs of about a second each with 100k samples. epsilon
+  // from tessellation-exact CAD (0.05 % of the diagonal: on the generated parts
+  // the best was 0.05 % or 0.1 % on every part) to coarse or noisy
   // input (2 %); cluster_epsilon 2 and 4 mean sample spacings, so that a
   // patch's samples connect (random sampling leaves gaps of about a spacing)
   // without bridging narrow gaps between patches; min_points 0.2 % of the
