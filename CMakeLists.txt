@@ -23,6 +23,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CGAL REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(TBB REQUIRED)
+include(GNUInstallDirs)
 
 set(HVSA_WARNINGS -Wall -Wextra -Wshadow -pedantic)
 if(HVSA_SANITIZE)
@@ -88,9 +89,12 @@ add_library(hvsa
 )
 target_include_directories(hvsa PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(hvsa PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL TBB::tbb)
 target_compile_options(hvsa PRIVATE ${HVSA_WARNINGS})
+target_compile_features(hvsa PUBLIC cxx_std_20)
+add_library(hvsa::hvsa ALIAS hvsa)
 
 if(HVSA_BUILD_CLI)
   find_package(CLI11 REQUIRED)
@@ -124,6 +128,28 @@ if(HVSA_BUILD_CLI)
   target_link_libraries(hvsa_cli PRIVATE ${OSMESA_LIBRARY} PNG::PNG)
   target_compile_options(hvsa_cli PRIVATE ${HVSA_WARNINGS})
 endif()
+
+# ---- CMake package: cmake --install puts the library, its headers, the CLI and
+# hvsaConfig.cmake in place, for find_package(hvsa) and hvsa::hvsa.
+include(CMakePackageConfigHelpers)
+install(TARGETS hvsa EXPORT hvsaTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/hvsa DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+if(HVSA_BUILD_CLI)
+  install(TARGETS hvsa_cli EXPORT hvsaTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  set_target_properties(hvsa_cli PROPERTIES EXPORT_NAME cli)
+endif()
+set(HVSA_PACKAGE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/hvsa)
+install(EXPORT hvsaTargets NAMESPACE hvsa:: DESTINATION ${HVSA_PACKAGE_DIR})
+configure_package_config_file(cmake/hvsaConfig.cmake.in ${PROJECT_BINARY_DIR}/hvsaConfig.cmake
+                              INSTALL_DESTINATION ${HVSA_PACKAGE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/hvsaConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/hvsaConfig.cmake ${PROJECT_BINARY_DIR}/hvsaConfigVersion.cmake
+        DESTINATION ${HVSA_PACKAGE_DIR})
+# ---- end of the CMake package
 
 if(HVSA_BUILD_TESTS)
   enable_testing()

@@ -84,3 +84,14 @@ hvsa_test(render_test ${PROJECT_SOURCE_DIR}/apps/hvsa/render.cpp
 target_include_directories(render_test PRIVATE ${PROJECT_SOURCE_DIR}/apps/hvsa ${OSMESA_INCLUDE_DIR})
 target_link_libraries(render_test PRIVATE ${OSMESA_LIBRARY} PNG::PNG)
 add_dependencies(render_test hvsa_cli)
+
+# ---- The CMake package: install into a temporary prefix, then build and run a
+# ten-line consumer against it (Release only: a sanitized library would need
+# the sanitizer flags in the consumer too).
+if(NOT HVSA_SANITIZE)
+  add_test(NAME package_consumer
+           COMMAND ${CMAKE_COMMAND} -D BUILD_DIR=${PROJECT_BINARY_DIR} -D SOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -D WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package_consumer -D GENERATOR=${CMAKE_GENERATOR}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/package/consumer_test.cmake)
+  set_tests_properties(package_consumer PROPERTIES TIMEOUT 600 LABELS package)
+endif()
