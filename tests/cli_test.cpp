@@ -94,8 +94,8 @@ TEST_F(Cli, WritesTheFourOutputs) {
 
 TEST_F(Cli, SameSeedSameOutput) {
   const std::string mesh = cube_off();
-  ASSERT_EQ(run("approximate " + mesh + " -k 9 --seeding random --seed 5 -q -o " + (dir_ / "a").string()).code, 0);
-  ASSERT_EQ(run("approximate " + mesh + " -k 9 --seeding random --seed 5 -q -o " + (dir_ / "b").string()).code, 0);
+  ASSERT_EQ(run("approximate " + mesh + " -k 9 --seeding random --seed 5 --error-samples 2000 -q -o " + (dir_ / "a").string()).code, 0);
+  ASSERT_EQ(run("approximate " + mesh + " -k 9 --seeding random --seed 5 --error-samples 2000 -q -o " + (dir_ / "b").string()).code, 0);
   EXPECT_EQ(read_all(dir_ / "a" / "labels.txt"), read_all(dir_ / "b" / "labels.txt"));
   EXPECT_EQ(read_all(dir_ / "a" / "proxies.json"), read_all(dir_ / "b" / "proxies.json"));
 }
@@ -114,16 +114,16 @@ TEST_F(Cli, HelpExplainsEveryOption) {
 // still work for one version, with a warning; the results are the same.
 TEST_F(Cli, OldSpellingsOfAllAndAutoWarnAndGiveTheSameResult) {
   const std::string mesh = cube_off();
-  const RunResult old = run("approximate " + mesh + " -k 9 --teleports -1 --faces 0 -q -o " + (dir_ / "old").string());
+  const RunResult old = run("approximate " + mesh + " -k 9 --teleports -1 --faces 0 --error-samples 2000 -q -o " + (dir_ / "old").string());
   ASSERT_EQ(old.code, 0) << old.err;
   EXPECT_NE(old.err.find("--teleports -1 is deprecated, write --teleports all"), std::string::npos) << old.err;
   EXPECT_NE(old.err.find("--faces 0 is deprecated, write --faces auto"), std::string::npos) << old.err;
-  const RunResult now = run("approximate " + mesh + " -k 9 --teleports all --faces auto -q -o " + (dir_ / "new").string());
+  const RunResult now = run("approximate " + mesh + " -k 9 --teleports all --faces auto --error-samples 2000 -q -o " + (dir_ / "new").string());
   ASSERT_EQ(now.code, 0) << now.err;
   EXPECT_EQ(now.err, "");
   for (const char* f : {"labels.txt", "proxies.json", "remeshed.ply"})
     EXPECT_EQ(read_all(dir_ / "old" / f), read_all(dir_ / "new" / f)) << f;
-  const RunResult none = run("approximate " + mesh + " -k 9 --teleports 0 --faces 24 -q -o " + (dir_ / "none").string());
+  const RunResult none = run("approximate " + mesh + " -k 9 --teleports 0 --faces 24 --error-samples 2000 -q -o " + (dir_ / "none").string());
   ASSERT_EQ(none.code, 0) << none.err;
   EXPECT_NE(read_all(dir_ / "none" / "report.json").find("\"max_teleports\": 0"), std::string::npos);
   EXPECT_NE(read_all(dir_ / "none" / "report.json").find("\"target_faces\": 24"), std::string::npos);
@@ -458,7 +458,7 @@ TEST_F(Cli, ConesAndToriInProxiesJsonGiveEveryDistance) {
     const std::string out = (dir_ / part.name).string();
     hvsa::test::write_off(mesh, part.shape.mesh);
     const RunResult r = run("approximate " + mesh + " -k " + std::to_string(part.shape.num_patches()) +
-                            " --primitives plane,sphere,cylinder,cone,torus,blend --type-margin 0.3 -q -o " + out);
+                            " --primitives plane,sphere,cylinder,cone,torus,blend --type-margin 0.3 --error-samples 2000 -q -o " + out);
     ASSERT_EQ(r.code, 0) << r.err;
     const auto report = nlohmann::json::parse(read_all(fs::path(out) / "report.json"));
     EXPECT_EQ(report["options"]["type_margin"].get<double>(), 0.3);

@@ -241,7 +241,7 @@ class RenderCli : public hvsa::test::CliTest {
     const std::string mesh = (dir_ / "cube.off").string();
     hvsa::test::write_off(mesh, hvsa::test::cube(4));
     const fs::path out = dir_ / "approx";
-    const RunResult r = run("approximate " + mesh + " -k 6 -q --primitives plane -o " + out.string());
+    const RunResult r = run("approximate " + mesh + " -k 6 -q --primitives plane --error-samples 2000 -o " + out.string());
     EXPECT_EQ(r.code, 0) << r.err;
     return out;
   }
