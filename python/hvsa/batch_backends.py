@@ -78,7 +78,7 @@ def run_dask(specs, address):
                                    pure=False, priority=len(specs) - index)
             futures[future.key] = (future, spec)
         for future, result in as_completed([f for f, _ in futures.values()], with_results=True,
-                                           raise_errors=False):
+                                           raise_errors=False, loop=client.loop):
             spec = futures[future.key][1]
             if isinstance(result, dict):
                 yield spec, result

@@ -182,7 +182,9 @@ def run_on_dask_worker(spec):
     threads share the worker's cores among the worker's task threads."""
     if not spec.get("threads"):
         from distributed import get_worker
-        spec = dict(spec, threads=max(1, _cores() // max(1, get_worker().nthreads)))
+        worker = get_worker()
+        state = getattr(worker, "state", worker)  # Worker.nthreads moved to Worker.state in 2022.x
+        spec = dict(spec, threads=max(1, _cores() // max(1, state.nthreads)))
     return run_mesh(spec)
 
 
