@@ -8,6 +8,7 @@ packages=(build-essential cmake libcgal-dev libcgal-demo libeigen3-dev libcli11-
           nlohmann-json3-dev libgtest-dev libbenchmark-dev libtbb-dev libgmp-dev libmpfr-dev
           libboost-dev libosmesa6-dev libpng-dev
           time  # /usr/bin/time -v for bench/run_scale.sh
+          python3-distributed python3-pytest  # python3 -m hvsa.batch on Dask, and its tests
           clang-14 libclang-rt-14-dev llvm-14)  # the last three for scripts/fuzz.sh (libFuzzer is in libclang-rt)
 missing=()
 for p in "${packages[@]}"; do

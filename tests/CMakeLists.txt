@@ -84,3 +84,13 @@ hvsa_test(render_test ${PROJECT_SOURCE_DIR}/apps/hvsa/render.cpp
 target_include_directories(render_test PRIVATE ${PROJECT_SOURCE_DIR}/apps/hvsa ${OSMESA_INCLUDE_DIR})
 target_link_libraries(render_test PRIVATE ${OSMESA_LIBRARY} PNG::PNG)
 add_dependencies(render_test hvsa_cli)
+
+# --- python_batch: python3 -m hvsa.batch (python/hvsa/batch*.py) ---------------
+# Release only: pytest drives the CLI in subprocesses, nothing to sanitize there.
+if(NOT HVSA_SANITIZE AND TARGET hvsa_cli)
+  add_test(NAME python_batch
+           COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests/test_batch.py)
+  set_tests_properties(python_batch PROPERTIES TIMEOUT 300
+    ENVIRONMENT "HVSA_CLI=$<TARGET_FILE:hvsa_cli>;PYTHONPATH=${PROJECT_SOURCE_DIR}/python")
+endif()
+# --- end python_batch -----------------------------------------------------------
