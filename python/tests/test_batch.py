@@ -396,13 +396,14 @@ def test_dask_batch_survives_a_killed_worker(tmp_path, cli, dask_cluster):
                          "--hvsa", slow, *FAST], batch_env(cli))
     try:
         def running_mesh():
-            """(mesh, worker pid) of a run started after a first line was written."""
+            """(mesh, worker pid) of a run that started less than 0.8 s ago, once a first line is written."""
             done = {Path(r["mesh"]).name for r in read_lines(out / "results.jsonl")}
             if not done:
                 return None
-            for marker in sorted(markers.iterdir(), key=lambda m: -m.stat().st_mtime):
+            for marker in markers.iterdir():
                 mesh, pid = marker.name.rsplit(".", 1)
-                if mesh not in done:
+                # Young enough to be in the wrapper's sleep: surely still running.
+                if mesh not in done and time.time() - marker.stat().st_mtime < 0.8:
                     return mesh, int(pid)
             return None
         mesh, pid = wait_for(running_mesh, 60, "a mesh running after a first line")
