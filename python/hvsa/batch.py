@@ -184,8 +184,11 @@ def main(argv=None):
         print(f"hvsa.batch: error: {e}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
-        print("hvsa.batch: interrupted; run the same command again to resume", file=sys.stderr)
-        return 130
+        print("hvsa.batch: interrupted; run the same command again to resume", file=sys.stderr, flush=True)
+        # Not a normal exit: that would wait for the pool's running meshes.
+        # The pool workers die with this process, and their runs with them
+        # (batch_runner.die_with_parent); the written lines are on disk.
+        os._exit(130)
 
 
 def run(args):

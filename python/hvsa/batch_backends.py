@@ -29,6 +29,7 @@ def run_pool(specs, jobs):
     while todo:
         pool = cf.ProcessPoolExecutor(max_workers=jobs, initializer=batch_runner.die_with_parent,
                                       initargs=(os.getpid(),))
+        finished = False
         try:
             futures = {pool.submit(batch_runner.run_mesh, spec): spec for spec in todo}
             todo = []
@@ -47,8 +48,11 @@ def run_pool(specs, jobs):
                         yield spec, failed_record(spec, "the batch's worker process died 3 times running it")
                 except Exception as e:  # a bug in the runner must not stop the batch
                     yield spec, failed_record(spec, f"batch runner failed: {e!r}")
+            finished = True
         finally:
-            pool.shutdown(wait=False, cancel_futures=True)
+            # Waiting joins the pool's threads (a broken pool's too, or they
+            # complain at exit); an interrupted batch does not wait for runs.
+            pool.shutdown(wait=finished, cancel_futures=True)
 
 
 def run_dask(specs, address):
