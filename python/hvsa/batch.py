@@ -32,6 +32,21 @@ RESULTS_NAME = "results.jsonl"
 LOCK_NAME = ".hvsa-batch.lock"
 
 
+EPILOG = """\
+Options after -- are passed to `hvsa approximate` as they are.
+
+OUT_DIR/results.jsonl gets one JSON object per mesh, as its run ends:
+  mesh        path relative to INPUT_DIR (outputs in OUT_DIR/<path without extension>/)
+  status      ok, error (the CLI failed), crashed (by a signal), timeout, memory
+  k, energy   regions and energy of report.json (k: the requested one if not ok)
+  errors      {projected, remeshed}: hausdorff, rms and both relative to the diagonal
+  seconds     wall time of the run; also exit_code, signal, message (the CLI's
+              error line), max_rss_mb, host
+A mesh with a line is skipped when the batch is run again (--retry-failed:
+unless it is not ok). Exit status: 0 all ok, 1 some not ok, 2 cannot start.
+"""
+
+
 class BatchError(Exception):
     """A reason the batch cannot start: printed as one line, exit status 2."""
 
@@ -43,9 +58,10 @@ def parse_args(argv):
         cut = argv.index("--")
         argv, passthrough = argv[:cut], argv[cut + 1:]
     p = argparse.ArgumentParser(prog="python3 -m hvsa.batch", description=__doc__.split("\n\n")[0],
-                                epilog="Options after -- are passed to `hvsa approximate` as they are.")
-    p.add_argument("input_dir", metavar="INPUT_DIR", type=Path)
-    p.add_argument("-o", "--output", metavar="OUT_DIR", type=Path, required=True)
+                                epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("input_dir", metavar="INPUT_DIR", type=Path, help="meshes (.off .obj .ply .stl), recursively")
+    p.add_argument("-o", "--output", metavar="OUT_DIR", type=Path, required=True,
+                   help="results.jsonl and a directory of outputs per mesh")
     k = p.add_mutually_exclusive_group(required=True)
     k.add_argument("--k", type=positive_int, help="number of regions of every mesh")
     k.add_argument("--tolerance", type=float, metavar="T",
@@ -63,7 +79,7 @@ def parse_args(argv):
     p.add_argument("--retry-failed", action="store_true", help="run again the meshes whose line is not ok")
     p.add_argument("--hvsa", metavar="PATH", help="the hvsa CLI (default: $HVSA_CLI, the install's bin/hvsa, PATH)")
     p.add_argument("--cli-args", default="", metavar="ARGS",
-                   help='more options of `hvsa approximate`, one string: "--metric l2 --error-samples 20000"')
+                   help='more options of `hvsa approximate` in one string, e.g. --cli-args="--metric l2"')
     p.add_argument("-q", "--quiet", action="store_true", help="no progress on stderr")
     args = p.parse_args(argv)
     args.cli_args = shlex.split(args.cli_args) + passthrough

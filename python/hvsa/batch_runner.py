@@ -39,7 +39,7 @@ _PR_SET_PDEATHSIG = 1
 
 def build_command(spec):
     cmd = [spec["cli"], "approximate", spec["path"], "-o", spec["output"], *spec["args"]]
-    if spec.get("threads") and "--threads" not in spec["args"]:
+    if spec.get("threads") and not any(a.split("=")[0] == "--threads" for a in spec["args"]):
         cmd += ["--threads", str(spec["threads"])]
     if "-q" not in spec["args"] and "--quiet" not in spec["args"]:
         cmd.append("--quiet")  # the log then holds the error message only

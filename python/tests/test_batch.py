@@ -323,9 +323,10 @@ def test_tolerance_needs_a_cli_with_auto_k(tmp_path, cli):
                     ' echo "  --tolerance FLOAT  Error bound of -k auto"; exit 0; fi\n'
                     f'echo "$@" > "{argv_file}"; echo "hvsa: error: fake" >&2; exit 1\n')
     fake.chmod(0o755)
-    done = run_batch([inputs, "-o", tmp_path / "out_fake", "--tolerance", 0.05, "--hvsa", fake], batch_env(cli))
+    done = run_batch([inputs, "-o", tmp_path / "out_fake", "--tolerance", 0.05, "--hvsa", fake,
+                      "--", "--metric", "l2"], batch_env(cli))
     assert done.returncode == 1, done.stderr
-    assert "-k auto --tolerance 0.05" in argv_file.read_text()
+    assert "-k auto --tolerance 0.05 --metric l2" in argv_file.read_text()  # options after -- go through
     record = read_lines(tmp_path / "out_fake" / "results.jsonl")[0]
     assert record["status"] == "error" and record["message"] == "hvsa: error: fake" and record["k"] is None
 
