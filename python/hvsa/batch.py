@@ -25,7 +25,7 @@ import sys
 import time
 from pathlib import Path
 
-from . import batch_backends, batch_results, batch_runner
+from . import batch_backends, batch_results
 
 MESH_SUFFIXES = {".off", ".obj", ".ply", ".stl"}
 RESULTS_NAME = "results.jsonl"
