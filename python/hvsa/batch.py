@@ -75,7 +75,8 @@ def parse_args(argv):
     p.add_argument("--timeout", type=float, default=600.0, metavar="SECONDS",
                    help="wall time of one run before it is killed (default 600; 0: none)")
     p.add_argument("--memory-cap", type=parse_size, default=None, metavar="SIZE",
-                   help="address-space limit of one run, e.g. 4G or 512M (default: none)")
+                   help="address-space limit (RLIMIT_AS) of one run, e.g. 4G or 512M (default: none);"
+                        " it counts reserved space (thread stacks, malloc arenas), so leave headroom")
     p.add_argument("--retry-failed", action="store_true", help="run again the meshes whose line is not ok")
     p.add_argument("--hvsa", metavar="PATH", help="the hvsa CLI (default: $HVSA_CLI, the install's bin/hvsa, PATH)")
     p.add_argument("--cli-args", default="", metavar="ARGS",

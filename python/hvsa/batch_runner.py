@@ -68,8 +68,8 @@ def run_mesh(spec):
         record.update(status="timeout", message=f"killed after the timeout of {spec['timeout']:g} s")
     elif code < 0:
         name = _signal_name(-code)
-        record.update(status="memory" if memory else "crashed", signal=name,
-                      message=message or f"killed by {name}")
+        fallback = f"killed by {name}" + (" (the kernel's OOM killer?)" if name == "SIGKILL" else "")
+        record.update(status="memory" if memory else "crashed", signal=name, message=message or fallback)
     elif code > 0:
         record.update(status="memory" if memory else "error", message=message or f"exit code {code}")
     else:
