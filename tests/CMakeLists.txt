@@ -95,3 +95,13 @@ if(NOT HVSA_SANITIZE)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/package/consumer_test.cmake)
   set_tests_properties(package_consumer PROPERTIES TIMEOUT 600 LABELS package)
 endif()
+
+# --- python_batch: python3 -m hvsa.batch (python/hvsa/batch*.py) ---------------
+# Release only: pytest drives the CLI in subprocesses, nothing to sanitize there.
+if(NOT HVSA_SANITIZE AND TARGET hvsa_cli)
+  add_test(NAME python_batch
+           COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests/test_batch.py)
+  set_tests_properties(python_batch PROPERTIES TIMEOUT 300
+    ENVIRONMENT "HVSA_CLI=$<TARGET_FILE:hvsa_cli>;PYTHONPATH=${PROJECT_SOURCE_DIR}/python")
+endif()
+# --- end python_batch -----------------------------------------------------------
