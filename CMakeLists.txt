@@ -91,6 +91,9 @@ target_include_directories(hvsa PUBLIC
   PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(hvsa PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL TBB::tbb)
 target_compile_options(hvsa PRIVATE ${HVSA_WARNINGS})
+# Position-independent so that the static library links into the Python
+# module (a shared object) as well as into executables.
+set_target_properties(hvsa PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 if(HVSA_BUILD_CLI)
   find_package(CLI11 REQUIRED)
