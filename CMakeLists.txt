@@ -95,27 +95,40 @@ target_compile_options(hvsa PRIVATE ${HVSA_WARNINGS})
 # module (a shared object) as well as into executables.
 set_target_properties(hvsa PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+# The JSON and text forms of the outputs (proxies.json, report.json,
+# labels.txt, the distance report), shared by the CLI and the Python module
+# so that both give the same form.
+if(HVSA_BUILD_CLI)
+  add_library(hvsa_outputs STATIC
+    apps/hvsa/outputs.cpp
+    apps/hvsa/json_file.cpp
+    apps/hvsa/labels_file.cpp
+    apps/hvsa/proxies_file.cpp
+    apps/hvsa/report_file.cpp
+    apps/hvsa/distance_file.cpp
+    apps/hvsa/atomic_file.cpp
+  )
+  target_include_directories(hvsa_outputs PUBLIC ${PROJECT_SOURCE_DIR}/apps/hvsa)
+  target_link_libraries(hvsa_outputs PUBLIC hvsa nlohmann_json::nlohmann_json PRIVATE TBB::tbb)
+  target_compile_options(hvsa_outputs PRIVATE ${HVSA_WARNINGS})
+  set_target_properties(hvsa_outputs PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endif()
+
 if(HVSA_BUILD_CLI)
   find_package(CLI11 REQUIRED)
   add_executable(hvsa_cli
     apps/hvsa/main.cpp
     apps/hvsa/validators.cpp
-    apps/hvsa/outputs.cpp
     apps/hvsa/cmd_approximate.cpp
     apps/hvsa/cmd_simplify.cpp
     apps/hvsa/cmd_distance.cpp
     apps/hvsa/cmd_render.cpp
-    apps/hvsa/json_file.cpp
-    apps/hvsa/labels_file.cpp
-    apps/hvsa/proxies_file.cpp
-    apps/hvsa/report_file.cpp
     apps/hvsa/render.cpp
     apps/hvsa/png_image.cpp
-    apps/hvsa/atomic_file.cpp
     apps/hvsa/threads.cpp
   )
   set_target_properties(hvsa_cli PROPERTIES OUTPUT_NAME hvsa)
-  target_link_libraries(hvsa_cli PRIVATE hvsa CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb)
+  target_link_libraries(hvsa_cli PRIVATE hvsa hvsa_outputs CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb)
   # `hvsa render`: offscreen OpenGL (Mesa's OSMesa) and libpng, CLI only.
   find_package(PNG REQUIRED)
   find_path(OSMESA_INCLUDE_DIR GL/osmesa.h)

@@ -10,6 +10,7 @@
 
 #include "atomic_file.h"
 #include "commands.h"
+#include "distance_file.h"
 #include "threads.h"
 #include "hvsa/distance.h"
 #include "hvsa/errors.h"
@@ -39,14 +40,6 @@ Mesh read_surface(const std::string& path) {
   throw InputError(path + ": mesh has no face of positive area");
 }
 
-nlohmann::ordered_json one_sided(const OneSidedDistance& d, double diagonal) {
-  return {{"max", d.max},
-          {"mean", d.mean},
-          {"rms", d.rms},
-          {"max_relative", d.max / diagonal},
-          {"rms_relative", d.rms / diagonal}};
-}
-
 int run_distance(const DistanceArgs& args) {
   const ThreadLimit thread_limit(args.threads);
   const auto start = Clock::now();
@@ -70,18 +63,10 @@ int run_distance(const DistanceArgs& args) {
   const DistanceReport r = measure_distance(a, b, options);
   const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
 
-  const double d = r.diagonal;
   // ordered: the keys read top-down from inputs to results.
-  const nlohmann::ordered_json report = {
-      {"a", args.a},
-      {"b", args.b},
-      {"diagonal", d},
-      {"samples", {{"a", r.a_to_b.samples}, {"b", r.b_to_a.samples}}},
-      {"hausdorff", {{"absolute", r.hausdorff}, {"relative", r.hausdorff / d}}},
-      {"a_to_b", one_sided(r.a_to_b, d)},
-      {"b_to_a", one_sided(r.b_to_a, d)},
-      {"rms", {{"absolute", r.rms}, {"relative", r.rms / d}}},
-      {"seconds", seconds}};
+  nlohmann::ordered_json report = {{"a", args.a}, {"b", args.b}};
+  report.update(distance_json(r));
+  report["seconds"] = seconds;
   const std::string text = report.dump(2) + "\n";
   if (args.output.empty())
     std::cout << text << std::flush;
@@ -89,7 +74,7 @@ int run_distance(const DistanceArgs& args) {
     write_file_atomically(args.output, text);
   if (!args.quiet)
     std::fprintf(stderr, "hvsa: hausdorff %.6g (%.4g %% of the diagonal), rms %.6g, %.3f s%s%s\n",
-                 r.hausdorff, 100 * r.hausdorff / d, r.rms, seconds,
+                 r.hausdorff, 100 * r.hausdorff / r.diagonal, r.rms, seconds,
                  args.output.empty() ? "" : " -> ", args.output.c_str());
   return 0;
 }

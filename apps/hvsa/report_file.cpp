@@ -29,8 +29,8 @@ nlohmann::json error_json(const std::optional<hvsa::DistanceReport>& e) {
 
 }  // namespace
 
-nlohmann::json approximate_report(const ApproximateArgs& a, const Options& opt, const Mesh& mesh,
-                                  const Result& result, const Derived& derived, double read_seconds) {
+nlohmann::json partition_report(const Options& opt, const std::string& primitives, const Mesh& mesh,
+                                const Result& result) {
   nlohmann::json phases = nlohmann::json::array();
   for (const auto& ph : result.phases)
     phases.push_back({{"name", ph.name}, {"iterations", ph.iterations}, {"teleports", ph.teleports},
@@ -38,10 +38,7 @@ nlohmann::json approximate_report(const ApproximateArgs& a, const Options& opt, 
   std::map<std::string, int> types;
   for (const auto& r : result.regions) ++types[std::string(hvsa::type_name(r.proxy))];
   return {
-      {"command", "approximate"},
-      {"mesh", {{"path", a.mesh},
-                {"absolute_path", fs::absolute(a.mesh).lexically_normal().string()},
-                {"vertices", mesh.num_vertices()},
+      {"mesh", {{"vertices", mesh.num_vertices()},
                 {"triangles", mesh.num_faces()},
                 {"input_faces", mesh.num_input_faces()},
                 {"components", result.components}}},
@@ -64,7 +61,7 @@ nlohmann::json approximate_report(const ApproximateArgs& a, const Options& opt, 
                    {"type_margin", opt.type_margin},
                    {"max_radius_ratio", opt.fit.max_radius_ratio},
                    {"max_axis_spread", opt.fit.max_axis_spread},
-                   {"primitives", a.primitives},
+                   {"primitives", primitives},
                    {"multiresolution", opt.multiresolution.enabled ? "auto" : "off"},
                    {"coarse_above", opt.multiresolution.min_faces},
                    {"coarse_faces", opt.multiresolution.coarse_faces},
@@ -79,36 +76,52 @@ nlohmann::json approximate_report(const ApproximateArgs& a, const Options& opt, 
       {"iterations", result.iterations},
       {"converged", result.converged},
       {"teleports", {{"kept", result.teleports}, {"tried", result.teleports_tried}}},
-      {"projected", {{"vertices", derived.projected.num_vertices()},
-                     {"triangles", derived.projected.num_faces()},
-                     {"error", error_json(derived.projected_error)}}},
-      {"remeshed", {{"target_faces", derived.remesh_options.target_faces},
-                    {"triangles", derived.remeshed.mesh.num_faces()},
-                    {"vertices", derived.remeshed.mesh.num_vertices()},
-                    {"target_reached", derived.remeshed.target_reached},
-                    {"anchors", derived.remeshed.anchors},
-                    {"structure_relaxed", derived.remeshed.structure_relaxed},
-                    {"self_intersecting_triangles", derived.remeshed.self_intersecting},
-                    {"variant", a.remesh_variant},
-                    {"source", derived.remesh_options.source == hvsa::RemeshSource::Input ? "input" : "projected"},
-                    {"placement", derived.remesh_options.placement == hvsa::RemeshPlacement::OnProxies
-                                      ? "proxies" : "quadric"},
-                    {"boundary_factor", derived.remesh_options.boundary_factor},
-                    {"anchor_factor", derived.remesh_options.anchor_factor},
-                    {"boundary_weight", derived.remesh_options.boundary_weight},
-                    {"fit_rounds", derived.remeshed.fit_rounds},
-                    {"fit_power", derived.remesh_options.fit_power},
-                    {"error", error_json(derived.remeshed_error)}}},
-      {"seconds", {{"read", read_seconds},
-                   {"setup", result.timings.setup},
+      {"seconds", {{"setup", result.timings.setup},
                    {"seeding", result.timings.seeding},
                    {"lloyd", result.timings.lloyd},
                    {"teleport", result.timings.teleport},
-                   {"project", derived.seconds_project},
-                   {"remesh", derived.seconds_remesh},
-                   {"errors", derived.seconds_errors},
                    // What the seconds were measured with (the results do not depend on it).
                    {"threads", tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism)}}}};
+}
+
+nlohmann::json remeshed_json(const RemeshOptions& used, const RemeshResult& remeshed,
+                             const std::string& variant) {
+  return {{"target_faces", used.target_faces},
+          {"triangles", remeshed.mesh.num_faces()},
+          {"vertices", remeshed.mesh.num_vertices()},
+          {"target_reached", remeshed.target_reached},
+          {"anchors", remeshed.anchors},
+          {"structure_relaxed", remeshed.structure_relaxed},
+          {"self_intersecting_triangles", remeshed.self_intersecting},
+          {"variant", variant},
+          {"source", used.source == hvsa::RemeshSource::Input ? "input" : "projected"},
+          {"placement", used.placement == hvsa::RemeshPlacement::OnProxies ? "proxies" : "quadric"},
+          {"boundary_factor", used.boundary_factor},
+          {"anchor_factor", used.anchor_factor},
+          {"boundary_weight", used.boundary_weight},
+          {"fit_rounds", remeshed.fit_rounds},
+          {"fit_power", used.fit_power}};
+}
+
+// nlohmann::json keeps its keys sorted, so the parts added here land where
+// they always did: the file is the same byte for byte.
+nlohmann::json approximate_report(const ApproximateArgs& a, const Options& opt, const Mesh& mesh,
+                                  const Result& result, const Derived& derived, double read_seconds) {
+  nlohmann::json report = partition_report(opt, a.primitives, mesh, result);
+  report["command"] = "approximate";
+  report["mesh"]["path"] = a.mesh;
+  report["mesh"]["absolute_path"] = fs::absolute(a.mesh).lexically_normal().string();
+  report["projected"] = {{"vertices", derived.projected.num_vertices()},
+                         {"triangles", derived.projected.num_faces()},
+                         {"error", error_json(derived.projected_error)}};
+  report["remeshed"] = remeshed_json(derived.remesh_options, derived.remeshed, a.remesh_variant);
+  report["remeshed"]["error"] = error_json(derived.remeshed_error);
+  nlohmann::json& seconds = report["seconds"];
+  seconds["read"] = read_seconds;
+  seconds["project"] = derived.seconds_project;
+  seconds["remesh"] = derived.seconds_remesh;
+  seconds["errors"] = derived.seconds_errors;
+  return report;
 }
 
 std::string mesh_path_of_report(const nlohmann::json& report, const std::string& path) {

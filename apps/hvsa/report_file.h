@@ -7,6 +7,18 @@
 
 namespace hvsa::cli {
 
+/// What report.json says of the partition alone: "mesh" (sizes),
+/// "options", "coarse_faces", "regions", "phases", "regions_by_type",
+/// "energy", "energy_per_iteration", "iterations", "converged", "teleports"
+/// and "seconds" (setup, seeding, lloyd, teleport, threads). `primitives` is
+/// the list as given (--primitives).
+nlohmann::json partition_report(const Options& opt, const std::string& primitives, const Mesh& mesh,
+                                const Result& result);
+
+/// report.json's "remeshed" but its "error": the options used and what came out.
+nlohmann::json remeshed_json(const RemeshOptions& used, const RemeshResult& remeshed,
+                             const std::string& variant);
+
 /// Everything report.json holds but the write and total seconds, which the
 /// caller adds last.
 nlohmann::json approximate_report(const ApproximateArgs& a, const Options& opt, const Mesh& mesh,
