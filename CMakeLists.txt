@@ -11,6 +11,13 @@ option(HVSA_BUILD_TESTS "Build the GoogleTest suite" ${HVSA_TOP_LEVEL})
 option(HVSA_BUILD_BENCH "Build the benchmarks against CGAL's VSA (slow to compile)" OFF)
 option(HVSA_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(HVSA_BUILD_FUZZ "Build the libFuzzer harnesses in fuzz/ (clang only, see docs/fuzzing.md)" OFF)
+option(HVSA_BUILD_PYTHON "Build the Python module hvsa (pybind11, numpy; python/)" ${HVSA_TOP_LEVEL})
+# The Python tests run on the Release build only: a module loaded into an
+# uninstrumented interpreter cannot run under AddressSanitizer.
+if(HVSA_SANITIZE AND HVSA_BUILD_PYTHON)
+  message(STATUS "HVSA_SANITIZE is ON: HVSA_BUILD_PYTHON forced OFF")
+  set(HVSA_BUILD_PYTHON OFF CACHE BOOL "Build the Python module hvsa (pybind11, numpy; python/)" FORCE)
+endif()
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -98,7 +105,7 @@ set_target_properties(hvsa PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # The JSON and text forms of the outputs (proxies.json, report.json,
 # labels.txt, the distance report), shared by the CLI and the Python module
 # so that both give the same form.
-if(HVSA_BUILD_CLI)
+if(HVSA_BUILD_CLI OR HVSA_BUILD_PYTHON)
   add_library(hvsa_outputs STATIC
     apps/hvsa/outputs.cpp
     apps/hvsa/json_file.cpp
@@ -153,3 +160,9 @@ endif()
 if(HVSA_BUILD_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+# ---- Python module (python/): hvsa._hvsa, its package, its tests ----------
+if(HVSA_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+# ---- end of the Python module ---------------------------------------------

@@ -1,0 +1,48 @@
+# The Python module: hvsa._hvsa (pybind11) inside the package hvsa, which
+# the build tree holds ready to import (PYTHONPATH=<build>/python) and
+# `cmake --install` puts under <prefix>/${HVSA_PYTHON_INSTALL_DIR}.
+
+# Debian's interpreter, the one with numpy (another python3 may come first
+# on PATH); -DPython3_EXECUTABLE=... picks another.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter the module is built for")
+endif()
+find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+# Python3 found first: pybind11 builds for that interpreter.
+find_package(pybind11 2.6 CONFIG REQUIRED)
+set(HVSA_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING
+    "Where `cmake --install` puts the package hvsa, relative to the prefix")
+
+set(package_dir ${CMAKE_CURRENT_BINARY_DIR}/hvsa)
+pybind11_add_module(hvsa_python MODULE
+  src/module.cpp
+  src/errors.cpp
+  src/arrays.cpp
+  src/json_to_python.cpp
+  src/options.cpp
+  src/mesh_io.cpp
+  src/approximate.cpp
+  src/projection.cpp
+  src/remesh.cpp
+  src/distance.cpp
+)
+set_target_properties(hvsa_python PROPERTIES OUTPUT_NAME _hvsa LIBRARY_OUTPUT_DIRECTORY ${package_dir})
+target_link_libraries(hvsa_python PRIVATE hvsa hvsa_outputs TBB::tbb)
+target_compile_options(hvsa_python PRIVATE ${HVSA_WARNINGS})
+
+# The package's .py files, copied next to the module at build time (a new
+# file needs a re-configure: CONFIGURE_DEPENDS does that by itself).
+file(GLOB package_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/hvsa/*.py)
+set(package_copies)
+foreach(source ${package_sources})
+  get_filename_component(name ${source} NAME)
+  add_custom_command(OUTPUT ${package_dir}/${name}
+                     COMMAND ${CMAKE_COMMAND} -E copy_if_different ${source} ${package_dir}/${name}
+                     DEPENDS ${source} VERBATIM)
+  list(APPEND package_copies ${package_dir}/${name})
+endforeach()
+add_custom_target(hvsa_python_files ALL DEPENDS ${package_copies})
+add_dependencies(hvsa_python hvsa_python_files)
+
+install(TARGETS hvsa_python LIBRARY DESTINATION ${HVSA_PYTHON_INSTALL_DIR}/hvsa)
+install(FILES ${package_sources} DESTINATION ${HVSA_PYTHON_INSTALL_DIR}/hvsa)
