@@ -46,3 +46,23 @@ add_dependencies(hvsa_python hvsa_python_files)
 
 install(TARGETS hvsa_python LIBRARY DESTINATION ${HVSA_PYTHON_INSTALL_DIR}/hvsa)
 install(FILES ${package_sources} DESTINATION ${HVSA_PYTHON_INSTALL_DIR}/hvsa)
+
+if(HVSA_BUILD_TESTS AND TARGET hvsa_cli)
+  if(NOT Python3_EXECUTABLE STREQUAL "/usr/bin/python3")
+    message(WARNING "The Python tests run /usr/bin/python3, the module is built for ${Python3_EXECUTABLE}")
+  endif()
+  # pytest on the build tree's package; the tests run the CLI for the round
+  # trip. Only test_module.py: python_batch runs test_batch.py.
+  add_test(NAME python_module
+           COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_module.py)
+  set_tests_properties(python_module PROPERTIES TIMEOUT 900 ENVIRONMENT
+    "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};HVSA_CLI=$<TARGET_FILE:hvsa_cli>;HVSA_CGAL_MESHES=${HVSA_CGAL_MESHES}")
+  # Installs into a fresh prefix and imports hvsa from there, not from the build tree.
+  add_test(NAME python_install
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                   -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/install_test
+                   -DPACKAGE_DIR=${HVSA_PYTHON_INSTALL_DIR}
+                   -DCHECK=${CMAKE_CURRENT_SOURCE_DIR}/tests/check_install.py
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/install_test.cmake)
+  set_tests_properties(python_install PROPERTIES TIMEOUT 300)
+endif()
