@@ -483,7 +483,7 @@ def test_gil_is_released(tmp_path):
     _, ticks, seconds = ticks_during(lambda: hvsa.remesh(V, F, r, faces=2000))
     assert ticks >= 10, f"{ticks} ticks in {seconds:.2f} s of remesh"
     path = tmp_path / "torus.off"
-    write_off(path, *torus(400, 250))
+    write_off(path, *torus(200, 125))
     _, ticks, seconds = ticks_during(lambda: hvsa.read_mesh(path))
     assert ticks >= 5, f"{ticks} ticks in {seconds:.2f} s of read_mesh"
 
