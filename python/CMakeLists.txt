@@ -29,6 +29,10 @@ pybind11_add_module(hvsa_python MODULE
 set_target_properties(hvsa_python PROPERTIES OUTPUT_NAME _hvsa LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 target_link_libraries(hvsa_python PRIVATE hvsa hvsa_outputs TBB::tbb)
 target_compile_options(hvsa_python PRIVATE ${HVSA_WARNINGS})
+# pybind11 links Release modules with -flto, where GCC 12 warns of a memcpy
+# bound "exceeding the maximum object size" inside std::string's operator+
+# (a false positive after inlining, not in this code).
+target_link_options(hvsa_python PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-stringop-overflow>)
 
 # The package's .py files, copied next to the module at build time (a new
 # file needs a re-configure: CONFIGURE_DEPENDS does that by itself).
