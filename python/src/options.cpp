@@ -3,6 +3,7 @@
 #include <functional>
 #include <limits>
 #include <sstream>
+#include <type_traits>
 #include <vector>
 
 #include "bindings.h"
@@ -24,23 +25,23 @@ struct Keyword {
 std::string py_type_name(py::handle value) { return py::str(py::type::of(value).attr("__name__")); }
 
 // A number of the keyword's type; bool is no number here (k=True is a slip).
+// One out of the C++ type's range is a UsageError (a ValueError).
 template <class T>
 T number(py::handle value, const char* name) {
   const bool is_number = !PyBool_Check(value.ptr()) &&
                          (std::is_floating_point_v<T> ? PyNumber_Check(value.ptr()) != 0
                                                       : PyIndex_Check(value.ptr()) != 0);
-  if (is_number) {
-    try {
-      return value.cast<T>();
-    } catch (const py::cast_error&) {
-      // out of the C++ type's range: the same message as a wrong type
-    }
+  if (!is_number)
+    throw py::type_error(std::string("approximate(): ") + name + " must be " +
+                         (std::is_floating_point_v<T> ? "a number" : "an integer") + " (got " +
+                         py_type_name(value) + " " + py::repr(value).cast<std::string>() + ")");
+  try {
+    return value.cast<T>();
+  } catch (const py::cast_error&) {
+    throw UsageError(std::string(name) + ": " + py::repr(value).cast<std::string>() + " is out of range (" +
+                     std::to_string(std::numeric_limits<T>::lowest()) + " .. " +
+                     std::to_string(std::numeric_limits<T>::max()) + ")");
   }
-  throw py::type_error(std::string("approximate(): ") + name + " must be " +
-                       (std::is_floating_point_v<T> ? "a number"
-                        : std::is_unsigned_v<T>     ? "a non-negative integer that fits 64 bits"
-                                                    : "an integer") +
-                       " (got " + py_type_name(value) + " " + py::repr(value).cast<std::string>() + ")");
 }
 
 std::string text(py::handle value, const char* name) {

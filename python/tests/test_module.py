@@ -305,8 +305,12 @@ def test_bad_options():
         hvsa.approximate(V, F, kk=2)
     with pytest.raises(TypeError, match="k must be an integer"):
         hvsa.approximate(V, F, k=2.5)
-    with pytest.raises(TypeError, match="seed must be a non-negative integer"):
+    with pytest.raises(hvsa.UsageError, match=r"seed: -1 is out of range \(0 \.\. 18446744073709551615\)"):
         hvsa.approximate(V, F, seed=-1)
+    with pytest.raises(hvsa.UsageError, match=r"k: 10000000000 is out of range"):
+        hvsa.approximate(V, F, k=10**10)
+    with pytest.raises(TypeError, match="tolerance must be a number"):
+        hvsa.approximate(V, F, tolerance="small")
     with pytest.raises(hvsa.UsageError, match="metric: 'l3' is not one of l21, l2"):
         hvsa.approximate(V, F, metric="l3")
     with pytest.raises(hvsa.UsageError, match="unknown type 'box'"):
