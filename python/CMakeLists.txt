@@ -1,6 +1,7 @@
 # The Python module: hvsa._hvsa (pybind11) inside the package hvsa, which
 # the build tree holds ready to import (PYTHONPATH=<build>/python) and
-# `cmake --install` puts under <prefix>/${HVSA_PYTHON_INSTALL_DIR}.
+# `cmake --install` puts under <prefix>/${HVSA_PYTHON_INSTALL_DIR}
+# (lib/python3.11/dist-packages on Debian 12).
 
 # Debian's interpreter, the one with numpy (another python3 may come first
 # on PATH); -DPython3_EXECUTABLE=... picks another.
@@ -10,8 +11,10 @@ endif()
 find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
 # Python3 found first: pybind11 builds for that interpreter.
 find_package(pybind11 2.6 CONFIG REQUIRED)
-set(HVSA_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING
-    "Where `cmake --install` puts the package hvsa, relative to the prefix")
+# Debian's python3 looks in <prefix>/lib/python3.X/dist-packages for both
+# /usr/local and /usr (lib/python3/dist-packages only under /usr).
+set(HVSA_PYTHON_INSTALL_DIR "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
+    CACHE STRING "Where `cmake --install` puts the package hvsa, relative to the prefix")
 
 set(package_dir ${CMAKE_CURRENT_BINARY_DIR}/hvsa)
 pybind11_add_module(hvsa_python MODULE
