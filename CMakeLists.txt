@@ -11,6 +11,13 @@ option(HVSA_BUILD_TESTS "Build the GoogleTest suite" ${HVSA_TOP_LEVEL})
 option(HVSA_BUILD_BENCH "Build the benchmarks against CGAL's VSA (slow to compile)" OFF)
 option(HVSA_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(HVSA_BUILD_FUZZ "Build the libFuzzer harnesses in fuzz/ (clang only, see docs/fuzzing.md)" OFF)
+option(HVSA_BUILD_PYTHON "Build the Python module hvsa (pybind11, numpy; python/)" ${HVSA_TOP_LEVEL})
+# The Python tests run on the Release build only: a module loaded into an
+# uninstrumented interpreter cannot run under AddressSanitizer.
+if(HVSA_SANITIZE AND HVSA_BUILD_PYTHON)
+  message(STATUS "HVSA_SANITIZE is ON: HVSA_BUILD_PYTHON forced OFF")
+  set(HVSA_BUILD_PYTHON OFF CACHE BOOL "Build the Python module hvsa (pybind11, numpy; python/)" FORCE)
+endif()
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -95,28 +102,44 @@ target_link_libraries(hvsa PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL TBB::tbb)
 target_compile_options(hvsa PRIVATE ${HVSA_WARNINGS})
 target_compile_features(hvsa PUBLIC cxx_std_20)
 add_library(hvsa::hvsa ALIAS hvsa)
+# Position-independent so that the static library links into the Python
+# module (a shared object) as well as into executables.
+set_target_properties(hvsa PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# The JSON and text forms of the outputs (proxies.json, report.json,
+# labels.txt, the distance report), shared by the CLI and the Python module
+# so that both give the same form.
+if(HVSA_BUILD_CLI OR HVSA_BUILD_PYTHON)
+  add_library(hvsa_outputs STATIC
+    apps/hvsa/outputs.cpp
+    apps/hvsa/json_file.cpp
+    apps/hvsa/labels_file.cpp
+    apps/hvsa/proxies_file.cpp
+    apps/hvsa/report_file.cpp
+    apps/hvsa/distance_file.cpp
+    apps/hvsa/atomic_file.cpp
+  )
+  target_include_directories(hvsa_outputs PUBLIC ${PROJECT_SOURCE_DIR}/apps/hvsa)
+  target_link_libraries(hvsa_outputs PUBLIC hvsa nlohmann_json::nlohmann_json PRIVATE TBB::tbb)
+  target_compile_options(hvsa_outputs PRIVATE ${HVSA_WARNINGS})
+  set_target_properties(hvsa_outputs PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endif()
 
 if(HVSA_BUILD_CLI)
   find_package(CLI11 REQUIRED)
   add_executable(hvsa_cli
     apps/hvsa/main.cpp
     apps/hvsa/validators.cpp
-    apps/hvsa/outputs.cpp
     apps/hvsa/cmd_approximate.cpp
     apps/hvsa/cmd_simplify.cpp
     apps/hvsa/cmd_distance.cpp
     apps/hvsa/cmd_render.cpp
-    apps/hvsa/json_file.cpp
-    apps/hvsa/labels_file.cpp
-    apps/hvsa/proxies_file.cpp
-    apps/hvsa/report_file.cpp
     apps/hvsa/render.cpp
     apps/hvsa/png_image.cpp
-    apps/hvsa/atomic_file.cpp
     apps/hvsa/threads.cpp
   )
   set_target_properties(hvsa_cli PROPERTIES OUTPUT_NAME hvsa)
-  target_link_libraries(hvsa_cli PRIVATE hvsa CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb)
+  target_link_libraries(hvsa_cli PRIVATE hvsa hvsa_outputs CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb)
   # `hvsa render`: offscreen OpenGL (Mesa's OSMesa) and libpng, CLI only.
   find_package(PNG REQUIRED)
   find_path(OSMESA_INCLUDE_DIR GL/osmesa.h)
@@ -163,3 +186,9 @@ endif()
 if(HVSA_BUILD_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+# ---- Python module (python/): hvsa._hvsa, its package, its tests ----------
+if(HVSA_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+# ---- end of the Python module ---------------------------------------------
