@@ -92,6 +92,23 @@ target_include_directories(hvsa PUBLIC
 target_link_libraries(hvsa PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL TBB::tbb)
 target_compile_options(hvsa PRIVATE ${HVSA_WARNINGS})
 
+# ---- STEP export (hvsa_step) -------------------------------------------------
+# OpenCASCADE 7.6 (Debian: libocct-data-exchange-dev) is confined to this
+# library; the core library hvsa does not see it.
+find_package(OpenCASCADE REQUIRED NO_MODULE)
+add_library(hvsa_step STATIC
+  src/export/region_boundary.cpp
+  src/export/step_surface.cpp
+  src/export/step_face.cpp
+  src/export/step_writer.cpp
+)
+target_include_directories(hvsa_step PRIVATE ${PROJECT_SOURCE_DIR}/src ${OpenCASCADE_INCLUDE_DIR})
+target_link_libraries(hvsa_step PUBLIC hvsa PRIVATE
+  TKernel TKMath TKG2d TKG3d TKGeomBase TKGeomAlgo TKBRep TKTopAlgo TKPrim TKShHealing
+  TKXSBase TKSTEPBase TKSTEP)
+target_compile_options(hvsa_step PRIVATE ${HVSA_WARNINGS})
+# ---- end of STEP export ------------------------------------------------------
+
 if(HVSA_BUILD_CLI)
   find_package(CLI11 REQUIRED)
   add_executable(hvsa_cli
@@ -110,9 +127,12 @@ if(HVSA_BUILD_CLI)
     apps/hvsa/png_image.cpp
     apps/hvsa/atomic_file.cpp
     apps/hvsa/threads.cpp
+    apps/hvsa/cmd_export_step.cpp
+    apps/hvsa/proxies_reader.cpp
+    apps/hvsa/step_output.cpp
   )
   set_target_properties(hvsa_cli PROPERTIES OUTPUT_NAME hvsa)
-  target_link_libraries(hvsa_cli PRIVATE hvsa CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb)
+  target_link_libraries(hvsa_cli PRIVATE hvsa hvsa_step CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb)
   # `hvsa render`: offscreen OpenGL (Mesa's OSMesa) and libpng, CLI only.
   find_package(PNG REQUIRED)
   find_path(OSMESA_INCLUDE_DIR GL/osmesa.h)

@@ -1,0 +1,58 @@
+// STEP export (ISO 10303-21, AP214 via OpenCASCADE): one B-rep face per
+// region on the region's analytic surface, trimmed by the region's boundary
+// loops and sewn into shells. Linked from the separate library hvsa_step so
+// that OpenCASCADE stays out of the core library.
+#pragma once
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "hvsa/approximate.h"
+#include "hvsa/mesh.h"
+
+namespace hvsa {
+
+struct StepOptions {
+  /// Sewing tolerance, times the mesh's bounding-box diagonal. The faces of two
+  /// regions meet on the same boundary polyline, so a small value suffices.
+  double sewing_tolerance = 1e-6;
+  /// Approximation tolerance of a blend's pipe surface, times the diagonal.
+  double blend_tolerance = 1e-7;
+};
+
+/// What became of one region.
+struct StepFace {
+  int region = 0;
+  std::string type;          ///< "plane", ..., "blend"
+  bool trimmed = false;      ///< false: bounded by its parameter box
+  std::string problem;       ///< why it is not trimmed (empty when trimmed)
+  double area = 0;           ///< of the B-rep face, on its surface
+  double region_area = 0;    ///< of the region's triangles
+  double edge_tolerance = 0; ///< largest tolerance of its edges
+};
+
+struct StepReport {
+  /// One per region, in the order the faces appear in the file.
+  std::vector<StepFace> faces;
+  std::size_t trimmed = 0;      ///< faces trimmed by their region's boundary
+  std::size_t free_edges = 0;   ///< edges of one face only, after sewing
+  std::size_t shells = 0;
+  bool valid = false;           ///< BRepCheck_Analyzer accepts the shape
+  double diagonal = 0;          ///< of the mesh's bounding box
+};
+
+/// The STEP text of the regions' faces. `triangle_labels` holds one region
+/// index (into `regions`) per mesh triangle; each region's `proxy` and
+/// `normal_flipped` are used (its face normal is normal_at(proxy), negated
+/// when flipped), its `faces` and `area` are not.
+/// \throw InputError when the labels do not fit the mesh or a proxy is invalid.
+std::string step_text(const Mesh& mesh, const std::vector<int>& triangle_labels,
+                      const std::vector<Region>& regions, StepReport* report = nullptr,
+                      const StepOptions& options = {});
+
+/// step_text written to `path` (a temporary file next to it, then renamed).
+StepReport write_step(const Mesh& mesh, const std::vector<int>& triangle_labels,
+                      const std::vector<Region>& regions, const std::string& path,
+                      const StepOptions& options = {});
+
+}  // namespace hvsa

@@ -1,0 +1,386 @@
+#include "step_face.h"
+
+#include <BRepBuilderAPI_MakeFace.hxx>
+#include <BRepCheck_Analyzer.hxx>
+#include <BRep_Builder.hxx>
+#include <BRep_Tool.hxx>
+#include <Geom2d_BSplineCurve.hxx>
+#include <Geom_BSplineCurve.hxx>
+#include <Standard_Failure.hxx>
+#include <TColStd_Array1OfInteger.hxx>
+#include <TColStd_Array1OfReal.hxx>
+#include <TColgp_Array1OfPnt.hxx>
+#include <TColgp_Array1OfPnt2d.hxx>
+#include <TopoDS.hxx>
+#include <TopoDS_Edge.hxx>
+#include <TopoDS_Vertex.hxx>
+#include <TopoDS_Wire.hxx>
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace hvsa::step_export {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+gp_Pnt pnt(const Eigen::Vector3d& p) { return gp_Pnt(p.x(), p.y(), p.z()); }
+
+// x moved by whole periods to within half a period of ref.
+double unwrap(double x, double ref, double period) {
+  return period > 0 ? x + period * std::round((ref - x) / period) : x;
+}
+
+// The circular mean of parameters of period `period` (their plain mean when 0).
+double central(const std::vector<double>& xs, double period) {
+  if (xs.empty()) return 0;
+  if (period <= 0) {
+    double s = 0;
+    for (double x : xs) s += x;
+    return s / double(xs.size());
+  }
+  double c = 0, s = 0;
+  for (double x : xs) c += std::cos(2 * kPi * x / period), s += std::sin(2 * kPi * x / period);
+  return (c == 0 && s == 0) ? xs.front() : std::atan2(s, c) * period / (2 * kPi);
+}
+
+// A boundary chain on the surface: 3D points (the mesh's vertices) and their
+// unwrapped parameters.
+struct UvChain {
+  std::vector<int> ids;
+  std::vector<gp_Pnt> xyz;
+  std::vector<gp_Pnt2d> uv;
+};
+
+struct UvLoop {
+  std::vector<UvChain> chains;
+  int u_winding = 0, v_winding = 0;
+  double area = 0, mean_v = 0;
+
+  void reverse() {
+    std::reverse(chains.begin(), chains.end());
+    for (auto& c : chains) {
+      std::reverse(c.ids.begin(), c.ids.end());
+      std::reverse(c.xyz.begin(), c.xyz.end());
+      std::reverse(c.uv.begin(), c.uv.end());
+    }
+    u_winding = -u_winding, v_winding = -v_winding, area = -area;
+  }
+};
+
+class FaceBuilder {
+ public:
+  FaceBuilder(const Mesh& mesh, const FramedSurface& s, double diagonal)
+      : mesh_(mesh), s_(s), floor_(1e-7 * diagonal) {}
+
+  // The loop's parameters, unwrapped along it from its first vertex, which
+  // goes within half a period of (u_ref, v_ref).
+  UvLoop project(const Loop& loop, double u_ref, double v_ref) {
+    UvLoop out;
+    double u = u_ref, v = v_ref;
+    gp_Pnt2d first;
+    bool started = false;
+    for (const Chain& chain : loop.chains) {
+      UvChain c;
+      for (std::size_t i = 0; i < chain.vertices.size(); ++i) {
+        const int id = chain.vertices[i];
+        // A chain's first vertex is its predecessor's last: the same point.
+        if (i == 0 && started) {
+          c.ids.push_back(id), c.xyz.push_back(out.chains.back().xyz.back()), c.uv.push_back(out.chains.back().uv.back());
+          continue;
+        }
+        const gp_Pnt2d raw = uv_of(id);
+        u = unwrap(raw.X(), u, s_.u_period);
+        v = unwrap(raw.Y(), v, s_.v_period);
+        if (!started) first = gp_Pnt2d(u, v), started = true;
+        c.ids.push_back(id), c.xyz.push_back(pnt(mesh_.positions[id])), c.uv.emplace_back(u, v);
+      }
+      out.chains.push_back(std::move(c));
+    }
+    const gp_Pnt2d last = out.chains.back().uv.back();
+    if (s_.u_period > 0) out.u_winding = static_cast<int>(std::lround((last.X() - first.X()) / s_.u_period));
+    if (s_.v_period > 0) out.v_winding = static_cast<int>(std::lround((last.Y() - first.Y()) / s_.v_period));
+    // The closing vertex is the first one: make it exactly so, one winding on.
+    out.chains.back().uv.back() =
+        gp_Pnt2d(first.X() + out.u_winding * s_.u_period, first.Y() + out.v_winding * s_.v_period);
+    double n = 0;
+    for (const auto& c : out.chains)
+      for (std::size_t i = 0; i + 1 < c.uv.size(); ++i) {
+        out.area += 0.5 * (c.uv[i].X() * c.uv[i + 1].Y() - c.uv[i + 1].X() * c.uv[i].Y());
+        out.mean_v += c.uv[i].Y(), n += 1;
+      }
+    out.mean_v /= std::max(n, 1.0);
+    return out;
+  }
+
+  gp_Pnt2d uv_of(int id) {
+    auto it = uv_cache_.find(id);
+    if (it != uv_cache_.end()) return it->second;
+    const gp_Pnt2d uv = s_.parameters(mesh_.positions[id]);
+    if (!std::isfinite(uv.X()) || !std::isfinite(uv.Y())) throw Standard_Failure("non-finite parameters");
+    uv_cache_.emplace(id, uv);
+    return uv;
+  }
+
+  TopoDS_Vertex vertex(int id) {
+    auto it = vertices_.find(id);
+    if (it != vertices_.end()) return it->second;
+    TopoDS_Vertex v;
+    builder_.MakeVertex(v, pnt(mesh_.positions[id]), floor_);
+    vertices_.emplace(id, v);
+    return v;
+  }
+
+  // A degree-1 edge through the chain's points, its pcurve through their
+  // parameters, both parametrised by chord length.
+  TopoDS_Edge chain_edge(const UvChain& c) {
+    std::vector<gp_Pnt> p;
+    std::vector<gp_Pnt2d> q;
+    std::vector<double> t;
+    for (std::size_t i = 0; i < c.xyz.size(); ++i) {
+      const double step = p.empty() ? 0 : c.xyz[i].Distance(p.back());
+      if (!p.empty() && !(step > 1e-14 * (1 + t.back()))) {
+        if (i + 1 == c.xyz.size()) q.back() = c.uv[i];  // keep the exact closing parameters
+        continue;
+      }
+      t.push_back(p.empty() ? 0 : t.back() + step);
+      p.push_back(c.xyz[i]), q.push_back(c.uv[i]);
+    }
+    if (p.size() < 2) throw Standard_Failure("a boundary chain of zero length");
+    return edge(p, q, {}, t, vertex(c.ids.front()), vertex(c.ids.back()));
+  }
+
+  // The seam edge from vertex a to b of a band: a straight pcurve (ua, va) ->
+  // (ub, vb) for the reversed use and one period on for the forward use; the
+  // 3D curve follows the surface between the two mesh vertices.
+  TopoDS_Edge seam_edge(int a, int b, gp_Pnt2d from, gp_Pnt2d to, double du, double dv) {
+    const int n = 64;
+    std::vector<gp_Pnt> p;
+    std::vector<gp_Pnt2d> q, q_forward;
+    std::vector<double> t;
+    for (int i = 0; i <= n; ++i) {
+      const double s = double(i) / n;
+      const gp_Pnt2d uv(from.X() + s * (to.X() - from.X()), from.Y() + s * (to.Y() - from.Y()));
+      p.push_back(i == 0 ? pnt(mesh_.positions[a]) : i == n ? pnt(mesh_.positions[b]) : s_.surface->Value(uv.X(), uv.Y()));
+      q.push_back(uv);
+      q_forward.emplace_back(uv.X() + du, uv.Y() + dv);
+      t.push_back(s);
+    }
+    return edge(p, q_forward, q, t, vertex(a), vertex(b));
+  }
+
+  TopoDS_Face face(const std::vector<std::vector<TopoDS_Edge>>& wires) {
+    TopoDS_Face f;
+    builder_.MakeFace(f, s_.surface, floor_);
+    for (const auto& edges : wires) {
+      TopoDS_Wire w;
+      builder_.MakeWire(w);
+      for (const auto& e : edges) builder_.Add(w, e);
+      w.Closed(Standard_True);
+      builder_.Add(f, w);
+    }
+    // Vertices as tolerant as their edges.
+    for (auto& [id, v] : vertices_) {
+      auto it = vertex_tol_.find(id);
+      if (it != vertex_tol_.end()) builder_.UpdateVertex(v, it->second);
+    }
+    return f;
+  }
+
+  double max_edge_tolerance() const { return max_tol_; }
+
+ private:
+  TopoDS_Edge edge(const std::vector<gp_Pnt>& p, const std::vector<gp_Pnt2d>& q,
+                   const std::vector<gp_Pnt2d>& q_reversed, const std::vector<double>& t,
+                   const TopoDS_Vertex& v0, const TopoDS_Vertex& v1) {
+    const int n = static_cast<int>(p.size());
+    TColgp_Array1OfPnt poles(1, n);
+    TColgp_Array1OfPnt2d poles2(1, n), poles2r(1, n);
+    TColStd_Array1OfReal knots(1, n);
+    TColStd_Array1OfInteger mults(1, n);
+    for (int i = 0; i < n; ++i) {
+      poles.SetValue(i + 1, p[i]);
+      poles2.SetValue(i + 1, q[i]);
+      if (!q_reversed.empty()) poles2r.SetValue(i + 1, q_reversed[i]);
+      knots.SetValue(i + 1, t[i]);
+      mults.SetValue(i + 1, (i == 0 || i == n - 1) ? 2 : 1);
+    }
+    Handle(Geom_BSplineCurve) c3 = new Geom_BSplineCurve(poles, knots, mults, 1);
+    Handle(Geom2d_BSplineCurve) c2 = new Geom2d_BSplineCurve(poles2, knots, mults, 1);
+    // The edge's tolerance covers the distance between its 3D polyline and
+    // the surface along the pcurve (the mesh's deviation from the proxy).
+    double dev = 0;
+    auto deviation = [&](const std::vector<gp_Pnt2d>& uv) {
+      for (int i = 0; i + 1 < n; ++i)
+        for (double s : {0.0, 0.25, 0.5, 0.75, 1.0}) {
+          const gp_Pnt a(p[i].XYZ() * (1 - s) + p[i + 1].XYZ() * s);
+          const gp_Pnt2d b(uv[i].XY() * (1 - s) + uv[i + 1].XY() * s);
+          dev = std::max(dev, a.Distance(s_.surface->Value(b.X(), b.Y())));
+        }
+    };
+    deviation(q);
+    if (!q_reversed.empty()) deviation(q_reversed);
+    const double tol = std::max(1.5 * dev, floor_);
+    TopoDS_Edge e;
+    builder_.MakeEdge(e, c3, tol);
+    builder_.Add(e, v0.Oriented(TopAbs_FORWARD));
+    builder_.Add(e, v1.Oriented(TopAbs_REVERSED));
+    if (q_reversed.empty()) {
+      builder_.UpdateEdge(e, c2, s_.surface, TopLoc_Location(), tol);
+    } else {
+      Handle(Geom2d_BSplineCurve) c2r = new Geom2d_BSplineCurve(poles2r, knots, mults, 1);
+      builder_.UpdateEdge(e, c2, c2r, s_.surface, TopLoc_Location(), tol);
+    }
+    builder_.Range(e, t.front(), t.back());
+    for (const TopoDS_Vertex* v : {&v0, &v1})
+      for (auto& [id, vv] : vertices_)
+        if (vv.IsSame(*v)) vertex_tol_[id] = std::max(vertex_tol_[id], tol * 1.01);
+    max_tol_ = std::max(max_tol_, tol);
+    return e;
+  }
+
+  const Mesh& mesh_;
+  const FramedSurface& s_;
+  double floor_;
+  BRep_Builder builder_;
+  std::map<int, gp_Pnt2d> uv_cache_;
+  std::map<int, TopoDS_Vertex> vertices_;
+  std::map<int, double> vertex_tol_;
+  double max_tol_ = 0;
+};
+
+// Trims by the loops; throws Standard_Failure (with the reason) when it cannot.
+RegionFace trimmed_face(const Mesh& mesh, const FramedSurface& s, const RegionBoundary& boundary,
+                        double u_ref, double v_ref, int outward, double diagonal) {
+  FaceBuilder fb(mesh, s, diagonal);
+  std::vector<UvLoop> loops;
+  for (const Loop& loop : boundary.loops) loops.push_back(fb.project(loop, u_ref, v_ref));
+  // Region on the left of its loops seen from its outward normal: on the
+  // left in (u, v) when that is the surface's normal.
+  if (outward < 0)
+    for (auto& l : loops) l.reverse();
+  std::vector<int> plus, minus, flat;
+  for (std::size_t i = 0; i < loops.size(); ++i) {
+    const auto& l = loops[i];
+    if (l.v_winding != 0 || std::abs(l.u_winding) > 1)
+      throw Standard_Failure("a boundary loop winds around the surface's second parameter");
+    (l.u_winding > 0 ? plus : l.u_winding < 0 ? minus : flat).push_back(static_cast<int>(i));
+  }
+  std::vector<std::vector<TopoDS_Edge>> wires;
+  auto add_loop = [&](const UvLoop& l, std::vector<TopoDS_Edge>& edges) {
+    for (const auto& c : l.chains) edges.push_back(fb.chain_edge(c));
+  };
+  if (plus.empty() && minus.empty()) {
+    // Outer loop anticlockwise, holes clockwise.
+    std::size_t outer = 0;
+    for (std::size_t i = 1; i < loops.size(); ++i)
+      if (std::abs(loops[i].area) > std::abs(loops[outer].area)) outer = i;
+    if (loops[outer].area < 0)
+      for (auto& l : loops) l.reverse();
+    for (std::size_t i = 0; i < loops.size(); ++i)
+      if (i != outer && loops[i].area > 0) throw Standard_Failure("a hole loop runs anticlockwise");
+    for (const auto& l : loops) {
+      wires.emplace_back();
+      add_loop(l, wires.back());
+    }
+  } else if (plus.size() == 1 && minus.size() == 1) {
+    // A band around the surface: one wire, the lower loop forward, a seam
+    // up, the upper loop backward, the seam down.
+    if (loops[plus[0]].mean_v > loops[minus[0]].mean_v) {
+      for (auto& l : loops) l.reverse();
+      std::swap(plus, minus);
+    }
+    UvLoop& lower = loops[plus[0]];
+    // The upper loop starts at its chain start nearest in u to the lower's start.
+    const gp_Pnt2d a = lower.chains.front().uv.front();
+    const int ia = lower.chains.front().ids.front();
+    UvLoop& up0 = loops[minus[0]];
+    std::size_t best = 0;
+    double best_du = 1e300;
+    for (std::size_t j = 0; j < up0.chains.size(); ++j) {
+      const double du = std::abs(unwrap(up0.chains[j].uv.front().X(), a.X(), s.u_period) - a.X());
+      if (du < best_du) best_du = du, best = j;
+    }
+    Loop rotated;
+    for (std::size_t j = 0; j < up0.chains.size(); ++j) {
+      Chain c{up0.chains[(best + j) % up0.chains.size()].ids};
+      rotated.chains.push_back(c);
+    }
+    const gp_Pnt2d b_raw = up0.chains[best].uv.front();
+    UvLoop upper = fb.project(rotated, a.X() + s.u_period, unwrap(b_raw.Y(), a.Y(), s.v_period));
+    const gp_Pnt2d b = upper.chains.front().uv.front();  // one period on
+    const int ib = upper.chains.front().ids.front();
+    const double du = lower.chains.back().uv.back().X() - a.X();  // + one period
+    wires.emplace_back();
+    auto& w = wires.back();
+    add_loop(lower, w);
+    const TopoDS_Edge seam = fb.seam_edge(ia, ib, a, gp_Pnt2d(b.X() - du, b.Y()), du, 0);
+    w.push_back(seam);
+    add_loop(upper, w);
+    w.push_back(TopoDS::Edge(seam.Reversed()));
+    for (int i : flat) {
+      if (loops[i].area > 0) throw Standard_Failure("a hole loop runs anticlockwise");
+      wires.emplace_back();
+      add_loop(loops[i], wires.back());
+    }
+  } else {
+    throw Standard_Failure(("boundary loops wind " + std::to_string(plus.size()) + " and " +
+                            std::to_string(minus.size()) + " times around the axis (an apex, a pole?)")
+                               .c_str());
+  }
+  RegionFace out;
+  out.face = fb.face(wires);
+  out.edge_tolerance = fb.max_edge_tolerance();
+  out.trimmed = true;
+  if (!BRepCheck_Analyzer(out.face).IsValid()) throw Standard_Failure("the trimmed face fails BRepCheck");
+  return out;
+}
+
+}  // namespace
+
+RegionFace region_face(const Mesh& mesh, const FramedSurface& s, const RegionBoundary& boundary,
+                       const std::vector<int>& vertices, int outward, double diagonal) {
+  // The region's centre in parameters: where unwrapping starts.
+  std::vector<double> us, vs;
+  std::vector<gp_Pnt2d> raw;
+  for (int id : vertices) {
+    const gp_Pnt2d uv = s.parameters(mesh.positions[id]);
+    raw.push_back(uv), us.push_back(uv.X()), vs.push_back(uv.Y());
+  }
+  const double u_ref = central(us, s.u_period), v_ref = central(vs, s.v_period);
+  std::string problem = boundary.problem;
+  if (problem.empty()) {
+    try {
+      RegionFace f = trimmed_face(mesh, s, boundary, u_ref, v_ref, outward, diagonal);
+      if (outward < 0) f.face.Reverse();
+      return f;
+    } catch (const Standard_Failure& e) {
+      problem = e.GetMessageString();
+      if (problem.empty()) problem = e.DynamicType()->Name();
+    } catch (const std::exception& e) {
+      problem = e.what();
+    }
+  }
+  // The parameter box of the region's vertices.
+  double u0 = 1e300, u1 = -1e300, v0 = 1e300, v1 = -1e300;
+  for (const auto& uv : raw) {
+    const double u = unwrap(uv.X(), u_ref, s.u_period), v = unwrap(uv.Y(), v_ref, s.v_period);
+    u0 = std::min(u0, u), u1 = std::max(u1, u), v0 = std::min(v0, v), v1 = std::max(v1, v);
+  }
+  if (raw.empty()) u0 = u1 = u_ref, v0 = v1 = v_ref;
+  if (s.u_period > 0 && u1 - u0 > s.u_period) u0 = u_ref - s.u_period / 2, u1 = u_ref + s.u_period / 2;
+  if (s.v_period > 0 && v1 - v0 > s.v_period) v0 = v_ref - s.v_period / 2, v1 = v_ref + s.v_period / 2;
+  u0 = std::max(u0, s.u_min), u1 = std::min(u1, s.u_max);
+  v0 = std::max(v0, s.v_min), v1 = std::min(v1, s.v_max);
+  const double eps = 1e-9 * (1 + std::abs(u0) + std::abs(v0));
+  if (!(u1 - u0 > eps)) u1 = u0 + eps;
+  if (!(v1 - v0 > eps)) v1 = v0 + eps;
+  RegionFace out;
+  out.problem = problem;
+  BRepBuilderAPI_MakeFace make(s.surface, u0, u1, v0, v1, 1e-7 * diagonal);
+  if (make.IsDone()) out.face = make.Face();
+  if (!out.face.IsNull() && outward < 0) out.face.Reverse();
+  return out;
+}
+
+}  // namespace hvsa::step_export
