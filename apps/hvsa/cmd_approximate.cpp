@@ -23,6 +23,7 @@
 #include "outputs.h"
 #include "proxies_file.h"
 #include "report_file.h"
+#include "step_output.h"
 #include "approximate_run.h"
 #include "threads.h"
 
@@ -168,7 +169,7 @@ int run_approximate(const ApproximateArgs& a) {
 
   const auto write_start = Clock::now();
   const char* names[] = {"labels.txt",    "proxies.json", "segmentation.ply",
-                         "projected.ply", "remeshed.ply", "report.json"};
+                         "projected.ply", "remeshed.ply", "primitives.step", "report.json"};
   for (const char* name : names) {
     const fs::path p = fs::path(a.outdir) / name;
     if (fs::exists(p) && !fs::is_regular_file(p))
@@ -224,6 +225,8 @@ void write_outputs(const ApproximateArgs& a, const hvsa::Options& opt, const hvs
   }
 
   nlohmann::json report = approximate_report(a, opt, mesh, result, derived, read_seconds);
+  report["step"] = hvsa::cli::write_primitives_step((fs::path(a.outdir) / hvsa::cli::kStepFile).string(),
+                                                    mesh, result.labels, result.regions, a.quiet);
   report["seconds"]["write"] = since(write_start);
   report["seconds"]["total"] = since(start);
   hvsa::cli::write_json((fs::path(a.outdir) / "report.json").string(), report);
@@ -289,7 +292,8 @@ Command add_approximate_command(CLI::App& parent) {
   auto* approx = parent.add_subcommand(
       "approximate", "Partition MESH into k regions, each fitted by a proxy, and write to OUTDIR "
                      "labels.txt, proxies.json, segmentation.ply, projected.ply (vertices on "
-                     "their proxies), remeshed.ply (structure-preserving remesh) and report.json "
+                     "their proxies), remeshed.ply (structure-preserving remesh), primitives.step (one trimmed "
+                     "STEP face per region) and report.json "
                      "(energies, timings, Hausdorff and RMS errors)");
   approx->add_option("MESH", a.mesh, "Input mesh: .off, .obj, .ply or .stl (ASCII or binary)")
       ->required();

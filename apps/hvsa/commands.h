@@ -17,6 +17,7 @@ Command add_approximate_command(CLI::App& parent);
 Command add_simplify_command(CLI::App& parent);
 Command add_distance_command(CLI::App& parent);
 Command add_render_command(CLI::App& parent);
+Command add_export_step_command(CLI::App& parent);
 
 /// Integer option >= min, with a plain message otherwise.
 CLI::Validator at_least(long long min, long long max = std::numeric_limits<int>::max());

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
       hvsa::cli::add_simplify_command(app),
       hvsa::cli::add_distance_command(app),
       hvsa::cli::add_render_command(app),
+      hvsa::cli::add_export_step_command(app),
   };
 
   // CLI11 reports an unknown command as "A subcommand is required".

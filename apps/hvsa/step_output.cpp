@@ -1,0 +1,42 @@
+#include "step_output.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "atomic_file.h"
+#include "hvsa/step.h"
+
+namespace hvsa::cli {
+
+nlohmann::json write_primitives_step(const std::string& path, const Mesh& mesh,
+                                     const std::vector<int>& triangle_labels,
+                                     const std::vector<Region>& regions, bool quiet) {
+  StepReport report;
+  write_file_atomically(path, step_text(mesh, triangle_labels, regions, &report));
+  nlohmann::json untrimmed = nlohmann::json::array();
+  double worst_area = 0;
+  double worst_tolerance = 0;
+  for (const StepFace& f : report.faces) {
+    if (!f.trimmed) {
+      untrimmed.push_back({{"region", f.region}, {"type", f.type}, {"problem", f.problem}});
+      if (!quiet)
+        std::fprintf(stderr, "hvsa: %s: face of region %d (%s) bounded by its parameter box: %s\n",
+                     path.c_str(), f.region, f.type.c_str(), f.problem.c_str());
+    } else if (f.region_area > 0) {
+      worst_area = std::max(worst_area, std::abs(f.area - f.region_area) / f.region_area);
+    }
+    worst_tolerance = std::max(worst_tolerance, f.edge_tolerance);
+  }
+  return {{"file", path},
+          {"faces", report.faces.size()},
+          {"trimmed", report.trimmed},
+          {"untrimmed", untrimmed},
+          {"shells", report.shells},
+          {"free_edges", report.free_edges},
+          {"valid", report.valid},
+          {"max_relative_area_error", worst_area},
+          {"max_edge_tolerance", worst_tolerance},
+          {"diagonal", report.diagonal}};
+}
+
+}  // namespace hvsa::cli

@@ -1,0 +1,417 @@
+// STEP export (include/hvsa/step.h, `hvsa approximate` and `hvsa
+// export-step`): the file read back with OpenCASCADE has one face per region
+// on the region's surface type, oriented outward, whose signed distance at
+// 1,000 points per face is the proxy's; BRepCheck accepts it; on closed CAD
+// parts every face is trimmed, its area within 2 % of its region's, and the
+// sewn shell has no free edge.
+#include <BRepCheck_Analyzer.hxx>
+#include <BRepTools.hxx>
+#include <BRep_Tool.hxx>
+#include <GeomAPI_ProjectPointOnSurf.hxx>
+#include <Geom_BSplineSurface.hxx>
+#include <Geom_ConicalSurface.hxx>
+#include <Geom_CylindricalSurface.hxx>
+#include <Geom_OffsetSurface.hxx>
+#include <Geom_Plane.hxx>
+#include <Geom_RectangularTrimmedSurface.hxx>
+#include <Geom_SphericalSurface.hxx>
+#include <Geom_ToroidalSurface.hxx>
+#include <STEPControl_Reader.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopoDS.hxx>
+#include <TopoDS_Face.hxx>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "hvsa/approximate.h"
+#include "hvsa/errors.h"
+#include "hvsa/io.h"
+#include "hvsa/step.h"
+#include "support/cad_generator.h"
+#include "support/cad_shapes.h"
+#include "support/cli_run.h"
+#include "support/meshes.h"
+#include "support/shapes.h"
+
+namespace hvsa {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path temp_file(const std::string& name) {
+  return fs::temp_directory_path() / ("hvsa_step_test_" + std::to_string(::getpid()) + "_" + name);
+}
+
+struct ReadBack {
+  StepReport report;
+  std::vector<TopoDS_Face> faces;  // file order
+  TopoDS_Shape shape;
+};
+
+ReadBack export_and_read(const Mesh& mesh, const std::vector<int>& labels, const std::vector<Region>& regions,
+                         const std::string& name) {
+  const fs::path path = temp_file(name + ".step");
+  ReadBack r;
+  r.report = write_step(mesh, labels, regions, path.string());
+  STEPControl_Reader reader;
+  EXPECT_EQ(reader.ReadFile(path.string().c_str()), IFSelect_RetDone);
+  reader.TransferRoots();
+  r.shape = reader.OneShape();
+  for (TopExp_Explorer e(r.shape, TopAbs_FACE); e.More(); e.Next()) r.faces.push_back(TopoDS::Face(e.Current()));
+  fs::remove(path);
+  return r;
+}
+
+Handle(Geom_Surface) basis(Handle(Geom_Surface) s) {
+  for (;;) {
+    if (auto t = Handle(Geom_RectangularTrimmedSurface)::DownCast(s)) s = t->BasisSurface();
+    else if (auto o = Handle(Geom_OffsetSurface)::DownCast(s); o && o->Offset() == 0) s = o->BasisSurface();
+    else return s;
+  }
+}
+
+bool has_type(const Handle(Geom_Surface)& s, ProxyType t) {
+  switch (t) {
+    case ProxyType::Plane: return s->IsKind(STANDARD_TYPE(Geom_Plane));
+    case ProxyType::Sphere: return s->IsKind(STANDARD_TYPE(Geom_SphericalSurface));
+    case ProxyType::Cylinder: return s->IsKind(STANDARD_TYPE(Geom_CylindricalSurface));
+    case ProxyType::Cone: return s->IsKind(STANDARD_TYPE(Geom_ConicalSurface));
+    case ProxyType::Torus: return s->IsKind(STANDARD_TYPE(Geom_ToroidalSurface));
+    case ProxyType::Blend: return s->IsKind(STANDARD_TYPE(Geom_BSplineSurface));
+  }
+  return false;
+}
+
+Eigen::Vector3d vec(const gp_XYZ& p) { return {p.X(), p.Y(), p.Z()}; }
+
+// Radius of curvature that bounds how far off the surface a sample may go
+// and keep its foot point.
+double local_radius(const Proxy& proxy, const Eigen::Vector3d& p, double diag) {
+  return std::visit(
+      [&](const auto& q) -> double {
+        using T = std::decay_t<decltype(q)>;
+        if constexpr (std::is_same_v<T, Plane>) return diag;
+        else if constexpr (std::is_same_v<T, Sphere>) return q.radius;
+        else if constexpr (std::is_same_v<T, Cylinder>) return q.radius;
+        else if constexpr (std::is_same_v<T, Cone>) {
+          const Eigen::Vector3d d = p - q.apex;
+          return (d - q.axis * q.axis.dot(d)).norm() / std::cos(q.half_angle);
+        } else if constexpr (std::is_same_v<T, Torus>) return std::min(q.minor_radius, q.major_radius);
+        else return q.radius;
+      },
+      proxy);
+}
+
+struct FaceCheck {
+  double max_error = 0;  // |STEP signed distance − proxy's|, over the diagonal
+  int samples = 0;
+};
+
+// 1,000 points per face: on the read-back surface within the face's
+// parameter bounds, moved off it along the face normal; the signed distance
+// (positive on the face-normal side) from the STEP surface, by projection,
+// against the proxy's, negated when its normal is flipped.
+FaceCheck check_distances(const TopoDS_Face& face, const Region& region, double diag, unsigned seed) {
+  FaceCheck out;
+  Handle(Geom_Surface) s = BRep_Tool::Surface(face);
+  const double sign_face = face.Orientation() == TopAbs_REVERSED ? -1 : 1;
+  double u0, u1, v0, v1;
+  BRepTools::UVBounds(face, u0, u1, v0, v1);
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(0, 1);
+  GeomAPI_ProjectPointOnSurf projector;
+  double su0, su1, sv0, sv1;
+  s->Bounds(su0, su1, sv0, sv1);
+  for (int i = 0; i < 1000; ++i) {
+    const double u = u0 + (u1 - u0) * unit(rng), v = v0 + (v1 - v0) * unit(rng);
+    gp_Pnt p;
+    gp_Vec du, dv;
+    s->D1(u, v, p, du, dv);
+    gp_Vec n = du.Crossed(dv);
+    if (n.Magnitude() < 1e-12) continue;
+    n.Normalize();
+    n *= sign_face;
+    const double r = local_radius(region.proxy, vec(p.XYZ()), diag);
+    const double delta = (2 * unit(rng) - 1) * std::min(0.25 * r, 0.02 * diag);
+    const gp_Pnt q = p.Translated(n * delta);
+    projector.Init(q, s, std::max(su0, u0 - (u1 - u0)), std::min(su1, u1 + (u1 - u0)),
+                   std::max(sv0, v0 - (v1 - v0)), std::min(sv1, v1 + (v1 - v0)));
+    if (!projector.IsDone() || projector.NbPoints() == 0) {
+      out.max_error = std::max(out.max_error, 1.0);
+      continue;
+    }
+    double pu, pv;
+    projector.LowerDistanceParameters(pu, pv);
+    gp_Pnt foot;
+    gp_Vec fu, fv;
+    s->D1(pu, pv, foot, fu, fv);
+    const gp_Vec fn = fu.Crossed(fv) * sign_face;
+    const double step = (gp_Vec(foot, q).Dot(fn) >= 0 ? 1 : -1) * projector.LowerDistance();
+    const double proxy = signed_distance(region.proxy, vec(q.XYZ())) * (region.normal_flipped ? -1 : 1);
+    out.max_error = std::max(out.max_error, std::abs(step - proxy) / diag);
+    ++out.samples;
+  }
+  return out;
+}
+
+// The share of a region's triangles whose normal agrees with the face's.
+double outward_agreement(const TopoDS_Face& face, const Mesh& mesh, const std::vector<int>& labels, int region) {
+  Handle(Geom_Surface) s = BRep_Tool::Surface(face);
+  const double sign_face = face.Orientation() == TopAbs_REVERSED ? -1 : 1;
+  int agree = 0, total = 0;
+  for (std::size_t t = 0; t < mesh.num_faces(); ++t) {
+    if (labels[t] != region) continue;
+    const auto& tri = mesh.triangles[t];
+    const Eigen::Vector3d a = mesh.positions[tri[0]], b = mesh.positions[tri[1]], c = mesh.positions[tri[2]];
+    const Eigen::Vector3d n = (b - a).cross(c - a), m = (a + b + c) / 3;
+    GeomAPI_ProjectPointOnSurf proj(gp_Pnt(m.x(), m.y(), m.z()), s);
+    if (!proj.IsDone() || proj.NbPoints() == 0) continue;
+    double u, v;
+    proj.LowerDistanceParameters(u, v);
+    gp_Pnt p;
+    gp_Vec du, dv;
+    s->D1(u, v, p, du, dv);
+    const gp_Vec fn = du.Crossed(dv) * sign_face;
+    agree += fn.X() * n.x() + fn.Y() * n.y() + fn.Z() * n.z() > 0;
+    ++total;
+    if (total >= 200) break;
+  }
+  return total ? double(agree) / total : 0.0;
+}
+
+struct Expectations {
+  double analytic_tolerance = 1e-9;  // × diagonal
+  double blend_tolerance = 1e-6;     // × diagonal
+  double min_trimmed = 1.0;          // share of faces
+  double area_tolerance = 0.02;      // relative, trimmed faces
+  bool closed = true;                // no free edge
+};
+
+// Everything the issue asks of one export.
+void check_export(const Mesh& mesh, const std::vector<int>& labels, const std::vector<Region>& regions,
+                  const std::string& name, const Expectations& want = {}) {
+  SCOPED_TRACE(name);
+  const ReadBack rb = export_and_read(mesh, labels, regions, name);
+  ASSERT_EQ(rb.faces.size(), regions.size()) << "one face per region";
+  ASSERT_EQ(rb.report.faces.size(), regions.size());
+  EXPECT_TRUE(BRepCheck_Analyzer(rb.shape).IsValid());
+  EXPECT_TRUE(rb.report.valid);
+  const double diag = bounding_box_diagonal(mesh);
+  std::size_t trimmed = 0;
+  for (std::size_t i = 0; i < rb.faces.size(); ++i) {
+    const StepFace& f = rb.report.faces[i];
+    const Region& region = regions[f.region];
+    SCOPED_TRACE("face " + std::to_string(i) + " region " + std::to_string(f.region) + " " + f.type);
+    const Handle(Geom_Surface) s = basis(BRep_Tool::Surface(rb.faces[i]));
+    EXPECT_TRUE(has_type(s, type_of(region.proxy))) << s->DynamicType()->Name();
+    const FaceCheck d = check_distances(rb.faces[i], region, diag, 17 + static_cast<unsigned>(i));
+    EXPECT_GE(d.samples, 990);
+    EXPECT_LE(d.max_error, type_of(region.proxy) == ProxyType::Blend ? want.blend_tolerance
+                                                                     : want.analytic_tolerance);
+    EXPECT_GT(outward_agreement(rb.faces[i], mesh, labels, f.region), 0.9) << "face normal not outward";
+    if (f.trimmed) {
+      ++trimmed;
+      EXPECT_NEAR(f.area, f.region_area, want.area_tolerance * f.region_area);
+    } else {
+      EXPECT_FALSE(f.problem.empty());
+    }
+  }
+  EXPECT_EQ(trimmed, rb.report.trimmed);
+  EXPECT_GE(double(trimmed), want.min_trimmed * double(regions.size()));
+  if (want.closed) {
+    EXPECT_EQ(rb.report.free_edges, 0u);
+  }
+}
+
+// A labelled CAD mesh with its exact patch surfaces as the regions.
+void ground_truth(const test::LabelledMesh& shape, std::vector<Region>& regions) {
+  regions.clear();
+  for (int p = 0; p < shape.num_patches(); ++p) {
+    Region r;
+    r.id = p;
+    r.proxy = shape.patch_proxy[p];
+    r.normal_flipped = shape.patch_orientation[p] < 0;
+    regions.push_back(r);
+  }
+}
+
+TEST(Step, GeneratedPartGroundTruth) {
+  // Planes, cylinders (a bore among them), cones, a concave torus fillet and
+  // a sphere; closed, genus 1 (the bore's cylinder is a band with a seam).
+  for (std::uint64_t seed : {1u, 2u}) {
+    const test::LabelledMesh part = test::random_cad_part(seed);
+    std::vector<Region> regions;
+    ground_truth(part, regions);
+    check_export(part.mesh, part.patch, regions, part.name);
+  }
+}
+
+TEST(Step, RoundedBoxGroundTruth) {
+  const test::LabelledMesh box = test::rounded_box(2.0, 1.5, 1.0, 0.2);
+  std::vector<Region> regions;
+  ground_truth(box, regions);
+  check_export(box.mesh, box.patch, regions, box.name);
+}
+
+TEST(Step, WrongRadiusOrFlipIsCaught) {
+  // The checks above fail on a plausible wrong export: a flipped normal, a
+  // wrong radius, a missing face.
+  const test::LabelledMesh rod = test::capped_cylinder(0.5, 2.0);
+  std::vector<Region> regions;
+  ground_truth(rod, regions);
+  const double diag = bounding_box_diagonal(rod.mesh);
+  const ReadBack good = export_and_read(rod.mesh, rod.patch, regions, "rod");
+  ASSERT_EQ(good.faces.size(), 3u);
+  for (std::size_t i = 0; i < good.faces.size(); ++i) {
+    const Region& r = regions[good.report.faces[i].region];
+    EXPECT_LE(check_distances(good.faces[i], r, diag, 1).max_error, 1e-9);
+    Region flipped = r;
+    flipped.normal_flipped = !flipped.normal_flipped;
+    EXPECT_GT(check_distances(good.faces[i], flipped, diag, 1).max_error, 1e-4);
+    EXPECT_LT(outward_agreement(TopoDS::Face(good.faces[i].Reversed()), rod.mesh, rod.patch,
+                                good.report.faces[i].region),
+              0.1);
+  }
+  for (std::size_t i = 0; i < good.faces.size(); ++i) {
+    Region r = regions[good.report.faces[i].region];
+    if (auto* c = std::get_if<Cylinder>(&r.proxy)) {
+      c->radius *= 1.001;
+      EXPECT_GT(check_distances(good.faces[i], r, diag, 1).max_error, 1e-5);
+    }
+  }
+}
+
+TEST(Step, FandiskApproximation) {
+  const std::string path = test::find_mesh("fandisk.off");
+  ASSERT_FALSE(path.empty()) << "fandisk.off not found in " << test::mesh_search_path();
+  const Mesh mesh = read_mesh(path);
+  Options opt;
+  opt.proxies = 24;
+  const Result result = approximate(mesh, opt);
+  // Fitted proxies leave the mesh at some distance: the faces' areas are
+  // measured, the analytic distances are still exact.
+  Expectations want;
+  want.min_trimmed = 0.95;
+  want.area_tolerance = 0.05;
+  check_export(mesh, result.labels, result.regions, "fandisk", want);
+}
+
+TEST(Step, BlendFilletIsAPipe) {
+  // The boss's fillet, without tori, is a rolling-ball blend: a B-spline
+  // pipe along its centre path, within 1e-6 of the diagonal of the proxy.
+  const test::LabelledMesh boss = test::filleted_boss();
+  Options opt;
+  opt.proxies = boss.num_patches();
+  const Result result = approximate(boss.mesh, opt);
+  bool has_blend = false;
+  for (const auto& r : result.regions) has_blend |= type_of(r.proxy) == ProxyType::Blend;
+  ASSERT_TRUE(has_blend);
+  Expectations want;
+  want.min_trimmed = 0.95;
+  want.area_tolerance = 0.05;
+  check_export(boss.mesh, result.labels, result.regions, "boss", want);
+}
+
+TEST(Step, DegenerateRegionsDoNotCrash) {
+  // A bowtie: two triangles meeting at one vertex, one region (its boundary
+  // touches itself), and a one-triangle region.
+  Mesh m;
+  m.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, -1, 0}, {1, 1, 0}};
+  m.triangles = {{0, 1, 2}, {0, 3, 4}, {1, 5, 2}};
+  std::vector<Region> regions(2);
+  regions[0].proxy = Plane{{0, 0, 0}, {0, 0, 1}};
+  regions[1].proxy = Plane{{0, 0, 0}, {0, 0, 1}};
+  regions[1].id = 1;
+  const ReadBack rb = export_and_read(m, {0, 0, 1}, regions, "bowtie");
+  EXPECT_EQ(rb.faces.size(), 2u);
+  for (const auto& f : rb.report.faces) EXPECT_TRUE(f.trimmed || !f.problem.empty());
+  EXPECT_THROW(write_step(m, {0, 0, 2}, regions, temp_file("bad.step").string()), InputError);
+  EXPECT_FALSE(fs::exists(temp_file("bad.step")));
+}
+
+// ---- the command line --------------------------------------------------
+
+class StepCli : public test::CliTest {
+ protected:
+  // The data section: the header holds the time of writing.
+  static std::string data_of(const fs::path& p) {
+    const std::string s = test::read_all(p);
+    const auto at = s.find("DATA;");
+    return at == std::string::npos ? "" : s.substr(at);
+  }
+  void approximate_part() {
+    const test::LabelledMesh part = test::capped_cylinder(0.5, 1.5);
+    test::write_off((dir_ / "part.off").string(), part.mesh);
+    const auto r = run("approximate " + (dir_ / "part.off").string() + " -k 3 -o " + (dir_ / "out").string() +
+                       " --error-samples 0 --quiet");
+    ASSERT_EQ(r.code, 0) << r.err;
+  }
+};
+
+TEST_F(StepCli, ApproximateWritesStepAndExportStepWritesTheSame) {
+  approximate_part();
+  const fs::path step = dir_ / "out" / "primitives.step";
+  ASSERT_TRUE(fs::exists(step));
+  const std::string first = data_of(step);
+  EXPECT_NE(first.find("CYLINDRICAL_SURFACE"), std::string::npos);
+  EXPECT_NE(first.find("PLANE"), std::string::npos);
+  fs::remove(step);
+  const auto r = run("export-step " + (dir_ / "out").string() + " --quiet");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(data_of(step), first);
+  // Without segmentation.ply, the mesh report.json names.
+  fs::remove(dir_ / "out" / "segmentation.ply");
+  fs::remove(step);
+  const auto r2 = run("export-step " + (dir_ / "out").string() + " --quiet");
+  ASSERT_EQ(r2.code, 0) << r2.err;
+  EXPECT_EQ(data_of(step), first);
+  const std::string report = test::read_all(dir_ / "out" / "report.json");
+  EXPECT_NE(report.find("\"step\""), std::string::npos);
+}
+
+TEST_F(StepCli, MissingFolderIsOneLineError) {
+  const auto r = run("export-step " + (dir_ / "nowhere").string());
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("nowhere"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "nowhere"));
+}
+
+TEST_F(StepCli, BrokenInputsAreOneLineErrorsAndNoFile) {
+  approximate_part();
+  const fs::path out = dir_ / "out";
+  const std::string proxies = test::read_all(out / "proxies.json");
+  fs::remove(out / "primitives.step");
+  struct Case {
+    std::string name, content, needle;
+  };
+  const std::string radius_key = "\"radius\":";
+  std::string bad_radius = proxies;
+  const auto at = bad_radius.find(radius_key);
+  ASSERT_NE(at, std::string::npos);
+  bad_radius.insert(at + radius_key.size(), " -");
+  for (const Case& c : {Case{"truncated", proxies.substr(0, proxies.size() / 2), "proxies.json"},
+                        Case{"negative radius", bad_radius, "proxies.json"},
+                        Case{"no proxies", "{}", "proxies.json"}}) {
+    SCOPED_TRACE(c.name);
+    std::ofstream(out / "proxies.json", std::ios::binary) << c.content;
+    const auto r = run("export-step " + out.string());
+    EXPECT_EQ(r.code, 1) << r.err;
+    EXPECT_NE(r.err.find(c.needle), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(fs::exists(out / "primitives.step"));
+  }
+  std::ofstream(out / "proxies.json", std::ios::binary) << proxies;
+  fs::remove(out / "labels.txt");
+  const auto r = run("export-step " + out.string());
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("labels.txt"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out / "primitives.step"));
+}
+
+}  // namespace
+}  // namespace hvsa
