@@ -13,7 +13,7 @@ nlohmann::json write_primitives_step(const std::string& path, const Mesh& mesh,
                                      const std::vector<Region>& regions, bool quiet) {
   StepReport report;
   write_file_atomically(path, step_text(mesh, triangle_labels, regions, &report));
-  nlohmann::json untrimmed = nlohmann::json::array();
+  nlohmann::json untrimmed = nlohmann::json::array(), faces = nlohmann::json::array();
   double worst_area = 0;
   double worst_tolerance = 0;
   for (const StepFace& f : report.faces) {
@@ -26,6 +26,14 @@ nlohmann::json write_primitives_step(const std::string& path, const Mesh& mesh,
       worst_area = std::max(worst_area, std::abs(f.area - f.region_area) / f.region_area);
     }
     worst_tolerance = std::max(worst_tolerance, f.edge_tolerance);
+    faces.push_back({{"region", f.region},
+                     {"type", f.type},
+                     {"trimmed", f.trimmed},
+                     {"valid", f.valid},
+                     {"area", f.area},
+                     {"region_area", f.region_area},
+                     {"edge_tolerance", f.edge_tolerance},
+                     {"approximation_error", f.approximation_error}});
   }
   return {{"file", path},
           {"faces", report.faces.size()},
@@ -36,7 +44,8 @@ nlohmann::json write_primitives_step(const std::string& path, const Mesh& mesh,
           {"valid", report.valid},
           {"max_relative_area_error", worst_area},
           {"max_edge_tolerance", worst_tolerance},
-          {"diagonal", report.diagonal}};
+          {"diagonal", report.diagonal},
+          {"face_list", faces}};
 }
 
 }  // namespace hvsa::cli

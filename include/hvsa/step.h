@@ -29,6 +29,10 @@ struct StepFace {
   double area = 0;           ///< of the B-rep face, on its surface
   double region_area = 0;    ///< of the region's triangles
   double edge_tolerance = 0; ///< largest tolerance of its edges
+  bool valid = false;        ///< BRepCheck_Analyzer accepts it (and its edges) in the shell
+  /// Distance bound of the surface from the proxy's (0 for the analytic
+  /// types; a blend's pipe is a B-spline approximation).
+  double approximation_error = 0;
 };
 
 struct StepReport {

@@ -11,6 +11,7 @@
 #include <TColStd_Array1OfReal.hxx>
 #include <TColgp_Array1OfPnt.hxx>
 #include <TColgp_Array1OfPnt2d.hxx>
+#include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
 #include <TopoDS_Edge.hxx>
 #include <TopoDS_Vertex.hxx>
@@ -70,8 +71,8 @@ struct UvLoop {
 
 class FaceBuilder {
  public:
-  FaceBuilder(const Mesh& mesh, const FramedSurface& s, double diagonal)
-      : mesh_(mesh), s_(s), floor_(1e-7 * diagonal) {}
+  FaceBuilder(const Mesh& mesh, const FramedSurface& s, double diagonal, SharedTopology& shared)
+      : mesh_(mesh), s_(s), floor_(1e-7 * diagonal), shared_(shared) {}
 
   // The loop's parameters, unwrapped along it from its first vertex, which
   // goes within half a period of (u_ref, v_ref).
@@ -123,17 +124,25 @@ class FaceBuilder {
   }
 
   TopoDS_Vertex vertex(int id) {
-    auto it = vertices_.find(id);
-    if (it != vertices_.end()) return it->second;
+    auto it = shared_.vertices.find(id);
+    if (it != shared_.vertices.end()) return it->second;
     TopoDS_Vertex v;
     builder_.MakeVertex(v, pnt(mesh_.positions[id]), floor_);
-    vertices_.emplace(id, v);
+    shared_.vertices.emplace(id, v);
     return v;
   }
 
   // A degree-1 edge through the chain's points, its pcurve through their
-  // parameters, both parametrised by chord length.
-  TopoDS_Edge chain_edge(const UvChain& c) {
+  // parameters, both parametrised by chord length; the region across adds
+  // its own pcurve to the same edge, used reversed.
+  TopoDS_Edge chain_edge(UvChain c) {
+    std::vector<int> reversed_ids(c.ids.rbegin(), c.ids.rend());
+    const bool reversed = reversed_ids < c.ids;
+    if (reversed) {
+      c.ids = reversed_ids;
+      std::reverse(c.xyz.begin(), c.xyz.end());
+      std::reverse(c.uv.begin(), c.uv.end());
+    }
     std::vector<gp_Pnt> p;
     std::vector<gp_Pnt2d> q;
     std::vector<double> t;
@@ -147,7 +156,18 @@ class FaceBuilder {
       p.push_back(c.xyz[i]), q.push_back(c.uv[i]);
     }
     if (p.size() < 2) throw Standard_Failure("a boundary chain of zero length");
-    return edge(p, q, {}, t, vertex(c.ids.front()), vertex(c.ids.back()));
+    auto it = shared_.edges.find(c.ids);
+    TopoDS_Edge e;
+    if (it == shared_.edges.end()) {
+      e = edge(p, q, {}, t, vertex(c.ids.front()), vertex(c.ids.back()));
+      shared_.edges[c.ids] = {e, t, BRep_Tool::Tolerance(e)};
+    } else {
+      SharedTopology::Edge& se = it->second;
+      if (se.knots.size() != t.size()) throw Standard_Failure("a shared chain differs from its neighbour's");
+      e = se.edge;
+      add_pcurve(e, p, q, se.knots, se.tolerance);
+    }
+    return reversed ? TopoDS::Edge(e.Reversed()) : e;
   }
 
   // The seam edge from vertex a to b of a band: a straight pcurve (ua, va) ->
@@ -180,9 +200,10 @@ class FaceBuilder {
       builder_.Add(f, w);
     }
     // Vertices as tolerant as their edges.
-    for (auto& [id, v] : vertices_) {
-      auto it = vertex_tol_.find(id);
-      if (it != vertex_tol_.end()) builder_.UpdateVertex(v, it->second);
+    for (auto& [id, v] : shared_.vertices) {
+      auto it = shared_.vertex_tolerance.find(id);
+      if (it != shared_.vertex_tolerance.end() && it->second > BRep_Tool::Tolerance(v))
+        builder_.UpdateVertex(v, it->second);
     }
     return f;
   }
@@ -207,19 +228,8 @@ class FaceBuilder {
     }
     Handle(Geom_BSplineCurve) c3 = new Geom_BSplineCurve(poles, knots, mults, 1);
     Handle(Geom2d_BSplineCurve) c2 = new Geom2d_BSplineCurve(poles2, knots, mults, 1);
-    // The edge's tolerance covers the distance between its 3D polyline and
-    // the surface along the pcurve (the mesh's deviation from the proxy).
-    double dev = 0;
-    auto deviation = [&](const std::vector<gp_Pnt2d>& uv) {
-      for (int i = 0; i + 1 < n; ++i)
-        for (double s : {0.0, 0.25, 0.5, 0.75, 1.0}) {
-          const gp_Pnt a(p[i].XYZ() * (1 - s) + p[i + 1].XYZ() * s);
-          const gp_Pnt2d b(uv[i].XY() * (1 - s) + uv[i + 1].XY() * s);
-          dev = std::max(dev, a.Distance(s_.surface->Value(b.X(), b.Y())));
-        }
-    };
-    deviation(q);
-    if (!q_reversed.empty()) deviation(q_reversed);
+    double dev = deviation(p, q);
+    if (!q_reversed.empty()) dev = std::max(dev, deviation(p, q_reversed));
     const double tol = std::max(1.5 * dev, floor_);
     TopoDS_Edge e;
     builder_.MakeEdge(e, c3, tol);
@@ -232,27 +242,66 @@ class FaceBuilder {
       builder_.UpdateEdge(e, c2, c2r, s_.surface, TopLoc_Location(), tol);
     }
     builder_.Range(e, t.front(), t.back());
-    for (const TopoDS_Vertex* v : {&v0, &v1})
-      for (auto& [id, vv] : vertices_)
-        if (vv.IsSame(*v)) vertex_tol_[id] = std::max(vertex_tol_[id], tol * 1.01);
-    max_tol_ = std::max(max_tol_, tol);
+    note_tolerance(e, tol);
     return e;
+  }
+
+  // The second region's pcurve on an edge the first one made.
+  void add_pcurve(const TopoDS_Edge& e, const std::vector<gp_Pnt>& p, const std::vector<gp_Pnt2d>& q,
+                  const std::vector<double>& t, double& tolerance) {
+    const int n = static_cast<int>(q.size());
+    TColgp_Array1OfPnt2d poles2(1, n);
+    TColStd_Array1OfReal knots(1, n);
+    TColStd_Array1OfInteger mults(1, n);
+    for (int i = 0; i < n; ++i) {
+      poles2.SetValue(i + 1, q[i]);
+      knots.SetValue(i + 1, t[i]);
+      mults.SetValue(i + 1, (i == 0 || i == n - 1) ? 2 : 1);
+    }
+    Handle(Geom2d_BSplineCurve) c2 = new Geom2d_BSplineCurve(poles2, knots, mults, 1);
+    tolerance = std::max(tolerance, std::max(1.5 * deviation(p, q), floor_));
+    builder_.UpdateEdge(e, c2, s_.surface, TopLoc_Location(), tolerance);
+    builder_.Range(e, t.front(), t.back());
+    note_tolerance(e, tolerance);
+  }
+
+  // The distance between the 3D polyline and the surface along the pcurve
+  // (the mesh's deviation from the proxy), which the edge's tolerance covers.
+  double deviation(const std::vector<gp_Pnt>& p, const std::vector<gp_Pnt2d>& uv) const {
+    double dev = 0;
+    for (std::size_t i = 0; i + 1 < p.size(); ++i)
+      for (double s : {0.0, 0.25, 0.5, 0.75, 1.0}) {
+        const gp_Pnt a(p[i].XYZ() * (1 - s) + p[i + 1].XYZ() * s);
+        const gp_Pnt2d b(uv[i].XY() * (1 - s) + uv[i + 1].XY() * s);
+        dev = std::max(dev, a.Distance(s_.surface->Value(b.X(), b.Y())));
+      }
+    return dev;
+  }
+
+  void note_tolerance(const TopoDS_Edge& e, double tol) {
+    for (TopExp_Explorer x(e, TopAbs_VERTEX); x.More(); x.Next())
+      for (auto& [id, v] : shared_.vertices)
+        if (v.IsSame(x.Current())) {
+          double& vt = shared_.vertex_tolerance[id];
+          vt = std::max(vt, tol * 1.01);
+        }
+    max_tol_ = std::max(max_tol_, tol);
   }
 
   const Mesh& mesh_;
   const FramedSurface& s_;
   double floor_;
+  SharedTopology& shared_;
   BRep_Builder builder_;
   std::map<int, gp_Pnt2d> uv_cache_;
-  std::map<int, TopoDS_Vertex> vertices_;
-  std::map<int, double> vertex_tol_;
   double max_tol_ = 0;
 };
 
 // Trims by the loops; throws Standard_Failure (with the reason) when it cannot.
 RegionFace trimmed_face(const Mesh& mesh, const FramedSurface& s, const RegionBoundary& boundary,
-                        double u_ref, double v_ref, int outward, double diagonal) {
-  FaceBuilder fb(mesh, s, diagonal);
+                        double u_ref, double v_ref, int outward, double diagonal,
+                        SharedTopology& shared) {
+  FaceBuilder fb(mesh, s, diagonal, shared);
   std::vector<UvLoop> loops;
   for (const Loop& loop : boundary.loops) loops.push_back(fb.project(loop, u_ref, v_ref));
   // Region on the left of its loops seen from its outward normal: on the
@@ -339,7 +388,8 @@ RegionFace trimmed_face(const Mesh& mesh, const FramedSurface& s, const RegionBo
 }  // namespace
 
 RegionFace region_face(const Mesh& mesh, const FramedSurface& s, const RegionBoundary& boundary,
-                       const std::vector<int>& vertices, int outward, double diagonal) {
+                       const std::vector<int>& vertices, int outward, double diagonal,
+                       SharedTopology& shared) {
   // The region's centre in parameters: where unwrapping starts.
   std::vector<double> us, vs;
   std::vector<gp_Pnt2d> raw;
@@ -351,7 +401,7 @@ RegionFace region_face(const Mesh& mesh, const FramedSurface& s, const RegionBou
   std::string problem = boundary.problem;
   if (problem.empty()) {
     try {
-      RegionFace f = trimmed_face(mesh, s, boundary, u_ref, v_ref, outward, diagonal);
+      RegionFace f = trimmed_face(mesh, s, boundary, u_ref, v_ref, outward, diagonal, shared);
       if (outward < 0) f.face.Reverse();
       return f;
     } catch (const Standard_Failure& e) {

@@ -2,7 +2,10 @@
 // loops projected to the surface's parameters and unwrapped across seams;
 // bounded by the region's parameter box where trimming is not possible.
 #pragma once
+#include <TopoDS_Edge.hxx>
 #include <TopoDS_Face.hxx>
+#include <TopoDS_Vertex.hxx>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -11,6 +14,19 @@
 #include "step_surface.h"
 
 namespace hvsa::step_export {
+
+/// The edges and vertices of all faces: a chain two regions share is one
+/// edge with a pcurve on each face's surface, so the faces meet exactly.
+struct SharedTopology {
+  struct Edge {
+    TopoDS_Edge edge;
+    std::vector<double> knots;  ///< chord length at each point kept
+    double tolerance = 0;
+  };
+  std::map<std::vector<int>, Edge> edges;  ///< by the chain's vertices, smaller direction first
+  std::map<int, TopoDS_Vertex> vertices;   ///< by mesh vertex id
+  std::map<int, double> vertex_tolerance;
+};
 
 struct RegionFace {
   TopoDS_Face face;
@@ -23,6 +39,7 @@ struct RegionFace {
 /// (∂u × ∂v), −1 when opposite; the face is reversed then. `vertices` are
 /// the region's mesh vertex ids (for the parameter box).
 RegionFace region_face(const Mesh& mesh, const FramedSurface& surface, const RegionBoundary& boundary,
-                       const std::vector<int>& vertices, int outward, double diagonal);
+                       const std::vector<int>& vertices, int outward, double diagonal,
+                       SharedTopology& shared);
 
 }  // namespace hvsa::step_export

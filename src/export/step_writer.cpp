@@ -16,6 +16,9 @@
 #include <TopoDS_Compound.hxx>
 #include <TopoDS_Shell.hxx>
 #include <cstdio>
+#include <cstdlib>
+#include <BRepCheck_Result.hxx>
+#include <BRepCheck_ListOfStatus.hxx>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
@@ -102,6 +105,7 @@ std::string step_text(const Mesh& mesh, const std::vector<int>& triangle_labels,
   const std::vector<RegionBoundary> boundaries = region_boundaries(mesh, triangle_labels, k);
 
   std::vector<TopoDS_Face> faces(k);
+  SharedTopology shared;
   std::vector<StepFace> info(k);
   for (int r = 0; r < k; ++r) {
     StepFace& f = info[r];
@@ -122,8 +126,9 @@ std::string step_text(const Mesh& mesh, const std::vector<int>& triangle_labels,
     for (int v : vertices) points.push_back(mesh.positions[v]);
     try {
       const FramedSurface s = framed_surface(regions[r].proxy, points, options.blend_tolerance * diag);
+      f.approximation_error = s.approximation_error;
       const int outward = outward_sign(mesh, triangles[r], regions[r], s);
-      RegionFace rf = region_face(mesh, s, boundaries[r], vertices, outward, diag);
+      RegionFace rf = region_face(mesh, s, boundaries[r], vertices, outward, diag, shared);
       faces[r] = rf.face;
       f.trimmed = rf.trimmed;
       f.problem = rf.problem;
@@ -192,8 +197,29 @@ std::string step_text(const Mesh& mesh, const std::vector<int>& triangle_labels,
     if (face_shell[r] < 0) report.faces.push_back(info[r]);  // not in the file
   report.shells = shells.size();
   const TopoDS_Shape shape = shells.size() == 1 ? TopoDS_Shape(shells[0]) : TopoDS_Shape(compound);
-  report.valid = !shells.empty() && BRepCheck_Analyzer(shape).IsValid();
+  const BRepCheck_Analyzer analyzer(shape);
+  report.valid = !shells.empty() && analyzer.IsValid();
   for (auto& f : report.faces) {
+    f.valid = !sewn_face[f.region].IsNull() && analyzer.IsValid(sewn_face[f.region]);
+    if (f.valid)
+      for (TopExp_Explorer e(sewn_face[f.region], TopAbs_EDGE); e.More(); e.Next())
+        f.valid = f.valid && analyzer.IsValid(e.Current());
+    if (!f.valid && std::getenv("HVSA_STEP_DEBUG")) {  // DEBUG
+      auto dump = [&](const TopoDS_Shape& sh, const char* what) {
+        if (analyzer.Result(sh).IsNull()) return;
+        for (const auto& st : analyzer.Result(sh)->Status()) if (st != BRepCheck_NoError) { std::fprintf(stderr, "region %d %s status %d\n", f.region, what, int(st)); }
+        for (TopExp_Explorer x(sewn_face[f.region], TopAbs_FACE); x.More(); x.Next()) {
+          analyzer.Result(sh)->InitContextIterator();
+          for (; analyzer.Result(sh)->MoreShapeInContext(); analyzer.Result(sh)->NextShapeInContext())
+            for (const auto& st : analyzer.Result(sh)->StatusOnShape()) if (st != BRepCheck_NoError) std::fprintf(stderr, "region %d %s in-context status %d\n", f.region, what, int(st));
+          break;
+        }
+      };
+      dump(sewn_face[f.region], "face");
+      for (TopExp_Explorer e(sewn_face[f.region], TopAbs_EDGE); e.More(); e.Next()) dump(e.Current(), "edge");
+      for (TopExp_Explorer e(sewn_face[f.region], TopAbs_WIRE); e.More(); e.Next()) dump(e.Current(), "wire");
+      for (TopExp_Explorer e(sewn_face[f.region], TopAbs_VERTEX); e.More(); e.Next()) dump(e.Current(), "vertex");
+    }
     if (f.trimmed) ++report.trimmed;
     if (!sewn_face[f.region].IsNull()) {
       GProp_GProps props;
