@@ -43,6 +43,7 @@ struct StepReport {
   std::size_t shells = 0;
   bool valid = false;           ///< BRepCheck_Analyzer accepts the shape
   double diagonal = 0;          ///< of the mesh's bounding box
+  std::string sewing_problem;   ///< non-empty: sewing failed, the faces are written unsewn
 };
 
 /// The STEP text of the regions' faces. `triangle_labels` holds one region

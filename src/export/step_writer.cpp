@@ -16,9 +16,6 @@
 #include <TopoDS_Compound.hxx>
 #include <TopoDS_Shell.hxx>
 #include <cstdio>
-#include <cstdlib>
-#include <BRepCheck_Result.hxx>
-#include <BRepCheck_ListOfStatus.hxx>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
@@ -147,10 +144,23 @@ std::string step_text(const Mesh& mesh, const std::vector<int>& triangle_labels,
   for (const auto& f : faces)
     if (!f.IsNull()) sewing.Add(f), ++added;
   TopoDS_Shape sewn;
+  bool sewn_ok = false;
   if (added > 0) {
-    sewing.Perform();
-    sewn = sewing.SewedShape();
-    report.free_edges = static_cast<std::size_t>(sewing.NbFreeEdges());
+    try {
+      sewing.Perform();
+      sewn = sewing.SewedShape();
+      report.free_edges = static_cast<std::size_t>(sewing.NbFreeEdges());
+      sewn_ok = true;
+    } catch (const Standard_Failure& e) {
+      // The faces already share their common edges: keep them unsewn.
+      report.sewing_problem = e.GetMessageString();
+      BRep_Builder b;
+      TopoDS_Compound c;
+      b.MakeCompound(c);
+      for (const auto& f : faces)
+        if (!f.IsNull()) b.Add(c, f);
+      sewn = c;
+    }
   }
   // The faces in region order, shell by shell.
   BRep_Builder builder;
@@ -160,7 +170,11 @@ std::string step_text(const Mesh& mesh, const std::vector<int>& triangle_labels,
   std::vector<TopoDS_Face> sewn_face(k);
   for (int r = 0; r < k; ++r)
     if (!faces[r].IsNull())
-      sewn_face[r] = TopoDS::Face(sewing.IsModified(faces[r]) ? sewing.Modified(faces[r]) : faces[r]);
+      try {
+        sewn_face[r] = TopoDS::Face(sewn_ok && sewing.IsModified(faces[r]) ? sewing.Modified(faces[r]) : faces[r]);
+      } catch (const Standard_Failure&) {
+        sewn_face[r] = faces[r];
+      }
   if (!sewn.IsNull()) {
     int index = 0;
     for (TopExp_Explorer sh(sewn, TopAbs_SHELL); sh.More(); sh.Next(), ++index) {
@@ -200,30 +214,19 @@ std::string step_text(const Mesh& mesh, const std::vector<int>& triangle_labels,
   const BRepCheck_Analyzer analyzer(shape);
   report.valid = !shells.empty() && analyzer.IsValid();
   for (auto& f : report.faces) {
-    f.valid = !sewn_face[f.region].IsNull() && analyzer.IsValid(sewn_face[f.region]);
-    if (f.valid)
-      for (TopExp_Explorer e(sewn_face[f.region], TopAbs_EDGE); e.More(); e.Next())
-        f.valid = f.valid && analyzer.IsValid(e.Current());
-    if (!f.valid && std::getenv("HVSA_STEP_DEBUG")) {  // DEBUG
-      auto dump = [&](const TopoDS_Shape& sh, const char* what) {
-        if (analyzer.Result(sh).IsNull()) return;
-        for (const auto& st : analyzer.Result(sh)->Status()) if (st != BRepCheck_NoError) { std::fprintf(stderr, "region %d %s status %d\n", f.region, what, int(st)); }
-        for (TopExp_Explorer x(sewn_face[f.region], TopAbs_FACE); x.More(); x.Next()) {
-          analyzer.Result(sh)->InitContextIterator();
-          for (; analyzer.Result(sh)->MoreShapeInContext(); analyzer.Result(sh)->NextShapeInContext())
-            for (const auto& st : analyzer.Result(sh)->StatusOnShape()) if (st != BRepCheck_NoError) std::fprintf(stderr, "region %d %s in-context status %d\n", f.region, what, int(st));
-          break;
-        }
-      };
-      dump(sewn_face[f.region], "face");
-      for (TopExp_Explorer e(sewn_face[f.region], TopAbs_EDGE); e.More(); e.Next()) dump(e.Current(), "edge");
-      for (TopExp_Explorer e(sewn_face[f.region], TopAbs_WIRE); e.More(); e.Next()) dump(e.Current(), "wire");
-      for (TopExp_Explorer e(sewn_face[f.region], TopAbs_VERTEX); e.More(); e.Next()) dump(e.Current(), "vertex");
+    try {  // Standard_NoSuchObject for a face the shape does not hold
+      f.valid = !sewn_face[f.region].IsNull() && analyzer.IsValid(sewn_face[f.region]);
+      if (f.valid)
+        for (TopExp_Explorer e(sewn_face[f.region], TopAbs_EDGE); e.More(); e.Next())
+          f.valid = f.valid && analyzer.IsValid(e.Current());
+    } catch (const Standard_Failure&) {
+      f.valid = false;
     }
     if (f.trimmed) ++report.trimmed;
     if (!sewn_face[f.region].IsNull()) {
       GProp_GProps props;
-      BRepGProp::SurfaceProperties(sewn_face[f.region], props);
+      // The adaptive integration: the fixed Gauss rule is off by percents on pipes.
+      BRepGProp::SurfaceProperties(sewn_face[f.region], props, 1e-6);
       f.area = props.Mass();
     }
   }

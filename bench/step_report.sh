@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# STEP export figures (bench/RESULTS.md, "STEP export"): runs `hvsa
+# approximate` on the CAD meshes and prints, per mesh, the faces trimmed by
+# their region's boundary, the relative area errors of the trimmed faces
+# (B-rep face against region), the free edges after sewing and BRepCheck's
+# verdict, from report.json's "step" section.
+# Usage: bench/step_report.sh [BUILD_DIR]   (default build/release)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${1:-build/release}
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+run() {  # name mesh k [options...]
+  local name=$1 mesh=$2 k=$3
+  shift 3
+  if [ ! -f "$mesh" ]; then echo "| $name | (missing: $mesh) |"; return; fi
+  "$build/hvsa" approximate "$mesh" -k "$k" -o "$out/$name" --error-samples 0 --quiet "$@"
+  python3 - "$out/$name/report.json" "$name" "$k" "$*" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))["step"]
+faces = s["face_list"]
+errs = sorted(abs(f["area"] - f["region_area"]) / f["region_area"] for f in faces if f["trimmed"] and f["region_area"] > 0)
+within = sum(e <= 0.02 for e in errs)
+types = {}
+for f in faces: types[f["type"]] = types.get(f["type"], 0) + 1
+blend_err = max([f["approximation_error"] / s["diagonal"] for f in faces if f["type"] == "blend"] or [0])
+print(f"| {sys.argv[2]} -k {sys.argv[3]} {sys.argv[4]} | {s['faces']} | {s['trimmed']} ({100*s['trimmed']/s['faces']:.0f} %) "
+      f"| {within}/{len(errs)} | {100*(errs[len(errs)//2] if errs else 0):.2f} % | {100*(errs[-1] if errs else 0):.2f} % "
+      f"| {s['free_edges']} | {s['shells']} | {s['valid']} | {s['max_edge_tolerance']/s['diagonal']:.1e} | {blend_err:.1e} "
+      f"| {', '.join(f'{v} {k}' for k, v in sorted(types.items()))} |")
+for f in s["untrimmed"]: print(f"|   untrimmed: region {f['region']} {f['type']}: {f['problem']} |", file=sys.stderr)
+PY
+}
+echo "| mesh | faces | trimmed | area within 2 % | median area error | max area error | free edges | shells | BRepCheck | max edge tol / diag | blend pipe error / diag | types |"
+echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
+run fandisk data/cgal/data/meshes/fandisk.off 24
+run fandisk-all data/cgal/data/meshes/fandisk.off 24 --primitives plane,sphere,cylinder,cone,torus,blend
+run shark data/cgal/data/meshes/mech-holes-shark.off 30
+run shark-all data/cgal/data/meshes/mech-holes-shark.off 30 --primitives plane,sphere,cylinder,cone,torus,blend
+run rocker-arm ../shared/data/meshes/rocker-arm.off 30
