@@ -7,6 +7,7 @@ cd "$(dirname "$0")/.."
 packages=(build-essential cmake libcgal-dev libcgal-demo libeigen3-dev libcli11-dev
           nlohmann-json3-dev libgtest-dev libbenchmark-dev libtbb-dev libgmp-dev libmpfr-dev
           libboost-dev libosmesa6-dev libpng-dev
+          libocct-data-exchange-dev  # OpenCASCADE 7.6 for the STEP export (hvsa_step); pulls in the modeling toolkits
           time  # /usr/bin/time -v for bench/run_scale.sh
           clang-14 libclang-rt-14-dev llvm-14)  # the last three for scripts/fuzz.sh (libFuzzer is in libclang-rt)
 missing=()
