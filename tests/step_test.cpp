@@ -185,7 +185,7 @@ double outward_agreement(const TopoDS_Face& face, const Mesh& mesh, const std::v
 
 struct Expectations {
   double analytic_tolerance = 1e-9;  // × diagonal
-  double blend_tolerance = 1e-6;     // × diagonal
+  double blend_tolerance = 1e-7;     // × diagonal (measured: 1.5e-8 on the blend strip)
   double min_trimmed = 1.0;          // share of faces
   double area_tolerance = 0.02;      // relative, every trimmed face
   double area_share = 1.0;           // share of trimmed faces within 2 %
@@ -203,6 +203,7 @@ void check_export(const Mesh& mesh, const std::vector<int>& labels, const std::v
   EXPECT_TRUE(rb.report.valid);
   const double diag = bounding_box_diagonal(mesh);
   std::size_t trimmed = 0, within = 0;
+  double analytic_error = 0, blend_error = 0;
   for (std::size_t i = 0; i < rb.faces.size(); ++i) {
     const StepFace& f = rb.report.faces[i];
     const Region& region = regions[f.region];
@@ -216,6 +217,8 @@ void check_export(const Mesh& mesh, const std::vector<int>& labels, const std::v
     if (f.trimmed || type_of(region.proxy) != ProxyType::Blend) {
       const FaceCheck d = check_distances(rb.faces[i], region, diag, 17 + static_cast<unsigned>(i));
       EXPECT_GE(d.samples, 990);
+      double& worst = type_of(region.proxy) == ProxyType::Blend ? blend_error : analytic_error;
+      worst = std::max(worst, d.max_error);
       EXPECT_LE(d.max_error, type_of(region.proxy) == ProxyType::Blend ? want.blend_tolerance
                                                                        : want.analytic_tolerance);
     }
@@ -231,8 +234,9 @@ void check_export(const Mesh& mesh, const std::vector<int>& labels, const std::v
   EXPECT_EQ(trimmed, rb.report.trimmed);
   EXPECT_GE(double(within), want.area_share * double(trimmed)) << "faces within 2 % of their region's area";
   std::printf("[ figures  ] %s: %zu faces, %zu trimmed, %zu of them within 2 %% of their region's area, "
-              "%zu free edges, %zu shells\n",
-              name.c_str(), rb.faces.size(), trimmed, within, rb.report.free_edges, rb.report.shells);
+              "%zu free edges, %zu shells; distance error / diagonal: analytic %.1e, blend %.1e\n",
+              name.c_str(), rb.faces.size(), trimmed, within, rb.report.free_edges, rb.report.shells,
+              analytic_error, blend_error);
   EXPECT_GE(double(trimmed), want.min_trimmed * double(regions.size()));
   if (want.closed) {
     EXPECT_EQ(rb.report.free_edges, 0u);
@@ -308,12 +312,10 @@ TEST(Step, FandiskApproximation) {
   for (const auto& r : result.regions) has_blend |= type_of(r.proxy) == ProxyType::Blend;
   EXPECT_TRUE(has_blend);
   // Fitted proxies leave the mesh at some distance: a face's area on its
-  // proxy differs from its region's (one sphere by 9 %); the distances are
-  // still exact.
+  // proxy differs from its region's by about −E/(2A) under L2,1 (1.3 % at
+  // most here); the distances are still exact.
   Expectations want;
   want.min_trimmed = 0.95;
-  want.area_tolerance = 0.10;
-  want.area_share = 0.9;
   check_export(mesh, result.labels, result.regions, "fandisk", want);
 }
 
@@ -325,13 +327,11 @@ TEST(Step, GeneratedPartApproximation) {
   const Result result = approximate(part.mesh, opt);
   Expectations want;
   want.min_trimmed = 0.95;
-  want.area_tolerance = 0.10;
-  want.area_share = 0.9;
   check_export(part.mesh, result.labels, result.regions, part.name, want);
 }
 
 // A rolling-ball blend around a curved path (one quadratic span), the mesh
-// on its exact surface: the pipe is a B-spline within 1e-6 of the diagonal.
+// on its exact surface: the pipe is a B-spline within 1e-7 of the diagonal.
 TEST(Step, BlendStripIsATrimmedPipe) {
   Blend blend;
   blend.control = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0.3}};
