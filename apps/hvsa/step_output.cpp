@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 #include "atomic_file.h"
 #include "hvsa/step.h"
@@ -35,7 +36,8 @@ nlohmann::json write_primitives_step(const std::string& path, const Mesh& mesh,
                      {"edge_tolerance", f.edge_tolerance},
                      {"approximation_error", f.approximation_error}});
   }
-  return {{"file", path},
+  // The name only: report.json is the same wherever the directory is.
+  return {{"file", std::filesystem::path(path).filename().string()},
           {"faces", report.faces.size()},
           {"trimmed", report.trimmed},
           {"untrimmed", untrimmed},

@@ -66,7 +66,7 @@ FramedSurface analytic(const Plane& p, const std::vector<Eigen::Vector3d>& point
   return s;
 }
 
-FramedSurface analytic(const Sphere& p, const std::vector<Eigen::Vector3d>& points) {
+FramedSurface analytic(const Sphere& p, const std::vector<Eigen::Vector3d>& points, int variant) {
   // The region's mean direction on the equator, at u = π; the poles 90° away.
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
@@ -94,6 +94,7 @@ FramedSurface analytic(const Sphere& p, const std::vector<Eigen::Vector3d>& poin
     if (!z.allFinite()) z = Eigen::Vector3d::UnitZ();
     x = seam_direction(p.center, z, points);
   }
+  if (variant == 1) z = x.cross(z).normalized();
   const gp_Sphere sphere(frame(p.center, z, x), p.radius);
   FramedSurface s;
   s.surface = new Geom_SphericalSurface(sphere);
@@ -247,11 +248,12 @@ FramedSurface pipe(const Blend& b, const std::vector<Eigen::Vector3d>& points, d
 }  // namespace
 
 FramedSurface framed_surface(const Proxy& proxy, const std::vector<Eigen::Vector3d>& points,
-                             double tolerance) {
+                             double tolerance, int variant) {
   return std::visit(
       [&](const auto& p) -> FramedSurface {
         using T = std::decay_t<decltype(p)>;
         if constexpr (std::is_same_v<T, Blend>) return pipe(p, points, tolerance);
+        else if constexpr (std::is_same_v<T, Sphere>) return analytic(p, points, variant);
         else return analytic(p, points);
       },
       proxy);

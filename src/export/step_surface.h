@@ -28,9 +28,10 @@ struct FramedSurface {
 
 /// The surface of `proxy` for a region whose boundary and vertices are
 /// `points` (seams are put on the far side of them). `tolerance` bounds a
-/// blend pipe's approximation. Throws std::runtime_error when OpenCASCADE
-/// cannot make it.
+/// blend pipe's approximation. `variant` 1 turns a sphere's poles by 90°
+/// about the region's centre direction (a second try when a pole falls in
+/// the region). Throws std::runtime_error when OpenCASCADE cannot make it.
 FramedSurface framed_surface(const Proxy& proxy, const std::vector<Eigen::Vector3d>& points,
-                             double tolerance);
+                             double tolerance, int variant = 0);
 
 }  // namespace hvsa::step_export

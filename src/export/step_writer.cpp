@@ -122,10 +122,17 @@ std::string step_text(const Mesh& mesh, const std::vector<int>& triangle_labels,
     std::vector<Eigen::Vector3d> points;
     for (int v : vertices) points.push_back(mesh.positions[v]);
     try {
-      const FramedSurface s = framed_surface(regions[r].proxy, points, options.blend_tolerance * diag);
-      f.approximation_error = s.approximation_error;
-      const int outward = outward_sign(mesh, triangles[r], regions[r], s);
-      RegionFace rf = region_face(mesh, s, boundaries[r], vertices, outward, diag, shared);
+      // A sphere gets a second frame when a pole falls inside its region.
+      const int variants = type_of(regions[r].proxy) == ProxyType::Sphere ? 2 : 1;
+      RegionFace rf;
+      for (int variant = 0; variant < variants && !rf.trimmed; ++variant) {
+        const FramedSurface s =
+            framed_surface(regions[r].proxy, points, options.blend_tolerance * diag, variant);
+        f.approximation_error = s.approximation_error;
+        const int outward = outward_sign(mesh, triangles[r], regions[r], s);
+        RegionFace attempt = region_face(mesh, s, boundaries[r], vertices, outward, diag, shared);
+        if (variant == 0 || attempt.trimmed) rf = attempt;
+      }
       faces[r] = rf.face;
       f.trimmed = rf.trimmed;
       f.problem = rf.problem;
