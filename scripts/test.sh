@@ -16,7 +16,9 @@ cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-g1 -
 cmake --build build/asan -j "$jobs"
 # The real-mesh hybrid runs (label "slow") take minutes under the sanitizers
 # and reach no code the other tests do not; the Release run has them.
+# OpenCASCADE's STEP translator (hvsa_step) keeps objects past exit: suppressed.
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  LSAN_OPTIONS=suppressions="$PWD/scripts/lsan_occt.supp" \
   ctest --test-dir build/asan --output-on-failure -j "$jobs" -LE slow
 # 12 s per harness keeps the CI run under 30 minutes; long runs: docs/fuzzing.md.
 echo "== Fuzz smoke run (libFuzzer, 12 s per harness; docs/fuzzing.md)" >&2

@@ -225,8 +225,10 @@ void write_outputs(const ApproximateArgs& a, const hvsa::Options& opt, const hvs
   }
 
   nlohmann::json report = approximate_report(a, opt, mesh, result, derived, read_seconds);
+  const auto step_start = Clock::now();
   report["step"] = hvsa::cli::write_primitives_step((fs::path(a.outdir) / hvsa::cli::kStepFile).string(),
                                                     mesh, result.labels, result.regions, a.quiet);
+  report["seconds"]["step"] = since(step_start);
   report["seconds"]["write"] = since(write_start);
   report["seconds"]["total"] = since(start);
   hvsa::cli::write_json((fs::path(a.outdir) / "report.json").string(), report);
