@@ -102,7 +102,8 @@ add_library(hvsa_step STATIC
   src/export/step_face.cpp
   src/export/step_writer.cpp
 )
-target_include_directories(hvsa_step PRIVATE ${PROJECT_SOURCE_DIR}/src ${OpenCASCADE_INCLUDE_DIR})
+target_include_directories(hvsa_step PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(hvsa_step SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 target_link_libraries(hvsa_step PUBLIC hvsa PRIVATE
   TKernel TKMath TKG2d TKG3d TKGeomBase TKGeomAlgo TKBRep TKTopAlgo TKPrim TKShHealing
   TKXSBase TKSTEPBase TKSTEP)

@@ -88,5 +88,5 @@ add_dependencies(render_test hvsa_cli)
 hvsa_test(step_test)
 target_link_libraries(step_test PRIVATE hvsa_step TKernel TKMath TKG2d TKG3d TKGeomBase TKGeomAlgo TKBRep
                       TKTopAlgo TKXSBase TKSTEP)
-target_include_directories(step_test PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+target_include_directories(step_test SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 add_dependencies(step_test hvsa_cli)
