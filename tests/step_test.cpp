@@ -330,6 +330,24 @@ TEST(Step, GeneratedPartApproximation) {
   check_export(part.mesh, result.labels, result.regions, part.name, want);
 }
 
+TEST(Step, GeneratedPartDefaultTypes) {
+  // Without tori the boss's fillet takes a sphere (here; 3 % smaller on it
+  // than its region: the fit's error) or a blend, whose path running around
+  // the boss leaves that face bounded by its box (RingBlendIsBoundedByItsBox).
+  const test::LabelledMesh part = test::random_cad_part(3);
+  Options opt;
+  opt.proxies = part.num_patches();
+  const Result result = approximate(part.mesh, opt);
+  int blends = 0;
+  for (const auto& r : result.regions) blends += type_of(r.proxy) == ProxyType::Blend;
+  Expectations want;
+  want.min_trimmed = double(result.regions.size() - blends) / result.regions.size();
+  want.closed = blends == 0;
+  want.area_tolerance = 0.05;
+  want.area_share = 0.9;
+  check_export(part.mesh, result.labels, result.regions, part.name + " default types", want);
+}
+
 // A rolling-ball blend around a curved path (one quadratic span), the mesh
 // on its exact surface: the pipe is a B-spline within 1e-7 of the diagonal.
 TEST(Step, BlendStripIsATrimmedPipe) {
