@@ -95,19 +95,25 @@ target_compile_options(hvsa PRIVATE ${HVSA_WARNINGS})
 # ---- STEP export (hvsa_step) -------------------------------------------------
 # OpenCASCADE 7.6 (Debian: libocct-data-exchange-dev) is confined to this
 # library; the core library hvsa does not see it.
-find_package(OpenCASCADE REQUIRED NO_MODULE)
-add_library(hvsa_step STATIC
-  src/export/region_boundary.cpp
-  src/export/step_surface.cpp
-  src/export/step_face.cpp
-  src/export/step_writer.cpp
-)
-target_include_directories(hvsa_step PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_include_directories(hvsa_step SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
-target_link_libraries(hvsa_step PUBLIC hvsa PRIVATE
-  TKernel TKMath TKG2d TKG3d TKGeomBase TKGeomAlgo TKBRep TKTopAlgo TKPrim TKShHealing
-  TKXSBase TKSTEPBase TKSTEP)
-target_compile_options(hvsa_step PRIVATE ${HVSA_WARNINGS})
+option(HVSA_BUILD_STEP "Build hvsa_step, the STEP export (needs OpenCASCADE; the CLI links it)" ON)
+if(HVSA_BUILD_CLI AND NOT HVSA_BUILD_STEP)
+  message(FATAL_ERROR "HVSA_BUILD_CLI needs HVSA_BUILD_STEP (primitives.step, hvsa export-step)")
+endif()
+if(HVSA_BUILD_STEP)
+  find_package(OpenCASCADE REQUIRED NO_MODULE)
+  add_library(hvsa_step STATIC
+    src/export/region_boundary.cpp
+    src/export/step_surface.cpp
+    src/export/step_face.cpp
+    src/export/step_writer.cpp
+  )
+  target_include_directories(hvsa_step PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_include_directories(hvsa_step SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+  target_link_libraries(hvsa_step PUBLIC hvsa PRIVATE
+    TKernel TKMath TKG2d TKG3d TKGeomBase TKGeomAlgo TKBRep TKTopAlgo TKPrim TKShHealing
+    TKXSBase TKSTEPBase TKSTEP)
+  target_compile_options(hvsa_step PRIVATE ${HVSA_WARNINGS})
+endif()
 # ---- end of STEP export ------------------------------------------------------
 
 if(HVSA_BUILD_CLI)

@@ -85,8 +85,10 @@ target_include_directories(render_test PRIVATE ${PROJECT_SOURCE_DIR}/apps/hvsa $
 target_link_libraries(render_test PRIVATE ${OSMESA_LIBRARY} PNG::PNG)
 add_dependencies(render_test hvsa_cli)
 # STEP export: links hvsa_step and reads the files back with OpenCASCADE.
-hvsa_test(step_test)
-target_link_libraries(step_test PRIVATE hvsa_step TKernel TKMath TKG2d TKG3d TKGeomBase TKGeomAlgo TKBRep
-                      TKTopAlgo TKXSBase TKSTEP)
-target_include_directories(step_test SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
-add_dependencies(step_test hvsa_cli)
+if(TARGET hvsa_step)
+  hvsa_test(step_test)
+  target_link_libraries(step_test PRIVATE hvsa_step TKernel TKMath TKG2d TKG3d TKGeomBase TKGeomAlgo TKBRep
+                        TKTopAlgo TKXSBase TKSTEP)
+  target_include_directories(step_test SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+  add_dependencies(step_test hvsa_cli)
+endif()
