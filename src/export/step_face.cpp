@@ -1,7 +1,10 @@
 #include "step_face.h"
 
 #include <BRepBuilderAPI_MakeFace.hxx>
+#include <BRepCheck.hxx>
 #include <BRepCheck_Analyzer.hxx>
+#include <BRepCheck_Result.hxx>
+#include <sstream>
 #include <BRep_Builder.hxx>
 #include <BRep_Tool.hxx>
 #include <Geom2d_BSplineCurve.hxx>
@@ -297,6 +300,24 @@ class FaceBuilder {
   double max_tol_ = 0;
 };
 
+// The first problem BRepCheck finds on the face, its wires or its edges.
+std::string first_status(const BRepCheck_Analyzer& analyzer, const TopoDS_Face& face) {
+  for (TopAbs_ShapeEnum kind : {TopAbs_FACE, TopAbs_WIRE, TopAbs_EDGE, TopAbs_VERTEX})
+    for (TopExp_Explorer x(face, kind); x.More(); x.Next()) {
+      const Handle(BRepCheck_Result)& r = analyzer.Result(x.Current());
+      if (r.IsNull()) continue;
+      for (BRepCheck_Status status : r->Status())
+        if (status != BRepCheck_NoError) {
+          std::ostringstream name;
+          BRepCheck::Print(status, name);
+          std::string text = name.str();
+          while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+          return text;
+        }
+    }
+  return "in context";
+}
+
 // Trims by the loops; throws Standard_Failure (with the reason) when it cannot.
 RegionFace trimmed_face(const Mesh& mesh, const FramedSurface& s, const RegionBoundary& boundary,
                         double u_ref, double v_ref, int outward, double diagonal,
@@ -369,6 +390,11 @@ RegionFace trimmed_face(const Mesh& mesh, const FramedSurface& s, const RegionBo
     w.push_back(TopoDS::Edge(seam.Reversed()));
     for (int i : flat) {
       if (loops[i].area > 0) throw Standard_Failure("a hole loop runs anticlockwise");
+      // Inside the band's period [ua, ua + period], between the seam's two uses.
+      const double shift = unwrap(loops[i].chains.front().uv.front().X(), a.X() + 0.5 * s.u_period, s.u_period) -
+                           loops[i].chains.front().uv.front().X();
+      for (auto& c : loops[i].chains)
+        for (auto& uv : c.uv) uv.SetX(uv.X() + shift);
       wires.emplace_back();
       add_loop(loops[i], wires.back());
     }
@@ -381,7 +407,8 @@ RegionFace trimmed_face(const Mesh& mesh, const FramedSurface& s, const RegionBo
   out.face = fb.face(wires);
   out.edge_tolerance = fb.max_edge_tolerance();
   out.trimmed = true;
-  if (!BRepCheck_Analyzer(out.face).IsValid()) throw Standard_Failure("the trimmed face fails BRepCheck");
+  const BRepCheck_Analyzer analyzer(out.face);
+  if (!analyzer.IsValid()) throw Standard_Failure(("the trimmed face fails BRepCheck (" + first_status(analyzer, out.face) + ")").c_str());
   return out;
 }
 
