@@ -319,6 +319,22 @@ TEST(Step, FandiskApproximation) {
   check_export(mesh, result.labels, result.regions, "fandisk", want);
 }
 
+TEST(Step, FandiskManyRegions) {
+  // 200 regions of every type: small ones, regions touching themselves at a
+  // vertex (a loop split there), bands on cylinders and tori.
+  const std::string path = test::find_mesh("fandisk.off");
+  ASSERT_FALSE(path.empty()) << "fandisk.off not found in " << test::mesh_search_path();
+  const Mesh mesh = read_mesh(path);
+  Options opt;
+  opt.proxies = 200;
+  opt.primitives = Primitives::all();
+  const Result result = approximate(mesh, opt);
+  Expectations want;
+  want.min_trimmed = 0.95;
+  want.closed = false;  // measured: all 200 trimmed, no free edge
+  check_export(mesh, result.labels, result.regions, "fandisk k=200", want);
+}
+
 TEST(Step, GeneratedPartApproximation) {
   const test::LabelledMesh part = test::random_cad_part(3);
   Options opt;

@@ -82,7 +82,6 @@ class FaceBuilder {
   UvLoop project(const Loop& loop, double u_ref, double v_ref) {
     UvLoop out;
     double u = u_ref, v = v_ref;
-    gp_Pnt2d first;
     bool started = false;
     for (const Chain& chain : loop.chains) {
       UvChain c;
@@ -96,17 +95,26 @@ class FaceBuilder {
         const gp_Pnt2d raw = uv_of(id);
         u = unwrap(raw.X(), u, s_.u_period);
         v = unwrap(raw.Y(), v, s_.v_period);
-        if (!started) first = gp_Pnt2d(u, v), started = true;
+        started = true;
         c.ids.push_back(id), c.xyz.push_back(pnt(mesh_.positions[id])), c.uv.emplace_back(u, v);
       }
       out.chains.push_back(std::move(c));
     }
+    finish(out);
+    return out;
+  }
+
+  // Windings, signed area and mean v of a loop whose chains are in place.
+  void finish(UvLoop& out) const {
+    const gp_Pnt2d first = out.chains.front().uv.front();
     const gp_Pnt2d last = out.chains.back().uv.back();
+    out.u_winding = out.v_winding = 0;
     if (s_.u_period > 0) out.u_winding = static_cast<int>(std::lround((last.X() - first.X()) / s_.u_period));
     if (s_.v_period > 0) out.v_winding = static_cast<int>(std::lround((last.Y() - first.Y()) / s_.v_period));
     // The closing vertex is the first one: make it exactly so, one winding on.
     out.chains.back().uv.back() =
         gp_Pnt2d(first.X() + out.u_winding * s_.u_period, first.Y() + out.v_winding * s_.v_period);
+    out.area = out.mean_v = 0;
     double n = 0;
     for (const auto& c : out.chains)
       for (std::size_t i = 0; i + 1 < c.uv.size(); ++i) {
@@ -114,7 +122,35 @@ class FaceBuilder {
         out.mean_v += c.uv[i].Y(), n += 1;
       }
     out.mean_v /= std::max(n, 1.0);
-    return out;
+  }
+
+  // A loop through a vertex twice (the region touches itself there) as two
+  // loops, each closed at that vertex.
+  void split_pinches(std::vector<UvLoop>& loops) const {
+    for (std::size_t l = 0; l < loops.size(); ++l) {
+      auto& chains = loops[l].chains;
+      bool split = false;
+      for (std::size_t i = 0; !split && i < chains.size(); ++i)
+        for (std::size_t j = i + 1; !split && j < chains.size(); ++j) {
+          if (chains[i].ids.front() != chains[j].ids.front()) continue;
+          UvLoop a, b;
+          a.chains.assign(chains.begin() + static_cast<long>(i), chains.begin() + static_cast<long>(j));
+          b.chains.assign(chains.begin() + static_cast<long>(j), chains.end());
+          // The chains before i follow the loop's end: one winding on.
+          const gp_Pnt2d end = chains.back().uv.back(), start = chains.front().uv.front();
+          for (std::size_t k = 0; k < i; ++k) {
+            UvChain c = chains[k];
+            for (auto& uv : c.uv) uv.SetCoord(uv.X() + end.X() - start.X(), uv.Y() + end.Y() - start.Y());
+            b.chains.push_back(std::move(c));
+          }
+          finish(a);
+          finish(b);
+          loops[l] = std::move(a);
+          loops.push_back(std::move(b));
+          split = true;
+          --l;  // look at the first part again
+        }
+    }
   }
 
   gp_Pnt2d uv_of(int id) {
@@ -325,6 +361,7 @@ RegionFace trimmed_face(const Mesh& mesh, const FramedSurface& s, const RegionBo
   FaceBuilder fb(mesh, s, diagonal, shared);
   std::vector<UvLoop> loops;
   for (const Loop& loop : boundary.loops) loops.push_back(fb.project(loop, u_ref, v_ref));
+  fb.split_pinches(loops);
   // Region on the left of its loops seen from its outward normal: on the
   // left in (u, v) when that is the surface's normal.
   if (outward < 0)
