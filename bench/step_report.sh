@@ -38,3 +38,4 @@ run fandisk-all data/cgal/data/meshes/fandisk.off 24 --primitives plane,sphere,c
 run shark data/cgal/data/meshes/mech-holes-shark.off 30
 run shark-all data/cgal/data/meshes/mech-holes-shark.off 30 --primitives plane,sphere,cylinder,cone,torus,blend
 run rocker-arm ../shared/data/meshes/rocker-arm.off 30
+run fandisk-200 data/cgal/data/meshes/fandisk.off 200 --primitives plane,sphere,cylinder,cone,torus,blend

@@ -382,8 +382,10 @@ RegionFace trimmed_face(const Mesh& mesh, const FramedSurface& s, const RegionBo
     std::size_t outer = 0;
     for (std::size_t i = 1; i < loops.size(); ++i)
       if (std::abs(loops[i].area) > std::abs(loops[outer].area)) outer = i;
+    // Clockwise: the region is outside its loops, the rest of a closed
+    // surface (a sphere less a cap), which needs the surface's own bounds.
     if (loops[outer].area < 0)
-      for (auto& l : loops) l.reverse();
+      throw Standard_Failure("the region lies outside its boundary loops (the rest of the surface)");
     for (std::size_t i = 0; i < loops.size(); ++i)
       if (i != outer && loops[i].area > 0) throw Standard_Failure("a hole loop runs anticlockwise");
     for (const auto& l : loops) {
@@ -393,10 +395,8 @@ RegionFace trimmed_face(const Mesh& mesh, const FramedSurface& s, const RegionBo
   } else if (plus.size() == 1 && minus.size() == 1) {
     // A band around the surface: one wire, the lower loop forward, a seam
     // up, the upper loop backward, the seam down.
-    if (loops[plus[0]].mean_v > loops[minus[0]].mean_v) {
-      for (auto& l : loops) l.reverse();
-      std::swap(plus, minus);
-    }
+    if (loops[plus[0]].mean_v > loops[minus[0]].mean_v)
+      throw Standard_Failure("the region lies outside the band between its loops");
     UvLoop& lower = loops[plus[0]];
     // The upper loop starts at its chain start nearest in u to the lower's start.
     const gp_Pnt2d a = lower.chains.front().uv.front();
