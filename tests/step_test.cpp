@@ -273,6 +273,44 @@ TEST(Step, RoundedBoxGroundTruth) {
   check_export(box.mesh, box.patch, regions, box.name);
 }
 
+TEST(Step, BallEndedRodGroundTruth) {
+  // Hemispheres: caps around a pole (a seam and a degenerate edge there).
+  const test::LabelledMesh rod = test::ball_ended_rod(0.4, 1.2);
+  std::vector<Region> regions;
+  ground_truth(rod, regions);
+  check_export(rod.mesh, rod.patch, regions, rod.name);
+}
+
+TEST(Step, ConeTipIsTrimmedAtItsApex) {
+  // A cone from its apex: the face's loop runs around the axis and closes
+  // at the apex with a degenerate edge.
+  const double half = 0.5;  // radians
+  Mesh m;
+  m.positions.push_back(Eigen::Vector3d::Zero());
+  const int rings = 12, around = 48;
+  for (int j = 1; j <= rings; ++j)
+    for (int i = 0; i < around; ++i) {
+      const double h = double(j) / rings, phi = 2 * 3.14159265358979323846 * i / around;
+      m.positions.emplace_back(h * std::tan(half) * std::cos(phi), h * std::tan(half) * std::sin(phi), h);
+    }
+  auto id = [&](int j, int i) { return 1 + (j - 1) * around + (i % around); };
+  for (int i = 0; i < around; ++i) m.triangles.push_back({0, id(1, i + 1), id(1, i)});
+  for (int j = 1; j < rings; ++j)
+    for (int i = 0; i < around; ++i) {
+      m.triangles.push_back({id(j, i), id(j, i + 1), id(j + 1, i + 1)});
+      m.triangles.push_back({id(j, i), id(j + 1, i + 1), id(j + 1, i)});
+    }
+  Region r;
+  r.proxy = Cone{Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), half};
+  // Outward (away from the axis) is the cone's positive side.
+  const auto& t = m.triangles[around + 5];
+  const Eigen::Vector3d n = (m.positions[t[1]] - m.positions[t[0]]).cross(m.positions[t[2]] - m.positions[t[0]]);
+  ASSERT_GT(n.dot(normal_at(r.proxy, m.positions[t[0]])), 0);
+  Expectations want;
+  want.closed = false;
+  check_export(m, std::vector<int>(m.num_faces(), 0), {r}, "cone_tip", want);
+}
+
 TEST(Step, WrongRadiusOrFlipIsCaught) {
   // The checks above fail on a plausible wrong export: a flipped normal, a
   // wrong radius, a missing face.

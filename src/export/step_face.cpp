@@ -8,6 +8,7 @@
 #include <BRep_Builder.hxx>
 #include <BRep_Tool.hxx>
 #include <Geom2d_BSplineCurve.hxx>
+#include <Geom2d_Line.hxx>
 #include <Geom_BSplineCurve.hxx>
 #include <Standard_Failure.hxx>
 #include <TColStd_Array1OfInteger.hxx>
@@ -213,6 +214,11 @@ class FaceBuilder {
   // (ub, vb) for the reversed use and one period on for the forward use; the
   // 3D curve follows the surface between the two mesh vertices.
   TopoDS_Edge seam_edge(int a, int b, gp_Pnt2d from, gp_Pnt2d to, double du, double dv) {
+    return seam_edge(pnt(mesh_.positions[a]), vertex(a), pnt(mesh_.positions[b]), vertex(b), from, to, du, dv);
+  }
+
+  TopoDS_Edge seam_edge(const gp_Pnt& pa, const TopoDS_Vertex& va, const gp_Pnt& pb, const TopoDS_Vertex& vb,
+                        gp_Pnt2d from, gp_Pnt2d to, double du, double dv) {
     const int n = 64;
     std::vector<gp_Pnt> p;
     std::vector<gp_Pnt2d> q, q_forward;
@@ -220,12 +226,33 @@ class FaceBuilder {
     for (int i = 0; i <= n; ++i) {
       const double s = double(i) / n;
       const gp_Pnt2d uv(from.X() + s * (to.X() - from.X()), from.Y() + s * (to.Y() - from.Y()));
-      p.push_back(i == 0 ? pnt(mesh_.positions[a]) : i == n ? pnt(mesh_.positions[b]) : s_.surface->Value(uv.X(), uv.Y()));
+      p.push_back(i == 0 ? pa : i == n ? pb : s_.surface->Value(uv.X(), uv.Y()));
       q.push_back(uv);
       q_forward.emplace_back(uv.X() + du, uv.Y() + dv);
       t.push_back(s);
     }
-    return edge(p, q_forward, q, t, vertex(a), vertex(b));
+    return edge(p, q_forward, q, t, va, vb);
+  }
+
+  // A sphere's pole or a cone's apex inside a region: the seam from the
+  // loop's vertex a (ua, va) up to the pole at v = vp, and the degenerate
+  // edge along v = vp from ua + du back to ua. Returns {seam, degenerate}.
+  std::pair<TopoDS_Edge, TopoDS_Edge> pole_edges(int a, gp_Pnt2d from, double vp, double du) {
+    const gp_Pnt pole = s_.surface->Value(from.X(), vp);
+    TopoDS_Vertex v;
+    builder_.MakeVertex(v, pole, floor_);
+    const TopoDS_Edge seam =
+        seam_edge(pnt(mesh_.positions[a]), vertex(a), pole, v, from, gp_Pnt2d(from.X(), vp), du, 0);
+    TopoDS_Edge d;
+    builder_.MakeEdge(d);
+    builder_.Add(d, v.Oriented(TopAbs_FORWARD));
+    builder_.Add(d, v.Oriented(TopAbs_REVERSED));
+    Handle(Geom2d_Line) line = new Geom2d_Line(gp_Pnt2d(from.X() + du, vp), gp_Dir2d(du > 0 ? -1 : 1, 0));
+    builder_.UpdateEdge(d, line, s_.surface, TopLoc_Location(), BRep_Tool::Tolerance(v));
+    builder_.Range(d, 0, std::abs(du));
+    builder_.Degenerated(d, Standard_True);
+    builder_.UpdateVertex(v, std::max(BRep_Tool::Tolerance(v), BRep_Tool::Tolerance(seam)));
+    return {seam, d};
   }
 
   TopoDS_Face face(const std::vector<std::vector<TopoDS_Edge>>& wires) {
@@ -429,6 +456,31 @@ RegionFace trimmed_face(const Mesh& mesh, const FramedSurface& s, const RegionBo
       if (loops[i].area > 0) throw Standard_Failure("a hole loop runs anticlockwise");
       // Inside the band's period [ua, ua + period], between the seam's two uses.
       const double shift = unwrap(loops[i].chains.front().uv.front().X(), a.X() + 0.5 * s.u_period, s.u_period) -
+                           loops[i].chains.front().uv.front().X();
+      for (auto& c : loops[i].chains)
+        for (auto& uv : c.uv) uv.SetX(uv.X() + shift);
+      wires.emplace_back();
+      add_loop(loops[i], wires.back());
+    }
+  } else if (plus.size() + minus.size() == 1) {
+    // A cap around a pole (sphere) or the apex (cone): the loop, the seam to
+    // the pole, the degenerate edge there, the seam back.
+    const int w = plus.empty() ? -1 : 1;
+    UvLoop& loop = loops[plus.empty() ? minus[0] : plus[0]];
+    const double vp = w > 0 ? s.v_max : s.v_min;
+    if (!std::isfinite(vp)) throw Standard_Failure("a boundary loop winds around the axis away from an apex");
+    const gp_Pnt2d a = loop.chains.front().uv.front();
+    const double du = loop.chains.back().uv.back().X() - a.X();  // ± one period
+    const auto [seam, degenerate] = fb.pole_edges(loop.chains.front().ids.front(), a, vp, du);
+    wires.emplace_back();
+    auto& wire = wires.back();
+    add_loop(loop, wire);
+    wire.push_back(seam);
+    wire.push_back(degenerate);
+    wire.push_back(TopoDS::Edge(seam.Reversed()));
+    for (int i : flat) {
+      if (loops[i].area > 0) throw Standard_Failure("a hole loop runs anticlockwise");
+      const double shift = unwrap(loops[i].chains.front().uv.front().X(), a.X() + 0.5 * du, s.u_period) -
                            loops[i].chains.front().uv.front().X();
       for (auto& c : loops[i].chains)
         for (auto& uv : c.uv) uv.SetX(uv.X() + shift);

@@ -95,6 +95,10 @@ FramedSurface analytic(const Sphere& p, const std::vector<Eigen::Vector3d>& poin
     x = seam_direction(p.center, z, points);
   }
   if (variant == 1) z = x.cross(z).normalized();
+  if (variant == 2) {  // the pole at the region's centre: a cap around it
+    z = -x;
+    x = any_perpendicular(z);
+  }
   const gp_Sphere sphere(frame(p.center, z, x), p.radius);
   FramedSurface s;
   s.surface = new Geom_SphericalSurface(sphere);

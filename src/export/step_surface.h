@@ -29,8 +29,8 @@ struct FramedSurface {
 /// The surface of `proxy` for a region whose boundary and vertices are
 /// `points` (seams are put on the far side of them). `tolerance` bounds a
 /// blend pipe's approximation. `variant` 1 turns a sphere's poles by 90°
-/// about the region's centre direction (a second try when a pole falls in
-/// the region). Throws std::runtime_error when OpenCASCADE cannot make it.
+/// about the region's centre direction, 2 puts a pole at the region's
+/// centre (further tries when a pole falls in the region). Throws std::runtime_error when OpenCASCADE cannot make it.
 FramedSurface framed_surface(const Proxy& proxy, const std::vector<Eigen::Vector3d>& points,
                              double tolerance, int variant = 0);
 

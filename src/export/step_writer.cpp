@@ -121,8 +121,9 @@ std::string step_text(const Mesh& mesh, const std::vector<int>& triangle_labels,
     std::vector<Eigen::Vector3d> points;
     for (int v : vertices) points.push_back(mesh.positions[v]);
     try {
-      // A sphere gets a second frame when a pole falls inside its region.
-      const int variants = type_of(regions[r].proxy) == ProxyType::Sphere ? 2 : 1;
+      // A sphere gets other frames when a pole falls inside its region: the
+      // poles turned, then a pole at the region's centre (a cap around it).
+      const int variants = type_of(regions[r].proxy) == ProxyType::Sphere ? 3 : 1;
       RegionFace rf;
       for (int variant = 0; variant < variants && !rf.trimmed; ++variant) {
         const FramedSurface s =
