@@ -37,7 +37,9 @@ struct RegionFace {
 
 /// `outward` is +1 when the region's outward normal is the surface's normal
 /// (∂u × ∂v), −1 when opposite; the face is reversed then. `vertices` are
-/// the region's mesh vertex ids (for the parameter box).
+/// the region's mesh vertex ids (for the parameter box). `shared` holds the
+/// edges and vertices of the faces made before: a chain this region shares
+/// with one of them gets its pcurve on this surface added, used reversed.
 RegionFace region_face(const Mesh& mesh, const FramedSurface& surface, const RegionBoundary& boundary,
                        const std::vector<int>& vertices, int outward, double diagonal,
                        SharedTopology& shared);

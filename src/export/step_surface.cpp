@@ -81,11 +81,10 @@ FramedSurface analytic(const Sphere& p, const std::vector<Eigen::Vector3d>& poin
     for (const auto& d : dirs) cov += (d - mean) * (d - mean).transpose();
     const Eigen::Matrix3d proj = Eigen::Matrix3d::Identity() - x * x.transpose();
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(proj * cov * proj);
-    z = eig.eigenvectors().col(2);  // the largest spread goes along the meridian
-    z = x.cross(z).normalized();
+    // The largest spread along the equator: z ⟂ x and that direction.
+    z = x.cross(eig.eigenvectors().col(2));
     if (!z.allFinite() || z.norm() < 0.5) z = any_perpendicular(x);
-    z -= x * x.dot(z);
-    z.normalize();
+    z = (z - x * x.dot(z)).normalized();
   } else {
     // Spread all around the centre (a zone, a whole sphere): the axis of least spread.
     for (const auto& d : dirs) cov += (d - mean) * (d - mean).transpose();
