@@ -125,6 +125,30 @@ if(HVSA_BUILD_CLI OR HVSA_BUILD_PYTHON)
   set_target_properties(hvsa_outputs PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endif()
 
+# ---- STEP export (hvsa_step) -------------------------------------------------
+# OpenCASCADE 7.6 (Debian: libocct-data-exchange-dev) is confined to this
+# library; the core library hvsa does not see it.
+option(HVSA_BUILD_STEP "Build hvsa_step, the STEP export (needs OpenCASCADE; the CLI links it)" ON)
+if(HVSA_BUILD_CLI AND NOT HVSA_BUILD_STEP)
+  message(FATAL_ERROR "HVSA_BUILD_CLI needs HVSA_BUILD_STEP (primitives.step, hvsa export-step)")
+endif()
+if(HVSA_BUILD_STEP)
+  find_package(OpenCASCADE REQUIRED NO_MODULE)
+  add_library(hvsa_step STATIC
+    src/export/region_boundary.cpp
+    src/export/step_surface.cpp
+    src/export/step_face.cpp
+    src/export/step_writer.cpp
+  )
+  target_include_directories(hvsa_step PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_include_directories(hvsa_step SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+  target_link_libraries(hvsa_step PUBLIC hvsa PRIVATE
+    TKernel TKMath TKG2d TKG3d TKGeomBase TKGeomAlgo TKBRep TKTopAlgo TKPrim TKShHealing
+    TKXSBase TKSTEPBase TKSTEP)
+  target_compile_options(hvsa_step PRIVATE ${HVSA_WARNINGS})
+endif()
+# ---- end of STEP export ------------------------------------------------------
+
 if(HVSA_BUILD_CLI)
   find_package(CLI11 REQUIRED)
   add_executable(hvsa_cli
@@ -137,9 +161,12 @@ if(HVSA_BUILD_CLI)
     apps/hvsa/render.cpp
     apps/hvsa/png_image.cpp
     apps/hvsa/threads.cpp
+    apps/hvsa/cmd_export_step.cpp
+    apps/hvsa/proxies_reader.cpp
+    apps/hvsa/step_output.cpp
   )
   set_target_properties(hvsa_cli PROPERTIES OUTPUT_NAME hvsa)
-  target_link_libraries(hvsa_cli PRIVATE hvsa hvsa_outputs CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb)
+  target_link_libraries(hvsa_cli PRIVATE hvsa hvsa_outputs hvsa_step CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb)
   # `hvsa render`: offscreen OpenGL (Mesa's OSMesa) and libpng, CLI only.
   find_package(PNG REQUIRED)
   find_path(OSMESA_INCLUDE_DIR GL/osmesa.h)
@@ -160,6 +187,13 @@ install(TARGETS hvsa EXPORT hvsaTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY include/hvsa DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+set(HVSA_PACKAGE_HAS_STEP OFF)
+if(TARGET hvsa_step)
+  # hvsa::step, the STEP export; its OpenCASCADE toolkits are linked privately.
+  install(TARGETS hvsa_step EXPORT hvsaTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  set_target_properties(hvsa_step PROPERTIES EXPORT_NAME step)
+  set(HVSA_PACKAGE_HAS_STEP ON)
+endif()
 if(HVSA_BUILD_CLI)
   install(TARGETS hvsa_cli EXPORT hvsaTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   set_target_properties(hvsa_cli PROPERTIES EXPORT_NAME cli)

@@ -105,3 +105,12 @@ if(NOT HVSA_SANITIZE AND TARGET hvsa_cli)
     ENVIRONMENT "HVSA_CLI=$<TARGET_FILE:hvsa_cli>;PYTHONPATH=${PROJECT_SOURCE_DIR}/python")
 endif()
 # --- end python_batch -----------------------------------------------------------
+
+# STEP export: links hvsa_step and reads the files back with OpenCASCADE.
+if(TARGET hvsa_step)
+  hvsa_test(step_test)
+  target_link_libraries(step_test PRIVATE hvsa_step TKernel TKMath TKG2d TKG3d TKGeomBase TKGeomAlgo TKBRep
+                        TKTopAlgo TKXSBase TKSTEP)
+  target_include_directories(step_test SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+  add_dependencies(step_test hvsa_cli)
+endif()

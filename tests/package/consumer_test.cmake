@@ -21,8 +21,8 @@ run("configure" ${CMAKE_COMMAND} -S "${SOURCE_DIR}/tests/package/consumer" -B "$
     -G "${GENERATOR}" -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${prefix}
     -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF)
 run("build" ${CMAKE_COMMAND} --build "${WORK_DIR}/build")
-run("run" "${WORK_DIR}/build/consumer")
-if(NOT last_output MATCHES "^regions 6 ")
+run("run" "${WORK_DIR}/build/consumer" "${WORK_DIR}/cube.step")
+if(NOT last_output MATCHES "^regions 6 .* trimmed 6 free_edges 0" OR NOT EXISTS "${WORK_DIR}/cube.step")
   message(FATAL_ERROR "the consumer printed '${last_output}'")
 endif()
 message(STATUS "consumer: ${last_output}")

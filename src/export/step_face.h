@@ -1,0 +1,47 @@
+// One region's B-rep face: its surface trimmed by its boundary loops, the
+// loops projected to the surface's parameters and unwrapped across seams;
+// bounded by the region's parameter box where trimming is not possible.
+#pragma once
+#include <TopoDS_Edge.hxx>
+#include <TopoDS_Face.hxx>
+#include <TopoDS_Vertex.hxx>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "hvsa/mesh.h"
+#include "region_boundary.h"
+#include "step_surface.h"
+
+namespace hvsa::step_export {
+
+/// The edges and vertices of all faces: a chain two regions share is one
+/// edge with a pcurve on each face's surface, so the faces meet exactly.
+struct SharedTopology {
+  struct Edge {
+    TopoDS_Edge edge;
+    std::vector<double> knots;  ///< chord length at each point kept
+    double tolerance = 0;
+  };
+  std::map<std::vector<int>, Edge> edges;  ///< by the chain's vertices, smaller direction first
+  std::map<int, TopoDS_Vertex> vertices;   ///< by mesh vertex id
+  std::map<int, double> vertex_tolerance;
+};
+
+struct RegionFace {
+  TopoDS_Face face;
+  bool trimmed = false;
+  std::string problem;  ///< why it is bounded by its parameter box
+  double edge_tolerance = 0;
+};
+
+/// `outward` is +1 when the region's outward normal is the surface's normal
+/// (∂u × ∂v), −1 when opposite; the face is reversed then. `vertices` are
+/// the region's mesh vertex ids (for the parameter box). `shared` holds the
+/// edges and vertices of the faces made before: a chain this region shares
+/// with one of them gets its pcurve on this surface added, used reversed.
+RegionFace region_face(const Mesh& mesh, const FramedSurface& surface, const RegionBoundary& boundary,
+                       const std::vector<int>& vertices, int outward, double diagonal,
+                       SharedTopology& shared);
+
+}  // namespace hvsa::step_export
