@@ -160,8 +160,9 @@ def test_round_trip_with_cli(name, fandisk, tmp_path):
             assert set(value) == {"vertices", "triangles", "input_faces", "components"}
         else:
             assert value == report[key], key
-    # Everything report.json has of the partition is there.
-    assert set(report) - set(r.report) == {"command", "projected", "remeshed"}
+    # Everything report.json has of the partition is there (the rest is the
+    # CLI's command line, its projected and remeshed meshes and primitives.step).
+    assert set(report) - set(r.report) == {"command", "projected", "remeshed", "step"}
 
 
 @needs_cli
