@@ -250,6 +250,28 @@ class HybridVsa {
   /// all together. Returns how many were kept (0 or all of them).
   int teleport(int count);
 
+  /// Splits region `region` into n parts and refits them: the region's faces
+  /// go to n proxies started at its worst-served faces (farthest point, then
+  /// three rounds of n-means by error), flooded within the region from each
+  /// part's best face, so every part is connected and non-empty. Part 0 keeps
+  /// the id `region`; the others take the ids k .. k+n-2 (k before the call).
+  /// Other regions keep their faces and proxies. Returns the energy change
+  /// (after − before, as energy() reports it; usually negative). Ids are the
+  /// engine's, those of labels() (result() renumbers them).
+  /// 	hrow std::invalid_argument unless 0 <= region < k and 2 <= n <= the
+  /// region's faces (input polygons: a cut polygon is one face).
+  double split(int region, int n);
+  /// Merges regions a and b, which must share an edge, and refits the union.
+  /// The union takes the id min(a, b); every id above max(a, b) moves down
+  /// by one, so ids stay 0 .. k-2. Returns the energy change (usually
+  /// positive). 	hrow std::invalid_argument unless a != b, both exist and
+  /// they are adjacent.
+  double merge(int a, int b);
+
+  /// A copy of the engine in its current state (to try moves and come back).
+  HybridVsa(const HybridVsa&);
+  HybridVsa& operator=(const HybridVsa&);
+
   int num_proxies() const;
   double energy() const;
   const std::vector<int>& labels() const;

@@ -43,13 +43,14 @@ void choose_seeds(VsaState& s, const std::vector<int>& forced) {
 
 namespace {
 
-// The flooding proper, over an error function err(face, proxy). Polygons:
-// whether input polygons were cut into several triangles (otherwise a face
-// is its own polygon, and the sibling lists are skipped).
+// The flooding proper, over an error function err(face, proxy), of the
+// faces labelled -1 (all of them, or one region's for flood_within: the
+// other labels are walls). Polygons: whether input polygons were cut into
+// several triangles (otherwise a face is its own polygon, and the sibling
+// lists are skipped).
 template <bool Polygons, class Error>
 void flood_with(VsaState& s, Error&& err) {
   const int nf = s.num_faces(), k = s.num_proxies();
-  s.label.assign(nf, -1);
   s.face_error_valid = false;
   auto& heap = s.heap;
   heap.clear();
@@ -106,11 +107,19 @@ void flood_with(VsaState& s, Error&& err) {
 
 template <class Error>
 void flood_with_any(VsaState& s, Error&& err) {
+  s.label.assign(s.num_faces(), -1);
   if (s.num_polygons == s.num_faces()) flood_with<false>(s, err);
   else flood_with<true>(s, err);
 }
 
 }  // namespace
+
+void flood_within(VsaState& s, std::span<const int> faces) {
+  for (int f : faces) s.label[f] = -1;
+  auto err = [&](int f, int i) { return s.cached_error(f, i); };
+  if (s.num_polygons == s.num_faces()) flood_with<false>(s, err);
+  else flood_with<true>(s, err);
+}
 
 void flood(VsaState& s) {
   // All planes (the planar engine, and the first phase of the hybrid one):

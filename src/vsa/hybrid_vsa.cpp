@@ -8,6 +8,7 @@
 #include "vsa/region_fitting.h"
 #include "vsa/regions.h"
 #include "vsa/seeding.h"
+#include "vsa/split_merge.h"
 
 namespace hvsa {
 
@@ -72,6 +73,11 @@ HybridVsa::HybridVsa(const Mesh& mesh, const Options& options) : impl_(std::make
 HybridVsa::~HybridVsa() = default;
 HybridVsa::HybridVsa(HybridVsa&&) noexcept = default;
 HybridVsa& HybridVsa::operator=(HybridVsa&&) noexcept = default;
+HybridVsa::HybridVsa(const HybridVsa& other) : impl_(std::make_unique<Impl>(*other.impl_)) {}
+HybridVsa& HybridVsa::operator=(const HybridVsa& other) {
+  if (this != &other) impl_ = std::make_unique<Impl>(*other.impl_);
+  return *this;
+}
 
 void HybridVsa::initialize_seeds() {
   VsaState& s = impl_->s;
@@ -127,6 +133,10 @@ bool HybridVsa::run_to_convergence(int max_iterations) {
 bool HybridVsa::teleport() { return teleport(1) > 0; }
 
 int HybridVsa::teleport(int count) { return detail::teleport(impl_->seeded("teleport()"), count); }
+
+double HybridVsa::split(int region, int n) { return detail::split_region(impl_->seeded("split()"), region, n); }
+
+double HybridVsa::merge(int a, int b) { return detail::merge_regions(impl_->seeded("merge()"), a, b); }
 
 int HybridVsa::num_proxies() const { return impl_->s.num_proxies(); }
 double HybridVsa::energy() const { return impl_->s.energy; }

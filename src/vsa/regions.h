@@ -32,4 +32,17 @@ int worst_face(const VsaState& s, std::span<const int> region_faces);
 
 int worst_face(const VsaState& s, int region);
 
+/// Up to `want` faces around `face`, breadth first, among those `inside(f)`
+/// accepts: the patch a new proxy is first fitted to.
+template <class Inside>
+std::vector<int> grow_patch(const VsaState& s, int face, std::size_t want, Inside&& inside) {
+  std::vector<int> near = {face};
+  std::vector<char> seen(s.num_faces(), 0);
+  seen[face] = 1;
+  for (std::size_t i = 0; i < near.size() && near.size() < want; ++i)
+    for (int g : s.adjacency.of(near[i]))
+      if (!seen[g] && inside(g) && near.size() < want) seen[g] = 1, near.push_back(g);
+  return near;
+}
+
 }  // namespace hvsa::detail

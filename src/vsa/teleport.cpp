@@ -166,12 +166,7 @@ bool split_for_freed(VsaState& s, int freed, int worst_face) {
   if (faces.size() < 8) return false;
   // The faces around the worst one, breadth first, a tenth of the region.
   const std::size_t want = std::max<std::size_t>(6, faces.size() / 10);
-  std::vector<int> near = {worst_face};
-  std::vector<char> seen(s.num_faces(), 0);
-  seen[worst_face] = 1;
-  for (std::size_t i = 0; i < near.size() && near.size() < want; ++i)
-    for (int g : s.adjacency.of(near[i]))
-      if (!seen[g] && s.label[g] == region && near.size() < want) seen[g] = 1, near.push_back(g);
+  const std::vector<int> near = grow_patch(s, worst_face, want, [&](int g) { return s.label[g] == region; });
   RegionProxy a = fit_region(s, near, plane_moments(s.faces, near), false).proxy;
   RegionProxy b = s.proxies[region];
   std::vector<int> side_a, side_b;
