@@ -74,6 +74,7 @@ add_library(hvsa
   src/vsa/lloyd.cpp
   src/vsa/teleport.cpp
   src/vsa/split_merge.cpp
+  src/vsa/tolerance_search.cpp
   src/vsa/hybrid_vsa.cpp
   src/vsa/approximate.cpp
   # Approximation (paper §4): vertex projection, structure-preserving remesh

@@ -7,6 +7,7 @@
 #include "mesh/face_adjacency.h"
 #include "mesh/face_data.h"
 #include "vsa/multiresolution.h"
+#include "vsa/pipeline.h"
 
 namespace hvsa {
 
@@ -25,64 +26,78 @@ int count_components(const Mesh& mesh) {
 
 namespace detail {
 
-Result approximate_directly(const Mesh& mesh, const Options& options) {
-  using Clock = std::chrono::steady_clock;
-  auto seconds = [](Clock::time_point a, Clock::time_point b) {
-    return std::chrono::duration<double>(b - a).count();
-  };
-  const auto t0 = Clock::now();
-  // Progress names the stage of progressive partitioning and, during
-  // teleports, how many attempts of the most allowed have been made.
-  std::string stage;
-  double teleport_fraction = -1;
+namespace {
+double seconds(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+}  // namespace
+
+Options with_stage_progress(const Options& options, PipelineProgress& progress) {
   Options run_options = options;
   if (options.progress)
-    run_options.progress = [&](const Progress& p) {
+    run_options.progress = [&progress, user = options.progress](const Progress& p) {
       Progress q = p;
-      q.stage = stage;
-      if (q.phase == "teleport") q.fraction = teleport_fraction;
-      options.progress(q);
+      q.stage = progress.stage;
+      if (q.phase == "teleport") q.fraction = progress.teleport_fraction;
+      user(q);
     };
-  HybridVsa vsa(mesh, run_options);
+  return run_options;
+}
+
+PhaseRun converge_and_teleport(HybridVsa& vsa, const Options& options, const Convergence& rules, int attempts,
+                               PipelineProgress& progress) {
+  using Clock = std::chrono::steady_clock;
+  const auto a = Clock::now();
+  PhaseRun run;
+  run.converged = vsa.run_to_convergence(rules.max_iterations);
+  const auto b = Clock::now();
+  int kept = 0, n = 0;
+  // Batches first (one convergence judges many teleports; a batch of m
+  // counts as m attempts), halved when one fails, then single teleports.
+  if (options.teleport_batch > 0) {
+    for (int m = vsa.num_proxies() / options.teleport_batch; m >= 2;) {
+      m = std::min(m, attempts - n);
+      if (m < 2) break;
+      progress.teleport_fraction = double(n + m) / std::max(1, attempts);
+      const int got = vsa.teleport(m);
+      kept += got;
+      n += m;
+      if (got == 0) m /= 2;
+    }
+  }
+  // Teleport until three attempts in a row fail to lower the energy.
+  for (int failures = 0; n < attempts && failures < 3; ++n) {
+    progress.teleport_fraction = double(n + 1) / std::max(1, attempts);
+    const bool ok = vsa.teleport();
+    if (options.progress)
+      options.progress({"teleport", vsa.iterations(), vsa.num_proxies(), vsa.energy(), progress.stage,
+                        progress.teleport_fraction});
+    kept += ok;
+    failures = ok ? 0 : failures + 1;
+  }
+  run.kept = kept;
+  run.lloyd_seconds = seconds(a, b);
+  run.teleport_seconds = seconds(b, Clock::now());
+  return run;
+}
+
+Result run_pipeline(HybridVsa& vsa, const Options& options, PipelineProgress& progress, double setup_seconds) {
+  using Clock = std::chrono::steady_clock;
   const auto t1 = Clock::now();
   vsa.initialize_seeds();
   const auto t2 = Clock::now();
   Result r;
   double lloyd = 0, teleport = 0;
   bool converged = false;
-  // Teleport until three attempts in a row fail to lower the energy.
   const int attempts = options.max_teleports.value_or(options.proxies);
   auto run_phase = [&](const char* name, const Convergence& rules) {
-    const auto a = Clock::now();
     const int it0 = vsa.iterations();
-    converged = vsa.run_to_convergence(rules.max_iterations);
-    const auto b = Clock::now();
-    int kept = 0, n = 0;
-    // Batches first (one convergence judges many teleports; a batch of m
-    // counts as m attempts), halved when one fails, then single teleports.
-    if (options.teleport_batch > 0) {
-      for (int m = vsa.num_proxies() / options.teleport_batch; m >= 2;) {
-        m = std::min(m, attempts - n);
-        if (m < 2) break;
-        teleport_fraction = double(n + m) / std::max(1, attempts);
-        const int got = vsa.teleport(m);
-        kept += got;
-        n += m;
-        if (got == 0) m /= 2;
-      }
-    }
-    for (int failures = 0; n < attempts && failures < 3; ++n) {
-      teleport_fraction = double(n + 1) / std::max(1, attempts);
-      const bool ok = vsa.teleport();
-      if (options.progress)
-        options.progress({"teleport", vsa.iterations(), vsa.num_proxies(), vsa.energy(), stage, teleport_fraction});
-      kept += ok;
-      failures = ok ? 0 : failures + 1;
-    }
-    const auto c = Clock::now();
-    lloyd += seconds(a, b);
-    teleport += seconds(b, c);
-    r.phases.push_back({name, vsa.iterations() - it0, kept, vsa.energy(), seconds(a, c)});
+    const PhaseRun run = converge_and_teleport(vsa, options, rules, attempts, progress);
+    converged = run.converged;
+    lloyd += run.lloyd_seconds;
+    teleport += run.teleport_seconds;
+    r.phases.push_back({name, vsa.iterations() - it0, run.kept, vsa.energy(),
+                        run.lloyd_seconds + run.teleport_seconds});
   };
   // Progressive partitioning (paper §3): planes, then spheres and cylinders,
   // then blends, each until the energy is stable.
@@ -100,7 +115,7 @@ Result approximate_directly(const Mesh& mesh, const Options& options) {
         allowed = allowed || options.primitives.allows(t);
       }
     if (!allowed) continue;
-    stage = name;
+    progress.stage = name;
     if (phase > 0) vsa.set_phase(phase);
     run_phase(name.c_str(), phase == 0 ? options.planar : options.hybrid);
   }
@@ -109,9 +124,19 @@ Result approximate_directly(const Mesh& mesh, const Options& options) {
   r = vsa.result();
   r.phases = std::move(phases);
   r.converged = converged;
-  r.timings = {seconds(t0, t1), seconds(t1, t2), lloyd, teleport};
+  r.timings = {setup_seconds, seconds(t1, t2), lloyd, teleport};
   (void)t3;
   return r;
+}
+
+
+Result approximate_directly(const Mesh& mesh, const Options& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  // Progress names the stage of progressive partitioning and, during
+  // teleports, how many attempts of the most allowed have been made.
+  PipelineProgress progress;
+  HybridVsa vsa(mesh, with_stage_progress(options, progress));
+  return run_pipeline(vsa, options, progress, seconds(t0, std::chrono::steady_clock::now()));
 }
 
 }  // namespace detail

@@ -1,0 +1,38 @@
+// The pipeline of approximate() on a stepwise engine: seeding, then each
+// phase of progressive partitioning converged and teleported. Shared with
+// the tolerance search, which goes on from where it leaves the engine.
+#pragma once
+#include <string>
+
+#include "hvsa/approximate.h"
+
+namespace hvsa::detail {
+
+/// What the progress reports name: the stage, and during teleports the part
+/// of the attempts made.
+struct PipelineProgress {
+  std::string stage;
+  double teleport_fraction = -1;
+};
+
+/// `options` whose progress callback adds the stage from `progress` (which
+/// must outlive the engine built with them).
+Options with_stage_progress(const Options& options, PipelineProgress& progress);
+
+struct PhaseRun {
+  int kept = 0;  ///< teleports kept
+  bool converged = false;
+  double lloyd_seconds = 0, teleport_seconds = 0;
+};
+
+/// Converges by the current phase's rules, then teleports (batches first
+/// when options.teleport_batch > 0) until three attempts in a row fail or
+/// `attempts` are made.
+PhaseRun converge_and_teleport(HybridVsa& vsa, const Options& options, const Convergence& rules, int attempts,
+                               PipelineProgress& progress);
+
+/// Seeds `vsa` (built from with_stage_progress(options, progress)) and runs
+/// every allowed phase; the result with its phases and timings.
+Result run_pipeline(HybridVsa& vsa, const Options& options, PipelineProgress& progress, double setup_seconds);
+
+}  // namespace hvsa::detail
