@@ -112,6 +112,7 @@ if(HVSA_BUILD_CLI)
     apps/hvsa/labels_file.cpp
     apps/hvsa/proxies_file.cpp
     apps/hvsa/report_file.cpp
+    apps/hvsa/tolerance_run.cpp
     apps/hvsa/render.cpp
     apps/hvsa/png_image.cpp
     apps/hvsa/atomic_file.cpp

@@ -491,3 +491,62 @@ TEST_F(Cli, ConesAndToriInProxiesJsonGiveEveryDistance) {
     EXPECT_GE(found, 1) << part.name << ": no " << part.type << " in proxies.json";
   }
 }
+
+// -k auto --tolerance T: the smallest k that meets T. A cube needs its six
+// sides: five planes leave one region over two sides, whose projection
+// moves vertices by a sizeable part of the side; six fit exactly.
+TEST_F(Cli, AutoKOnACubePicksSixPlanes) {
+  const std::string mesh = cube_off();
+  for (const char* measure : {"hausdorff", "rms"})
+    for (const char* primitives : {"plane", "plane,sphere,cylinder,blend"}) {
+      const fs::path out = dir_ / (std::string(measure) + primitives);
+      const RunResult r = run("approximate " + mesh + " -k auto --tolerance 1e-6 --tolerance-measure " + measure +
+                              " --primitives " + primitives + " -o " + out.string());
+      ASSERT_EQ(r.code, 0) << r.err;
+      EXPECT_NE(r.err.find("[auto-k confirm] k 6"), std::string::npos) << r.err;
+      const auto report = nlohmann::json::parse(read_all(out / "report.json"));
+      const auto& t = report["tolerance"];
+      EXPECT_EQ(report["options"]["k"], "auto");
+      EXPECT_EQ(report["regions"], 6) << measure << " " << primitives;
+      EXPECT_EQ(t["k"], 6);
+      EXPECT_EQ(t["met"], true);
+      EXPECT_EQ(t["measure"], measure);
+      EXPECT_EQ(t["parameters"], 18) << "six planes of three parameters";
+      EXPECT_LE(t["error"].get<double>(), 1e-6);
+      // The confirmation is the measurement report.json gives.
+      const std::string key = std::string(measure) + "_relative";
+      EXPECT_EQ(t["error"].get<double>(), report["projected"]["error"][key].get<double>());
+      ASSERT_GE(t["steps"].size(), 2u);
+      EXPECT_EQ(t["steps"].front()["action"], "start");
+      EXPECT_EQ(t["steps"].back()["action"], "confirm");
+      EXPECT_EQ(t["steps"].back()["measurement"], "full");
+      for (const auto& s : t["steps"]) {
+        EXPECT_EQ(s["met"].get<bool>(), s["error"].get<double>() <= 1e-6) << s.dump();
+        EXPECT_LE(s["k"].get<int>(), 500);
+      }
+    }
+}
+
+TEST_F(Cli, AutoKCapReachedExitsZeroAndSaysSo) {
+  const std::string mesh = cube_off(), out = (dir_ / "out").string();
+  const RunResult r = run("approximate " + mesh + " -k auto --tolerance 1e-6 --max-proxies 4 --primitives plane -o " + out);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("not met within --max-proxies 4"), std::string::npos) << r.err;
+  const auto report = nlohmann::json::parse(read_all(fs::path(out) / "report.json"));
+  EXPECT_EQ(report["tolerance"]["met"], false);
+  EXPECT_LE(report["regions"].get<int>(), 4);
+  EXPECT_GT(report["tolerance"]["error"].get<double>(), 1e-6);
+}
+
+TEST_F(Cli, AutoKUsageErrorsExitTwoWithOneLine) {
+  const std::string mesh = cube_off(), out = (dir_ / "out").string();
+  expect_errors({{"approximate MESH -k auto -o OUT", "--tolerance"},
+                 {"approximate MESH -k 6 --tolerance 0.01 -o OUT", "-k auto"},
+                 {"approximate MESH -k 6 --max-proxies 9 -o OUT", "-k auto"},
+                 {"approximate MESH -k auto --tolerance 0 -o OUT", "> 0"},
+                 {"approximate MESH -k auto --tolerance nan -o OUT", "--tolerance"},
+                 {"approximate MESH -k auto --tolerance 0.01 --tolerance-measure max -o OUT", "max"},
+                 {"approximate MESH -k auto --tolerance 0.01 --max-proxies 0 -o OUT", "at least 1"},
+                 {"approximate MESH -k automatic --tolerance 0.01 -o OUT", "automatic"}},
+                2, {{"MESH", mesh}, {"OUT", out}}, out);
+}

@@ -8,6 +8,8 @@
 #include "hvsa/distance.h"
 #include "hvsa/mesh.h"
 #include "hvsa/remesh.h"
+#include "hvsa/tolerance.h"
+#include "tolerance_run.h"
 
 namespace hvsa::cli {
 
@@ -18,6 +20,7 @@ struct ApproximateArgs {
   Options opt;
   RemeshOptions remesh;
   DistanceOptions distance;
+  ToleranceArgs tolerance;  // -k (a count or auto) and the search's flags
   std::string primitives;  // empty: every type of the table
   std::string teleports = "all";  // or a count; -1 is the old spelling of all
   std::string faces = "auto";     // or a count; 0 is the old spelling of auto
@@ -35,6 +38,7 @@ struct Derived {
   std::optional<DistanceReport> projected_error, remeshed_error;
   double seconds_project = 0, seconds_remesh = 0, seconds_errors = 0;
   bool progress_shown = false;
+  std::optional<ToleranceResult> search;  // -k auto
 };
 
 }  // namespace hvsa::cli

@@ -119,6 +119,8 @@ int run_approximate(const ApproximateArgs& a) {
   const auto start = Clock::now();
   const ThreadLimit thread_limit(a.threads);
   hvsa::Options opt = a.opt;
+  check_tolerance_args(a.tolerance);
+  if (!a.tolerance.automatic()) opt.proxies = std::stoi(a.tolerance.k);
   if (a.teleports != "all") opt.max_teleports = std::stoi(a.teleports);
   opt.primitives.types = 0;
   {
@@ -158,13 +160,20 @@ int run_approximate(const ApproximateArgs& a) {
   const hvsa::Mesh mesh = hvsa::read_mesh(a.mesh);
   const double read_seconds = since(start);
   hvsa::Result result;
+  std::optional<hvsa::ToleranceResult> search;
   try {
-    result = hvsa::approximate(mesh, opt);
+    if (a.tolerance.automatic()) {
+      search = run_tolerance_search(a, opt, mesh);
+      result = search->result;
+    } else {
+      result = hvsa::approximate(mesh, opt);
+    }
   } catch (const hvsa::InputError& e) {
     throw hvsa::InputError(a.mesh + ": " + e.what());
   }
   if (progress_shown) std::fprintf(stderr, "\r%119s\r", "");
-  const Derived derived = derive(a, mesh, result);
+  Derived derived = derive(a, mesh, result);
+  derived.search = std::move(search);
 
   const auto write_start = Clock::now();
   const char* names[] = {"labels.txt",    "proxies.json", "segmentation.ply",
@@ -224,6 +233,10 @@ void write_outputs(const ApproximateArgs& a, const hvsa::Options& opt, const hvs
   }
 
   nlohmann::json report = approximate_report(a, opt, mesh, result, derived, read_seconds);
+  if (derived.search) {
+    report["options"]["k"] = "auto";
+    report["tolerance"] = tolerance_json(*derived.search, a.tolerance);
+  }
   report["seconds"]["write"] = since(write_start);
   report["seconds"]["total"] = since(start);
   hvsa::cli::write_json((fs::path(a.outdir) / "report.json").string(), report);
@@ -293,9 +306,26 @@ Command add_approximate_command(CLI::App& parent) {
                      "(energies, timings, Hausdorff and RMS errors)");
   approx->add_option("MESH", a.mesh, "Input mesh: .off, .obj, .ply or .stl (ASCII or binary)")
       ->required();
-  approx->add_option("-k,--proxies", o.proxies, "Number of regions (proxies), 1 <= k <= #faces and "
-                                                "at least the number of connected components")
+  approx->add_option("-k,--proxies", a.tolerance.k, "Number of regions (proxies), 1 <= k <= #faces and "
+                                                "at least the number of connected components; auto: the "
+                                                "fewest that meet --tolerance")
       ->required()
+      ->type_name("INT>=1|auto")
+      ->check(CLI::Validator([](std::string& v) { return v == "auto" ? std::string() : at_least(1)(v); },
+                             "INT>=1|auto"));
+  approx->add_option("--tolerance", a.tolerance.tolerance,
+                     "-k auto: the error accepted, a fraction of the input's bounding-box diagonal "
+                     "(0.005 = 0.5 %), of projected.ply against the input as report.json measures it")
+      ->check(finite_above(0));
+  approx->add_option("--tolerance-measure", a.tolerance.measure,
+                     "-k auto: hausdorff (symmetric Hausdorff distance; default) or rms")
+      ->check(CLI::IsMember({"hausdorff", "rms"}))
+      ->capture_default_str();
+  approx->add_option("--max-proxies", a.tolerance.max_proxies,
+                     "-k auto: the search stops at this many proxies (default " +
+                         std::to_string(ToleranceArgs::kDefaultMaxProxies) +
+                         "); when the tolerance is not met there, the best result is written and "
+                         "report.json says so")
       ->check(at_least(1));
   approx->add_option("-o,--output", a.outdir, "Output directory (created if needed)")->required();
   add_choice(approx, "--metric", o.metric,
