@@ -82,9 +82,9 @@ void validate(const ToleranceOptions& options);
 /// from the best, while the tolerance holds; the pick is confirmed by the
 /// full measurement, and the search goes on when that misses. At the cap
 /// without success the result with the smallest error is returned, met =
-/// false. options.proxies is ignored; options.max_teleports limits the
-/// teleports of the start only. Same input and options, same result at
-/// any thread count.
+/// false. options.proxies and options.max_teleports are not used (the start
+/// has no teleports; each growth step teleports up to the proxies it added).
+/// Same input and options, same result at any thread count.
 ToleranceResult approximate_to_tolerance(const Mesh& mesh, const Options& options,
                                          const ToleranceOptions& tolerance);
 

@@ -50,6 +50,7 @@ struct Candidate {
   Result result;
   double error = std::numeric_limits<double>::infinity();  // relative, by the measure
   bool full = false;
+  DistanceReport distance;  // the last measurement
   // Per engine region id (HybridVsa::labels): what it holds of the error,
   // from the vertex displacements of the projection (Hausdorff: the largest,
   // relative; RMS: the area-weighted sum of squares), to rank splits.
@@ -94,6 +95,7 @@ class Search {
     const DistanceReport report = measure_distance(mesh_, projected, d);
     c.error = (t_.measure == ToleranceMeasure::Hausdorff ? report.hausdorff : report.rms) / report.diagonal;
     c.full = full;
+    c.distance = report;
     std::vector<double> moved(mesh_.positions.size());
     for (std::size_t v = 0; v < moved.size(); ++v) moved[v] = (projected.positions[v] - mesh_.positions[v]).norm();
     c.region_error.assign(c.k(), 0.0);
@@ -122,7 +124,7 @@ class Search {
     for (int i = 0; i < from.k(); ++i) order[i] = i;
     std::stable_sort(order.begin(), order.end(),
                      [&](int a, int b) { return from.region_error[a] > from.region_error[b]; });
-    Candidate c{from.vsa, {}, 0, false, {}};
+    Candidate c{from.vsa, {}, 0, false, {}, {}};
     int added = 0;
     for (int id : order) {
       if (added >= count) break;
@@ -184,8 +186,12 @@ ToleranceResult Search::run() {
   const int cap = std::max(components, std::min<int>(t_.max_proxies, int(mesh_.num_input_faces())));
   Options o = options_;
   o.proxies = std::clamp(std::max(t_.start, components), 1, cap);
+  // No teleports at the start: each growth places proxies where the error
+  // is and teleports after it, and at a small k a teleport judges a few
+  // huge regions (on fandisk at k = 4 they took 90 % of the start).
+  o.max_teleports = 0;
   const auto t0 = Clock::now();
-  Candidate cur{HybridVsa(mesh_, detail::with_stage_progress(o, progress_)), {}, 0, false, {}};
+  Candidate cur{HybridVsa(mesh_, detail::with_stage_progress(o, progress_)), {}, 0, false, {}, {}};
   const double setup = std::chrono::duration<double>(Clock::now() - t0).count();
   const Result first = detail::run_pipeline(cur.vsa, o, progress_, setup);
   const int iterations0 = cur.vsa.iterations();
@@ -221,7 +227,7 @@ ToleranceResult Search::run() {
       const auto pairs = merge_order(hi);
       if (pairs.empty()) break;
       const auto [a, b] = pairs[std::min<std::size_t>(failures, pairs.size() - 1)];
-      Candidate c{hi.vsa, {}, 0, false, {}};
+      Candidate c{hi.vsa, {}, 0, false, {}, {}};
       c.vsa.merge(a, b);
       settle(c.vsa, 1);
       measure(c, false);
@@ -229,7 +235,7 @@ ToleranceResult Search::run() {
       if (met(c)) hi = std::move(c), failures = 0;
       else ++failures;
     }
-    out.distance = measure(hi, true);
+    measure(hi, true);
     log(out, "confirm", hi);
     if (met(hi)) {
       cur = std::move(hi);
@@ -244,11 +250,12 @@ ToleranceResult Search::run() {
   if (!met(cur)) {
     cur = std::move(best_miss);
     if (!cur.full) {
-      out.distance = measure(cur, true);
+      measure(cur, true);
       log(out, "confirm", cur);
     }
   }
   out.met = met(cur);
+  out.distance = cur.distance;
   out.error = cur.error;
   out.result = std::move(cur.result);
   out.result.phases = first.phases;
