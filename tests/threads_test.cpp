@@ -86,3 +86,10 @@ TEST(ThreadsOption, RejectsANegativeCount) {
 }
 
 }  // namespace
+
+namespace {
+// -k auto: the search (splits, merges, fast measurements) as well.
+TEST_F(Threads, FandiskAutoKOutputsAreTheSameAtAnyThreadCount) {
+  expect_same_outputs("fandisk.off", "-k auto --tolerance 0.01 --error-samples 20000");
+}
+}  // namespace

@@ -38,7 +38,10 @@ double since(Clock::time_point t) {
 }
 
 
-Derived derive(const ApproximateArgs& a, const hvsa::Mesh& mesh, const hvsa::Result& result) {
+// `known`: the projection's error when it is already measured with
+// a.distance (-k auto confirms its pick so), measured again otherwise.
+Derived derive(const ApproximateArgs& a, const hvsa::Mesh& mesh, const hvsa::Result& result,
+               const hvsa::DistanceReport* known = nullptr) {
   Derived d;
   auto t = Clock::now();
   d.projected = hvsa::project_vertices(mesh, result);
@@ -80,11 +83,13 @@ Derived derive(const ApproximateArgs& a, const hvsa::Mesh& mesh, const hvsa::Res
                      100 * part, since(t));
       };
     // One search tree of the input for both.
-    std::vector<const hvsa::Mesh*> others{&d.projected};
+    std::vector<const hvsa::Mesh*> others;
+    if (!known) others.push_back(&d.projected);
     if (d.remeshed.mesh.num_faces() > 0) others.push_back(&d.remeshed.mesh);
-    const auto errors = hvsa::measure_distances(mesh, others, dopt);
-    d.projected_error = errors[0];
-    if (errors.size() > 1) d.remeshed_error = errors[1];
+    const auto errors = others.empty() ? std::vector<hvsa::DistanceReport>{}
+                                       : hvsa::measure_distances(mesh, others, dopt);
+    d.projected_error = known ? *known : errors[0];
+    if (d.remeshed.mesh.num_faces() > 0) d.remeshed_error = errors.back();
     if (shown) std::fprintf(stderr, "\r%119s\r", "");
     d.seconds_errors = since(t);
   }
@@ -172,7 +177,7 @@ int run_approximate(const ApproximateArgs& a) {
     throw hvsa::InputError(a.mesh + ": " + e.what());
   }
   if (progress_shown) std::fprintf(stderr, "\r%119s\r", "");
-  Derived derived = derive(a, mesh, result);
+  Derived derived = derive(a, mesh, result, search && a.distance.samples > 0 ? &search->distance : nullptr);
   derived.search = std::move(search);
 
   const auto write_start = Clock::now();
