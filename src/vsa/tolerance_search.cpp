@@ -116,10 +116,10 @@ class Search {
     detail::converge_and_teleport(vsa, options_, hybrid_ ? options_.hybrid : options_.planar, attempts, progress_);
   }
 
-  // Splits in two up to `count` regions of `from`, worst first (under the
-  // Hausdorff measure only those above the tolerance, at least one), and
-  // settles. Empty when no region can be split.
-  std::optional<Candidate> grow(const Candidate& from, int count) {
+  // Splits in two up to `count` regions of `from`, worst first (with
+  // `over_only` under the Hausdorff measure only those above the tolerance,
+  // at least one), and settles. Empty when no region can be split.
+  std::optional<Candidate> grow(const Candidate& from, int count, bool over_only) {
     std::vector<int> order(from.k());
     for (int i = 0; i < from.k(); ++i) order[i] = i;
     std::stable_sort(order.begin(), order.end(),
@@ -128,7 +128,8 @@ class Search {
     int added = 0;
     for (int id : order) {
       if (added >= count) break;
-      if (added > 0 && t_.measure == ToleranceMeasure::Hausdorff && from.region_error[id] <= t_.tolerance) break;
+      if (added > 0 && over_only && t_.measure == ToleranceMeasure::Hausdorff && from.region_error[id] <= t_.tolerance)
+        break;
       try {
         c.vsa.split(id, 2);  // earlier ids stay: a split appends its new one
         ++added;
@@ -201,10 +202,16 @@ ToleranceResult Search::run() {
   Candidate best_miss = cur;  // the smallest error seen, for a cap reached
   std::optional<Candidate> lo;  // the last miss below the pick
   for (;;) {
+    // Only the regions over the tolerance are split while that pays; when a
+    // step gained less than 1 % of the error (the worst place lies between
+    // regions that each fit well, on fandisk's fillets with planes), the
+    // worst growth·k are split (the bisection then takes back the excess).
+    bool stalled = false;
     while (!met(cur) && cur.k() < cap) {
       const int step = std::min(cap - cur.k(), std::max(1, int(std::ceil(t_.growth * cur.k()))));
-      std::optional<Candidate> next = grow(cur, step);
+      std::optional<Candidate> next = grow(cur, step, !stalled);
       if (!next) break;
+      stalled = next->error > 0.99 * cur.error;
       lo = std::move(cur);
       cur = std::move(*next);
       log(out, "grow", cur);
@@ -213,8 +220,8 @@ ToleranceResult Search::run() {
     if (!met(cur)) break;
     // Bisection between the last miss and the first hit.
     Candidate hi = std::move(cur);
-    while (lo && hi.k() - lo->k() > std::max(1, lo->k() / 20)) {
-      std::optional<Candidate> mid = grow(*lo, (hi.k() - lo->k()) / 2);
+    while (lo && hi.k() - lo->k() > std::max(1, lo->k() / 10)) {
+      std::optional<Candidate> mid = grow(*lo, (hi.k() - lo->k()) / 2, false);
       if (!mid || mid->k() >= hi.k()) break;
       log(out, "bisect", *mid);
       if (met(*mid)) hi = std::move(*mid);
