@@ -21,7 +21,7 @@ target_compile_definitions(vsa_compare PRIVATE
 
 # Hybrid vs planar at the same k (no CGAL), the ABC ground-truth report, and
 # the remeshing comparisons of the paper (§4).
-foreach(tool hybrid_compare abc_report remesh_compare)
+foreach(tool hybrid_compare abc_report remesh_compare autok_report)
   add_executable(${tool} ${tool}.cpp)
   target_link_libraries(${tool} PRIVATE hvsa)
   target_compile_options(${tool} PRIVATE ${HVSA_WARNINGS})

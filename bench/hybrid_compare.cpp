@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_meshes.h"
 #include "hvsa/approximate.h"
 #include "hvsa/io.h"
 
@@ -23,18 +24,6 @@ struct Row {
   int k;
 };
 
-std::string find(const std::string& name) {
-  for (const std::string& dir : {std::string(HVSA_BENCH_CGAL_MESHES), std::string(HVSA_BENCH_SHARED_MESHES)}) {
-    const auto p = std::filesystem::path(dir) / name;
-    if (std::filesystem::exists(p)) return p.string();
-  }
-  return "";
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
 
 struct Run {
   hvsa::Result result;
@@ -55,7 +44,7 @@ Run run(const hvsa::Mesh& mesh, int k, hvsa::Metric metric, bool hybrid, int rep
     r.result = hvsa::approximate(mesh, o);
     times.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
   }
-  r.seconds = median(times);
+  r.seconds = bench::median(times);
   return r;
 }
 
@@ -95,7 +84,7 @@ int main(int argc, char** argv) {
         "| hybrid/planar t | hybrid types p/s/c/b | batched/hybrid E | batched/hybrid t |\n"
         "|---|---:|---:|---|---:|---:|---:|---:|---:|---:|---|---:|---:|\n";
   for (const Row& row : rows) {
-    const std::string path = find(row.file);
+    const std::string path = bench::find_mesh(row.file);
     if (path.empty()) {
       std::fprintf(stderr, "missing: %s\n", row.file.c_str());
       md << "| " << row.file << " | | " << row.k << " | | missing | | | | | | | | |\n";
