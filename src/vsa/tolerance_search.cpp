@@ -227,19 +227,35 @@ ToleranceResult Search::run() {
       if (met(*mid)) hi = std::move(*mid);
       else lo = std::move(*mid);
     }
-    // Merges from the pick while the tolerance holds (once when one proxy
-    // fewer was just tried by the bisection).
+    // Merges from the pick while the tolerance holds, in batches of disjoint
+    // pairs (k/20 at first, halved when a batch misses; one at a time they
+    // took 44 steps on mech-holes-shark); the last failure counts only at
+    // one pair (once when the bisection just tried one proxy fewer).
     const int attempts = lo && lo->k() + 1 == hi.k() ? std::min(1, t_.merge_attempts) : t_.merge_attempts;
+    int batch = std::max(1, hi.k() / 20);
     for (int failures = 0; failures < attempts && hi.k() > components;) {
       const auto pairs = merge_order(hi);
       if (pairs.empty()) break;
-      const auto [a, b] = pairs[std::min<std::size_t>(failures, pairs.size() - 1)];
       Candidate c{hi.vsa, {}, 0, false, {}, {}};
-      c.vsa.merge(a, b);
-      settle(c.vsa, 1);
+      std::vector<char> used(hi.k(), 0);
+      std::vector<int> id(hi.k());  // engine id now of each id of hi
+      for (int i = 0; i < hi.k(); ++i) id[i] = i;
+      int merged = 0;
+      const std::size_t start_pair = batch == 1 ? std::min<std::size_t>(failures, pairs.size() - 1) : 0;
+      for (std::size_t j = start_pair; j < pairs.size() && merged < batch && c.k() > components; ++j) {
+        const auto [a, b] = pairs[j];
+        if (used[a] || used[b]) continue;
+        used[a] = used[b] = 1;
+        const int x = id[a], y = id[b], keep = std::min(x, y), gone = std::max(x, y);
+        c.vsa.merge(x, y);
+        for (int& v : id) v = v == gone ? keep : v > gone ? v - 1 : v;
+        ++merged;
+      }
+      settle(c.vsa, merged);
       measure(c, false);
       log(out, "merge", c);
       if (met(c)) hi = std::move(c), failures = 0;
+      else if (batch > 1) batch /= 2;
       else ++failures;
     }
     measure(hi, true);
