@@ -80,6 +80,8 @@ add_library(hvsa
   src/vsa/region_fitting.cpp
   src/vsa/lloyd.cpp
   src/vsa/teleport.cpp
+  src/vsa/split_merge.cpp
+  src/vsa/tolerance_search.cpp
   src/vsa/hybrid_vsa.cpp
   src/vsa/approximate.cpp
   # Approximation (paper §4): vertex projection, structure-preserving remesh
@@ -158,6 +160,7 @@ if(HVSA_BUILD_CLI)
     apps/hvsa/cmd_simplify.cpp
     apps/hvsa/cmd_distance.cpp
     apps/hvsa/cmd_render.cpp
+    apps/hvsa/tolerance_run.cpp
     apps/hvsa/render.cpp
     apps/hvsa/png_image.cpp
     apps/hvsa/threads.cpp
