@@ -46,6 +46,16 @@ Eigen::Vector3d seam_direction(const Eigen::Vector3d& origin, const Eigen::Vecto
   return -mean.normalized();
 }
 
+// The (u, v) of a point on an elementary surface (ElSLib's own parametrisation).
+template <class ElementarySurface>
+std::function<gp_Pnt2d(const Eigen::Vector3d&)> elementary_parameters(const ElementarySurface& surface) {
+  return [surface](const Eigen::Vector3d& q) {
+    double u, v;
+    ElSLib::Parameters(surface, pnt(q), u, v);
+    return gp_Pnt2d(u, v);
+  };
+}
+
 gp_Ax3 frame(const Eigen::Vector3d& origin, const Eigen::Vector3d& z, const Eigen::Vector3d& x) {
   return gp_Ax3(pnt(origin), dir(z), dir(x));
 }
@@ -58,11 +68,7 @@ FramedSurface analytic(const Plane& p, const std::vector<Eigen::Vector3d>& point
   const gp_Pln pln(frame(c, p.normal, any_perpendicular(p.normal)));
   FramedSurface s;
   s.surface = new Geom_Plane(pln);
-  s.parameters = [pln](const Eigen::Vector3d& q) {
-    double u, v;
-    ElSLib::Parameters(pln, pnt(q), u, v);
-    return gp_Pnt2d(u, v);
-  };
+  s.parameters = elementary_parameters(pln);
   return s;
 }
 
@@ -101,11 +107,7 @@ FramedSurface analytic(const Sphere& p, const std::vector<Eigen::Vector3d>& poin
   const gp_Sphere sphere(frame(p.center, z, x), p.radius);
   FramedSurface s;
   s.surface = new Geom_SphericalSurface(sphere);
-  s.parameters = [sphere](const Eigen::Vector3d& q) {
-    double u, v;
-    ElSLib::Parameters(sphere, pnt(q), u, v);
-    return gp_Pnt2d(u, v);
-  };
+  s.parameters = elementary_parameters(sphere);
   s.u_period = 2 * kPi;
   s.v_min = -kPi / 2;
   s.v_max = kPi / 2;
@@ -116,11 +118,7 @@ FramedSurface analytic(const Cylinder& p, const std::vector<Eigen::Vector3d>& po
   const gp_Cylinder cyl(frame(p.point, p.axis, seam_direction(p.point, p.axis, points)), p.radius);
   FramedSurface s;
   s.surface = new Geom_CylindricalSurface(cyl);
-  s.parameters = [cyl](const Eigen::Vector3d& q) {
-    double u, v;
-    ElSLib::Parameters(cyl, pnt(q), u, v);
-    return gp_Pnt2d(u, v);
-  };
+  s.parameters = elementary_parameters(cyl);
   s.u_period = 2 * kPi;
   return s;
 }
@@ -136,11 +134,7 @@ FramedSurface analytic(const Cone& p, const std::vector<Eigen::Vector3d>& points
   const gp_Cone cone(frame(origin, p.axis, seam_direction(origin, p.axis, points)), p.half_angle, r);
   FramedSurface s;
   s.surface = new Geom_ConicalSurface(cone);
-  s.parameters = [cone](const Eigen::Vector3d& q) {
-    double u, v;
-    ElSLib::Parameters(cone, pnt(q), u, v);
-    return gp_Pnt2d(u, v);
-  };
+  s.parameters = elementary_parameters(cone);
   s.u_period = 2 * kPi;
   s.v_min = -h / std::cos(p.half_angle);  // the apex
   return s;
@@ -151,11 +145,7 @@ FramedSurface analytic(const Torus& p, const std::vector<Eigen::Vector3d>& point
                        p.minor_radius);
   FramedSurface s;
   s.surface = new Geom_ToroidalSurface(torus);
-  s.parameters = [torus](const Eigen::Vector3d& q) {
-    double u, v;
-    ElSLib::Parameters(torus, pnt(q), u, v);
-    return gp_Pnt2d(u, v);
-  };
+  s.parameters = elementary_parameters(torus);
   s.u_period = 2 * kPi;
   s.v_period = 2 * kPi;
   return s;
