@@ -501,7 +501,7 @@ TEST_F(Cli, AutoKOnACubePicksSixPlanes) {
     for (const char* primitives : {"plane", "plane,sphere,cylinder,blend"}) {
       const fs::path out = dir_ / (std::string(measure) + primitives);
       const RunResult r = run("approximate " + mesh + " -k auto --tolerance 1e-6 --tolerance-measure " + measure +
-                              " --primitives " + primitives + " -o " + out.string());
+                              " --primitives " + primitives + " --error-samples 20000 -o " + out.string());
       ASSERT_EQ(r.code, 0) << r.err;
       EXPECT_NE(r.err.find("[auto-k confirm] k 6"), std::string::npos) << r.err;
       const auto report = nlohmann::json::parse(read_all(out / "report.json"));

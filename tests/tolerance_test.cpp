@@ -58,6 +58,7 @@ TEST(Tolerance, FinerToleranceNeverFewerProxiesAndEveryPickMeetsIt) {
       ToleranceOptions t;
       t.tolerance = tol;
       t.measure = m;
+      t.distance.samples = 50000;  // still more than the search's fast 20,000; a quarter of the default's time
       const ToleranceResult r = approximate_to_tolerance(mesh, Options{}, t);
       EXPECT_TRUE(r.met) << tol;
       EXPECT_LE(r.error, tol);
