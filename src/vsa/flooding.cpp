@@ -13,31 +13,67 @@ void choose_seeds(VsaState& s, const std::vector<int>& forced) {
   const int k = s.num_proxies(), nf = s.num_faces();
   s.seeds.assign(k, -1);
   std::vector<char> claimed(nf, 0);
-  for (int i = 0; i < k && i < static_cast<int>(forced.size()); ++i)
-    if (forced[i] >= 0) {
+  // Flooding gives a polygon to the first seed in it: two seeds in one input
+  // polygon would leave the later region empty. taken[p] marks polygons
+  // that hold a seed; a seed that meets one is chosen again below.
+  std::vector<char> taken(s.num_polygons, 0);
+  std::vector<int> again;
+  auto is_forced = [&](int i) { return i < static_cast<int>(forced.size()) && forced[i] >= 0; };
+  for (int i = 0; i < k; ++i)
+    if (is_forced(i)) {
+      if (taken[s.polygon[forced[i]]]) {
+        again.push_back(i);
+        continue;
+      }
       s.seeds[i] = forced[i];
+      taken[s.polygon[forced[i]]] = 1;
       for (int u : s.siblings(forced[i])) claimed[u] = 1;  // the whole input polygon
     }
   // Best face by error density, preferring faces with area (a zero-area face
   // has zero error against anything and says nothing about the fit).
   std::vector<double> best(k, std::numeric_limits<double>::infinity());
   std::vector<char> best_has_area(k, 0);
-  for (int f = 0; f < nf; ++f) {
-    const int i = s.label[f];
-    if (i < 0 || i >= k || claimed[f] || (i < static_cast<int>(forced.size()) && forced[i] >= 0))
-      continue;
+  // face_error holds the error against the current proxies when they were
+  // evaluated last (always, after a fit); otherwise compute it.
+  auto error_of = [&](int f, int i) { return s.face_error_valid && s.label[f] == i ? s.face_error[f] : s.error(f, s.proxies[i]); };
+  auto consider = [&](int f, int i) {
     const double a = s.faces.area[f];
     const bool has_area = a > 0.0;
-    if (best_has_area[i] && !has_area) continue;
-    // face_error holds the error against the current proxies when they were
-    // evaluated last (always, after a fit); otherwise compute it.
-    const double e = s.face_error_valid ? s.face_error[f] : s.error(f, s.proxies[i]);
-    const double density = has_area ? e / a : 0.0;
+    if (best_has_area[i] && !has_area) return;
+    const double density = has_area ? error_of(f, i) / a : 0.0;
     if ((has_area && !best_has_area[i]) || density < best[i]) {
       best[i] = density;
       best_has_area[i] = has_area;
       s.seeds[i] = f;
     }
+  };
+  for (int f = 0; f < nf; ++f) {
+    const int i = s.label[f];
+    if (i < 0 || i >= k || claimed[f] || is_forced(i)) continue;
+    consider(f, i);
+  }
+  for (int i = 0; i < k; ++i) {
+    if (is_forced(i) || s.seeds[i] < 0) {
+      if (!is_forced(i)) again.push_back(i);  // a region without faces
+      continue;
+    }
+    if (taken[s.polygon[s.seeds[i]]]) again.push_back(i);
+    else taken[s.polygon[s.seeds[i]]] = 1;
+  }
+  // Rare (a polygon shared by two regions, two forced seeds in one polygon,
+  // an empty region): the region's best face in a free polygon, else the
+  // free face of least error density anywhere, so every proxy floods some.
+  std::sort(again.begin(), again.end());
+  for (int i : again) {
+    s.seeds[i] = -1;
+    best[i] = std::numeric_limits<double>::infinity();
+    best_has_area[i] = 0;
+    for (int f = 0; f < nf; ++f)
+      if (s.label[f] == i && !taken[s.polygon[f]]) consider(f, i);
+    if (s.seeds[i] < 0)
+      for (int f = 0; f < nf; ++f)
+        if (!taken[s.polygon[f]]) consider(f, i);
+    if (s.seeds[i] >= 0) taken[s.polygon[s.seeds[i]]] = 1;
   }
 }
 

@@ -173,7 +173,22 @@ bool split_for_freed(VsaState& s, int freed, int worst_face) {
   for (int round = 0; round < kRounds; ++round) {
     side_a.clear();
     side_b.clear();
-    for (int f : faces) (s.error(f, a) < s.error(f, b) ? side_a : side_b).push_back(f);
+    // By input polygon: a polygon's triangles stay together (flooding and
+    // seeding rely on it).
+    for (int f : faces) {
+      const auto siblings = s.siblings(f);
+      if (siblings.size() == 1) {
+        (s.error(f, a) < s.error(f, b) ? side_a : side_b).push_back(f);
+        continue;
+      }
+      bool first = true;  // the polygon is decided at its first face in the region
+      for (int u : siblings) first = first && !(u < f && s.label[u] == region);
+      if (!first) continue;
+      double ea = 0, eb = 0;
+      for (int u : siblings) ea += s.error(u, a), eb += s.error(u, b);
+      for (int u : siblings)
+        if (s.label[u] == region) (ea < eb ? side_a : side_b).push_back(u);
+    }
     if (side_a.empty() || side_b.empty()) return false;
     a = fit_region(s, side_a, plane_moments(s.faces, side_a), false).proxy;
     b = fit_region(s, side_b, plane_moments(s.faces, side_b), false).proxy;
