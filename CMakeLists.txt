@@ -94,7 +94,10 @@ add_library(hvsa
   src/approximation/simplify_qem.cpp
   src/approximation/self_intersection.cpp
   # Measurement: Hausdorff and RMS distances
+  src/measure/closest_point.h
+  src/measure/displaced_hausdorff.cpp
   src/measure/distance.cpp
+  src/measure/surface_samples.cpp
 )
 target_include_directories(hvsa PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>

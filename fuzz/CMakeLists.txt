@@ -31,8 +31,9 @@ foreach(source IN LISTS hvsa_sources)
   if(source MATCHES "(^|/)io/" OR source MATCHES "(^|/)mesh\\.cpp$")
     list(APPEND io_sources ${file})
   endif()
+  # Measurement is out (CGAL AABB trees, not what is fuzzed here).
   # The plain decimator is in: multi-resolution's coarse copy uses it.
-  if(NOT source MATCHES "(^|/)io/|(^|/)io_|distance|approximation/" OR
+  if(NOT source MATCHES "(^|/)io/|(^|/)io_|distance|measure/|approximation/" OR
      source MATCHES "approximation/(simplify_qem|edge_collapse|decimator_build|collapse_rules)\\.cpp$")
     list(APPEND engine_sources ${file})
   endif()

@@ -23,13 +23,8 @@
 // the two centres, which is exact or nearly so when they are close: meshes far
 // from the coordinate origin lose no digits, and a vertex of B queried against
 // B is found at distance ~1e-16 of the diagonal.
-#include "detail/splitmix.h"
 #include "hvsa/distance.h"
 
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
-#include <CGAL/AABB_triangle_primitive.h>
-#include <CGAL/Simple_cartesian.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
@@ -42,116 +37,16 @@
 #include <vector>
 
 #include "hvsa/errors.h"
-#include "mesh/face_data.h"
+#include "measure/closest_point.h"
+#include "measure/surface_samples.h"
 
 namespace hvsa {
 namespace {
 
-using Kernel = CGAL::Simple_cartesian<double>;
-using Triangle = Kernel::Triangle_3;
-using Primitive = CGAL::AABB_triangle_primitive<Kernel, std::vector<Triangle>::const_iterator>;
-using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
-
-using detail::SplitMix;
-
-std::uint64_t mix(std::uint64_t a, std::uint64_t b) { return SplitMix(a ^ SplitMix(b).next()).next(); }
-
-/// The points measured on one surface, in its own local frame.
-struct Samples {
-  std::vector<Eigen::Vector3d> points;
-  std::size_t first_area_sample = 0;  ///< points before it are vertices and edge midpoints
-};
-
-/// One surface: its face data (local frame) and its faces of positive area.
-struct Surface {
-  FaceData data;
-  std::vector<int> faces;  ///< indices of the faces of positive area
-
-  explicit Surface(const Mesh& mesh) : data(compute_face_data(mesh)) {
-    for (std::size_t f = 0; f < data.size(); ++f)
-      if (data.area[f] > 0) faces.push_back(static_cast<int>(f));
-    if (faces.empty()) throw InputError("mesh has no face of positive area");
-  }
-  const Eigen::Vector3d& corner(int f, int k) const { return data.positions[data.triangles[f][k]]; }
-};
-
-Samples sample(const Surface& s, std::size_t count, std::uint64_t seed, std::uint64_t which) {
-  Samples out;
-  std::vector<char> used(s.data.positions.size(), 0);
-  std::vector<std::pair<int, int>> edges;
-  edges.reserve(3 * s.faces.size());
-  for (int f : s.faces) {
-    const auto& t = s.data.triangles[f];
-    for (int k = 0; k < 3; ++k) {
-      used[t[k]] = 1;
-      edges.emplace_back(std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3]));
-    }
-  }
-  std::sort(edges.begin(), edges.end());
-  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-  out.points.reserve(s.data.positions.size() + edges.size() + count);
-  for (std::size_t v = 0; v < used.size(); ++v)
-    if (used[v]) out.points.push_back(s.data.positions[v]);
-  // A surface with more vertices than area samples is dense enough that its
-  // edge midpoints add nothing the vertices miss (and they would be three
-  // fifths of the queries of a mesh of a million triangles).
-  if (count == 0 || out.points.size() <= count)
-    for (const auto& [u, v] : edges)
-      out.points.push_back(0.5 * (s.data.positions[u] + s.data.positions[v]));
-  out.first_area_sample = out.points.size();
-  if (count == 0) return out;
-
-  double total = 0;
-  for (int f : s.faces) total += s.data.area[f];
-  const double per_area = double(count) / total;
-  const std::uint64_t surface_seed = mix(seed, which);
-  const double offset = SplitMix(surface_seed).uniform();
-  double before = 0;  // area of the faces already visited
-  std::size_t placed = 0;
-  for (std::size_t i = 0; i < s.faces.size(); ++i) {
-    const int f = s.faces[i];
-    before += s.data.area[f];
-    // The last face takes what rounding left, so that exactly `count` are placed.
-    const std::size_t upto = i + 1 == s.faces.size()
-                                 ? count
-                                 : std::min(count, std::size_t(std::floor(before * per_area + offset)));
-    if (upto <= placed) continue;
-    SplitMix rng(mix(surface_seed, std::uint64_t(f) + 1));
-    const Eigen::Vector3d &a = s.corner(f, 0), &b = s.corner(f, 1), &c = s.corner(f, 2);
-    for (; placed < upto; ++placed) {
-      // Uniform in the triangle: fold the unit square onto it.
-      double u = rng.uniform(), v = rng.uniform();
-      if (u + v > 1) {
-        u = 1 - u;
-        v = 1 - v;
-      }
-      out.points.push_back(a + u * (b - a) + v * (c - a));
-    }
-  }
-  return out;
-}
-
-/// Closest-point queries on a surface, in its local frame.
-class ClosestPoint {
- public:
-  explicit ClosestPoint(const Surface& s) {
-    triangles_.reserve(s.faces.size());
-    auto point = [](const Eigen::Vector3d& p) { return Kernel::Point_3(p.x(), p.y(), p.z()); };
-    for (int f : s.faces)
-      triangles_.emplace_back(point(s.corner(f, 0)), point(s.corner(f, 1)), point(s.corner(f, 2)));
-    tree_.insert(triangles_.cbegin(), triangles_.cend());
-    // Both built now: queries from several threads then only read the tree.
-    tree_.build();
-    tree_.accelerate_distance_queries();
-  }
-  double distance(const Eigen::Vector3d& p) const {
-    return std::sqrt(tree_.squared_distance(Kernel::Point_3(p.x(), p.y(), p.z())));
-  }
-
- private:
-  std::vector<Triangle> triangles_;
-  Tree tree_;
-};
+using detail::ClosestPoint;
+using detail::Samples;
+using detail::Surface;
+using detail::sample;
 
 /// Distances from `samples` (in their frame, whose origin is `shift` from the
 /// target's) to the target surface. Also returns Σd² of the samples that
@@ -165,9 +60,7 @@ struct Measured {
 Measured measure(const Samples& samples, const Eigen::Vector3d& shift, const ClosestPoint& target,
                  const std::function<void(double)>& progress) {
   std::vector<double> d(samples.points.size());
-  // Each query starts from the tree's own hint (its nearest reference point).
-  // The previous answer as hint was tried: 4x slower, as consecutive samples
-  // (vertex order, face order) are often far apart. In 20 slices, for progress.
+  // In 20 slices, for progress.
   constexpr std::size_t kSlices = 20;
   for (std::size_t slice = 0; slice < kSlices; ++slice) {
     const std::size_t begin = d.size() * slice / kSlices, end = d.size() * (slice + 1) / kSlices;

@@ -15,6 +15,7 @@
 
 #include "hvsa/errors.h"
 #include "hvsa/projection.h"
+#include "measure/displaced_hausdorff.h"
 #include "vsa/pipeline.h"
 
 namespace hvsa {
@@ -61,7 +62,8 @@ struct Candidate {
 class Search {
  public:
   Search(const Mesh& mesh, const Options& options, const ToleranceOptions& t)
-      : mesh_(mesh), options_(options), t_(t), start_(Clock::now()) {
+      : mesh_(mesh), options_(options), t_(t), start_(Clock::now()), hausdorff_(mesh),
+        diagonal_(bounding_box_diagonal(mesh)) {
     area_.resize(mesh.num_faces());
     for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
       const auto& v = mesh.triangles[f];
@@ -89,10 +91,17 @@ class Search {
   DistanceReport measure(Candidate& c, bool full) {
     c.result = c.vsa.result();
     const Mesh projected = project_vertices(mesh_, c.result);
-    DistanceOptions d = t_.distance;
-    d.progress = nullptr;
-    if (!full) d.samples = t_.measure == ToleranceMeasure::Hausdorff ? 0 : t_.fast_samples;
-    const DistanceReport report = measure_distance(mesh_, projected, d);
+    DistanceReport report;
+    if (!full && t_.measure == ToleranceMeasure::Hausdorff) {
+      // Vertices and edge midpoints only, with few queries (the same max).
+      report.hausdorff = hausdorff_(projected);
+      report.diagonal = diagonal_;
+    } else {
+      DistanceOptions d = t_.distance;
+      d.progress = nullptr;
+      if (!full) d.samples = t_.fast_samples;
+      report = measure_distance(mesh_, projected, d);
+    }
     c.error = (t_.measure == ToleranceMeasure::Hausdorff ? report.hausdorff : report.rms) / report.diagonal;
     c.full = full;
     c.distance = report;
@@ -179,6 +188,8 @@ class Search {
   std::vector<std::tuple<int, int, int>> edges_;
   bool hybrid_ = false;
   detail::PipelineProgress progress_;
+  detail::DisplacedHausdorff hausdorff_;  // the fast measure (Hausdorff)
+  double diagonal_;
 };
 
 ToleranceResult Search::run() {
