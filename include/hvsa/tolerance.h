@@ -76,14 +76,16 @@ void validate(const ToleranceOptions& options);
 
 /// Grows from k = max(tolerance.start, components) (clamped to the cap):
 /// the pipeline of approximate() at that k, then in the same engine the
-/// regions that miss the tolerance are split (at most growth·k per step),
-/// converged and teleported, until the fast measurement meets the
+/// regions that miss the tolerance are split (at most growth·k per step)
+/// and converged, until the fast measurement meets the
 /// tolerance; then fewer splits from the last miss (bisection) and merges
-/// from the best, while the tolerance holds; the pick is confirmed by the
+/// from the best (each batch converged and teleported), while the
+/// tolerance holds; the pick is confirmed by the
 /// full measurement, and the search goes on when that misses. At the cap
 /// without success the result with the smallest error is returned, met =
-/// false. options.proxies and options.max_teleports are not used (the start
-/// has no teleports; each growth step teleports up to the proxies it added).
+/// false. options.proxies and options.max_teleports are not used (neither
+/// the start nor a growth step teleports; a merge of m pairs makes up to m
+/// teleport attempts).
 /// Same input and options, same result at any thread count.
 ToleranceResult approximate_to_tolerance(const Mesh& mesh, const Options& options,
                                          const ToleranceOptions& tolerance);

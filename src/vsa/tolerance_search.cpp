@@ -147,7 +147,11 @@ class Search {
       }
     }
     if (added == 0) return std::nullopt;
-    settle(c.vsa, added);
+    // No teleports: the splits already put the new proxies where the
+    // measured error is, and teleports (moves by energy, not by that error)
+    // took 80 % of the search on cheese and raised the pick on
+    // mech-holes-shark at T = 0.01 (59 against 52 without).
+    settle(c.vsa, 0);
     measure(c, false);
     return c;
   }
@@ -199,8 +203,8 @@ ToleranceResult Search::run() {
   Options o = options_;
   o.proxies = std::clamp(std::max(t_.start, components), 1, cap);
   // No teleports at the start: each growth places proxies where the error
-  // is and teleports after it, and at a small k a teleport judges a few
-  // huge regions (on fandisk at k = 4 they took 90 % of the start).
+  // is, and at a small k a teleport judges a few huge regions (on fandisk at
+  // k = 4 they took 90 % of the start).
   o.max_teleports = 0;
   const auto t0 = Clock::now();
   Candidate cur{HybridVsa(mesh_, detail::with_stage_progress(o, progress_)), {}, 0, false, {}, {}};
