@@ -3,11 +3,13 @@
 # under AddressSanitizer + UBSan.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# Each phase says when it starts (seconds since the script began).
+phase() { echo "== $* (at ${SECONDS} s)" >&2; }
 bash scripts/setup.sh
 jobs=$(nproc 2>/dev/null || echo 2)
-echo "== Release tests" >&2
+phase "Release tests"
 ctest --test-dir build/release --output-on-failure -j "$jobs"
-echo "== Debug tests under AddressSanitizer + UBSan" >&2
+phase "Debug build under AddressSanitizer + UBSan"
 # -O1 keeps the sanitizer run's Eigen code from crawling (asserts stay on); -g1
 # (line tables: file and line in the sanitizers' stacks) compiles CGAL's
 # translation units in half the time of -g (src/io/soup.cpp: 95 s against 194 s).
@@ -17,9 +19,11 @@ cmake --build build/asan -j "$jobs"
 # The real-mesh hybrid runs (label "slow") take minutes under the sanitizers
 # and reach no code the other tests do not; the Release run has them.
 # OpenCASCADE's STEP translator (hvsa_step) keeps objects past exit: suppressed.
+phase "Debug tests under AddressSanitizer + UBSan"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
   LSAN_OPTIONS=suppressions="$PWD/scripts/lsan_occt.supp" \
   ctest --test-dir build/asan --output-on-failure -j "$jobs" -LE slow
 # 12 s per harness keeps the CI run under 30 minutes; long runs: docs/fuzzing.md.
-echo "== Fuzz smoke run (libFuzzer, 12 s per harness; docs/fuzzing.md)" >&2
+phase "Fuzz smoke run (libFuzzer, 12 s per harness; docs/fuzzing.md)"
 bash scripts/fuzz.sh 12
+phase "Done"
