@@ -363,9 +363,11 @@ class FaceBuilder {
   double max_tol_ = 0;
 };
 
-// The first problem BRepCheck finds on the face, its wires or its edges.
+// The first problem BRepCheck finds on the face's wires, edges, vertices or
+// the face itself (the face's own status follows from its wires': a wire
+// that crosses itself makes the face unorientable, the wire says why).
 std::string first_status(const BRepCheck_Analyzer& analyzer, const TopoDS_Face& face) {
-  for (TopAbs_ShapeEnum kind : {TopAbs_FACE, TopAbs_WIRE, TopAbs_EDGE, TopAbs_VERTEX})
+  for (TopAbs_ShapeEnum kind : {TopAbs_WIRE, TopAbs_EDGE, TopAbs_VERTEX, TopAbs_FACE})
     for (TopExp_Explorer x(face, kind); x.More(); x.Next()) {
       const Handle(BRepCheck_Result)& r = analyzer.Result(x.Current());
       if (r.IsNull()) continue;
