@@ -143,6 +143,7 @@ if(HVSA_BUILD_STEP)
     src/export/region_boundary.cpp
     src/export/step_surface.cpp
     src/export/step_face.cpp
+    src/export/uv_loops.cpp
     src/export/step_writer.cpp
   )
   target_include_directories(hvsa_step PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -1,5 +1,7 @@
 #include "step_face.h"
 
+#include "uv_loops.h"
+
 #include <BRepBuilderAPI_MakeFace.hxx>
 #include <BRepCheck.hxx>
 #include <BRepCheck_Analyzer.hxx>
@@ -27,141 +29,12 @@
 namespace hvsa::step_export {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 gp_Pnt pnt(const Eigen::Vector3d& p) { return gp_Pnt(p.x(), p.y(), p.z()); }
-
-// x moved by whole periods to within half a period of ref.
-double unwrap(double x, double ref, double period) {
-  return period > 0 ? x + period * std::round((ref - x) / period) : x;
-}
-
-// The circular mean of parameters of period `period` (their plain mean when 0).
-double central(const std::vector<double>& xs, double period) {
-  if (xs.empty()) return 0;
-  if (period <= 0) {
-    double s = 0;
-    for (double x : xs) s += x;
-    return s / double(xs.size());
-  }
-  double c = 0, s = 0;
-  for (double x : xs) c += std::cos(2 * kPi * x / period), s += std::sin(2 * kPi * x / period);
-  return (c == 0 && s == 0) ? xs.front() : std::atan2(s, c) * period / (2 * kPi);
-}
-
-// A boundary chain on the surface: 3D points (the mesh's vertices) and their
-// unwrapped parameters.
-struct UvChain {
-  std::vector<int> ids;
-  std::vector<gp_Pnt> xyz;
-  std::vector<gp_Pnt2d> uv;
-};
-
-struct UvLoop {
-  std::vector<UvChain> chains;
-  int u_winding = 0, v_winding = 0;
-  double area = 0, mean_v = 0;
-
-  void reverse() {
-    std::reverse(chains.begin(), chains.end());
-    for (auto& c : chains) {
-      std::reverse(c.ids.begin(), c.ids.end());
-      std::reverse(c.xyz.begin(), c.xyz.end());
-      std::reverse(c.uv.begin(), c.uv.end());
-    }
-    u_winding = -u_winding, v_winding = -v_winding, area = -area;
-  }
-};
 
 class FaceBuilder {
  public:
   FaceBuilder(const Mesh& mesh, const FramedSurface& s, double diagonal, SharedTopology& shared)
       : mesh_(mesh), s_(s), floor_(1e-7 * diagonal), shared_(shared) {}
-
-  // The loop's parameters, unwrapped along it from its first vertex, which
-  // goes within half a period of (u_ref, v_ref).
-  UvLoop project(const Loop& loop, double u_ref, double v_ref) {
-    UvLoop out;
-    double u = u_ref, v = v_ref;
-    bool started = false;
-    for (const Chain& chain : loop.chains) {
-      UvChain c;
-      for (std::size_t i = 0; i < chain.vertices.size(); ++i) {
-        const int id = chain.vertices[i];
-        // A chain's first vertex is its predecessor's last: the same point.
-        if (i == 0 && started) {
-          c.ids.push_back(id), c.xyz.push_back(out.chains.back().xyz.back()), c.uv.push_back(out.chains.back().uv.back());
-          continue;
-        }
-        const gp_Pnt2d raw = uv_of(id);
-        u = unwrap(raw.X(), u, s_.u_period);
-        v = unwrap(raw.Y(), v, s_.v_period);
-        started = true;
-        c.ids.push_back(id), c.xyz.push_back(pnt(mesh_.positions[id])), c.uv.emplace_back(u, v);
-      }
-      out.chains.push_back(std::move(c));
-    }
-    finish(out);
-    return out;
-  }
-
-  // Windings, signed area and mean v of a loop whose chains are in place.
-  void finish(UvLoop& out) const {
-    const gp_Pnt2d first = out.chains.front().uv.front();
-    const gp_Pnt2d last = out.chains.back().uv.back();
-    out.u_winding = out.v_winding = 0;
-    if (s_.u_period > 0) out.u_winding = static_cast<int>(std::lround((last.X() - first.X()) / s_.u_period));
-    if (s_.v_period > 0) out.v_winding = static_cast<int>(std::lround((last.Y() - first.Y()) / s_.v_period));
-    // The closing vertex is the first one: make it exactly so, one winding on.
-    out.chains.back().uv.back() =
-        gp_Pnt2d(first.X() + out.u_winding * s_.u_period, first.Y() + out.v_winding * s_.v_period);
-    out.area = out.mean_v = 0;
-    double n = 0;
-    for (const auto& c : out.chains)
-      for (std::size_t i = 0; i + 1 < c.uv.size(); ++i) {
-        out.area += 0.5 * (c.uv[i].X() * c.uv[i + 1].Y() - c.uv[i + 1].X() * c.uv[i].Y());
-        out.mean_v += c.uv[i].Y(), n += 1;
-      }
-    out.mean_v /= std::max(n, 1.0);
-  }
-
-  // A loop through a vertex twice (the region touches itself there) as two
-  // loops, each closed at that vertex.
-  void split_pinches(std::vector<UvLoop>& loops) const {
-    for (std::size_t l = 0; l < loops.size(); ++l) {
-      auto& chains = loops[l].chains;
-      bool split = false;
-      for (std::size_t i = 0; !split && i < chains.size(); ++i)
-        for (std::size_t j = i + 1; !split && j < chains.size(); ++j) {
-          if (chains[i].ids.front() != chains[j].ids.front()) continue;
-          UvLoop a, b;
-          a.chains.assign(chains.begin() + static_cast<long>(i), chains.begin() + static_cast<long>(j));
-          b.chains.assign(chains.begin() + static_cast<long>(j), chains.end());
-          // The chains before i follow the loop's end: one winding on.
-          const gp_Pnt2d end = chains.back().uv.back(), start = chains.front().uv.front();
-          for (std::size_t k = 0; k < i; ++k) {
-            UvChain c = chains[k];
-            for (auto& uv : c.uv) uv.SetCoord(uv.X() + end.X() - start.X(), uv.Y() + end.Y() - start.Y());
-            b.chains.push_back(std::move(c));
-          }
-          finish(a);
-          finish(b);
-          loops[l] = std::move(a);
-          loops.push_back(std::move(b));
-          split = true;
-          --l;  // look at the first part again
-        }
-    }
-  }
-
-  gp_Pnt2d uv_of(int id) {
-    auto it = uv_cache_.find(id);
-    if (it != uv_cache_.end()) return it->second;
-    const gp_Pnt2d uv = s_.parameters(mesh_.positions[id]);
-    if (!std::isfinite(uv.X()) || !std::isfinite(uv.Y())) throw Standard_Failure("non-finite parameters");
-    uv_cache_.emplace(id, uv);
-    return uv;
-  }
 
   TopoDS_Vertex vertex(int id) {
     auto it = shared_.vertices.find(id);
@@ -359,7 +232,6 @@ class FaceBuilder {
   double floor_;
   SharedTopology& shared_;
   BRep_Builder builder_;
-  std::map<int, gp_Pnt2d> uv_cache_;
   double max_tol_ = 0;
 };
 
@@ -388,9 +260,10 @@ RegionFace trimmed_face(const Mesh& mesh, const FramedSurface& s, const RegionBo
                         double u_ref, double v_ref, int outward, double diagonal,
                         SharedTopology& shared) {
   FaceBuilder fb(mesh, s, diagonal, shared);
+  LoopProjector projector(mesh, s);
   std::vector<UvLoop> loops;
-  for (const Loop& loop : boundary.loops) loops.push_back(fb.project(loop, u_ref, v_ref));
-  fb.split_pinches(loops);
+  for (const Loop& loop : boundary.loops) loops.push_back(projector.project(loop, u_ref, v_ref));
+  projector.split_pinches(loops);
   // Region on the left of its loops seen from its outward normal: on the
   // left in (u, v) when that is the surface's normal.
   if (outward < 0)
@@ -443,7 +316,7 @@ RegionFace trimmed_face(const Mesh& mesh, const FramedSurface& s, const RegionBo
       rotated.chains.push_back(c);
     }
     const gp_Pnt2d b_raw = up0.chains[best].uv.front();
-    UvLoop upper = fb.project(rotated, a.X() + s.u_period, unwrap(b_raw.Y(), a.Y(), s.v_period));
+    UvLoop upper = projector.project(rotated, a.X() + s.u_period, unwrap(b_raw.Y(), a.Y(), s.v_period));
     const gp_Pnt2d b = upper.chains.front().uv.front();  // one period on
     const int ib = upper.chains.front().ids.front();
     const double du = lower.chains.back().uv.back().X() - a.X();  // + one period

@@ -1,0 +1,69 @@
+// A region's boundary loops in its surface's parameters: projected vertex by
+// vertex, unwrapped across the seams of periodic parameters, with their
+// windings and signed areas, and split where a loop passes a vertex twice.
+#pragma once
+#include <gp_Pnt.hxx>
+#include <gp_Pnt2d.hxx>
+#include <map>
+#include <vector>
+
+#include "hvsa/mesh.h"
+#include "region_boundary.h"
+#include "step_surface.h"
+
+namespace hvsa::step_export {
+
+/// x moved by whole periods to within half a period of ref (x itself when
+/// the period is 0: not periodic).
+double unwrap(double x, double ref, double period);
+
+/// The circular mean of parameters of period `period` (their plain mean when 0).
+double central(const std::vector<double>& xs, double period);
+
+// A boundary chain on the surface: 3D points (the mesh's vertices) and their
+// unwrapped parameters.
+struct UvChain {
+  std::vector<int> ids;
+  std::vector<gp_Pnt> xyz;
+  std::vector<gp_Pnt2d> uv;
+};
+
+struct UvLoop {
+  std::vector<UvChain> chains;
+  int u_winding = 0, v_winding = 0;
+  double area = 0, mean_v = 0;
+
+  void reverse() {
+    std::reverse(chains.begin(), chains.end());
+    for (auto& c : chains) {
+      std::reverse(c.ids.begin(), c.ids.end());
+      std::reverse(c.xyz.begin(), c.xyz.end());
+      std::reverse(c.uv.begin(), c.uv.end());
+    }
+    u_winding = -u_winding, v_winding = -v_winding, area = -area;
+  }
+};
+
+class LoopProjector {
+ public:
+  LoopProjector(const Mesh& mesh, const FramedSurface& surface) : mesh_(mesh), s_(surface) {}
+
+  /// The loop's parameters, unwrapped along it from its first vertex, which
+  /// goes within half a period of (u_ref, v_ref).
+  /// \throw Standard_Failure when a vertex has no finite parameters.
+  UvLoop project(const Loop& loop, double u_ref, double v_ref);
+  /// Windings, signed area and mean v of a loop whose chains are in place.
+  void finish(UvLoop& out) const;
+  /// A loop through a vertex twice (the region touches itself there) as two
+  /// loops, each closed at that vertex.
+  void split_pinches(std::vector<UvLoop>& loops) const;
+
+ private:
+  gp_Pnt2d uv_of(int id);
+
+  const Mesh& mesh_;
+  const FramedSurface& s_;
+  std::map<int, gp_Pnt2d> uv_cache_;
+};
+
+}  // namespace hvsa::step_export
