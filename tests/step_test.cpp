@@ -30,6 +30,7 @@
 #include "hvsa/approximate.h"
 #include "hvsa/errors.h"
 #include "hvsa/io.h"
+#include "export/uv_loops.h"
 #include "hvsa/step.h"
 #include "support/cad_generator.h"
 #include "support/cad_shapes.h"
@@ -253,6 +254,62 @@ void ground_truth(const test::LabelledMesh& shape, std::vector<Region>& regions)
     r.normal_flipped = shape.patch_orientation[p] < 0;
     regions.push_back(r);
   }
+}
+
+// A boundary loop on the plane z = 0 (parameters x, y) in two chains, whose
+// top edge runs back under itself and out again: segment 3-4 crosses 5-6.
+std::vector<gp_Pnt2d> untangled(const std::vector<Eigen::Vector2d>& xy, bool untangle) {
+  hvsa::Mesh mesh;
+  for (const auto& p : xy) mesh.positions.emplace_back(p.x(), p.y(), 0.0);
+  hvsa::step_export::FramedSurface plane;
+  plane.surface = new Geom_Plane(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1));
+  plane.parameters = [](const Eigen::Vector3d& p) { return gp_Pnt2d(p.x(), p.y()); };
+  const int n = static_cast<int>(xy.size());
+  hvsa::step_export::Loop loop;
+  loop.chains.push_back({{0, 1, 2, 3}});
+  std::vector<int> rest;
+  for (int i = 3; i < n; ++i) rest.push_back(i);
+  rest.push_back(0);
+  loop.chains.push_back({rest});
+  hvsa::step_export::LoopProjector projector(mesh, plane, untangle);
+  const hvsa::step_export::UvLoop l = projector.project(loop, 0, 0);
+  std::vector<gp_Pnt2d> out(l.chains[0].uv.begin(), l.chains[0].uv.end());
+  out.insert(out.end(), l.chains[1].uv.begin() + 1, l.chains[1].uv.end());
+  return out;
+}
+
+bool segments_cross(const gp_Pnt2d& a, const gp_Pnt2d& b, const gp_Pnt2d& c, const gp_Pnt2d& d) {
+  auto side = [](const gp_Pnt2d& o, const gp_Pnt2d& p, const gp_Pnt2d& q) {
+    return (p.X() - o.X()) * (q.Y() - o.Y()) - (p.Y() - o.Y()) * (q.X() - o.X());
+  };
+  return side(a, b, c) * side(a, b, d) < 0 && side(c, d, a) * side(c, d, b) < 0;
+}
+
+int crossings(const std::vector<gp_Pnt2d>& p) {
+  int count = 0;
+  const std::size_t n = p.size() - 1;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 2; j < n; ++j)
+      if (!(i == 0 && j + 1 == n) && segments_cross(p[i], p[i + 1], p[j], p[j + 1])) ++count;
+  return count;
+}
+
+TEST(Step, AFoldedBoundaryLoopIsUntangledAtItsCrossing) {
+  const std::vector<Eigen::Vector2d> xy = {{0, 0}, {4, 0}, {4, 4}, {3, 4}, {1.5, 4}, {2, 3.5}, {2.5, 4.3}, {0, 4.3}};
+  const std::vector<gp_Pnt2d> plain = untangled(xy, false), fixed = untangled(xy, true);
+  ASSERT_EQ(plain.size(), xy.size() + 1);
+  ASSERT_EQ(fixed.size(), plain.size());
+  EXPECT_EQ(crossings(plain), 1);
+  EXPECT_EQ(crossings(fixed), 0);
+  // Points 4 and 5 (the fold) go to where segment 3-4 (y = 4) crossed
+  // segment 5-6 (y = 3.5 + 1.6 (x - 2)): (2.3125, 4). The others stay.
+  EXPECT_NEAR(fixed[4].Distance(gp_Pnt2d(2.3125, 4)), 0, 1e-12);
+  EXPECT_NEAR(fixed[5].Distance(gp_Pnt2d(2.3125, 4)), 0, 1e-12);
+  for (std::size_t i : {0, 1, 2, 3, 6, 7, 8}) EXPECT_EQ(fixed[i].Distance(plain[i]), 0) << "point " << i;
+  // A loop without a fold is left as it is.
+  const std::vector<Eigen::Vector2d> square = {{0, 0}, {4, 0}, {4, 4}, {2, 4}, {0, 4}};
+  const auto a = untangled(square, false), b = untangled(square, true);
+  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i].Distance(b[i]), 0) << "point " << i;
 }
 
 TEST(Step, GeneratedPartGroundTruth) {

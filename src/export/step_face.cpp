@@ -258,9 +258,9 @@ std::string first_status(const BRepCheck_Analyzer& analyzer, const TopoDS_Face& 
 // Trims by the loops; throws Standard_Failure (with the reason) when it cannot.
 RegionFace trimmed_face(const Mesh& mesh, const FramedSurface& s, const RegionBoundary& boundary,
                         double u_ref, double v_ref, int outward, double diagonal,
-                        SharedTopology& shared) {
+                        SharedTopology& shared, bool untangle) {
   FaceBuilder fb(mesh, s, diagonal, shared);
-  LoopProjector projector(mesh, s);
+  LoopProjector projector(mesh, s, untangle);
   std::vector<UvLoop> loops;
   for (const Loop& loop : boundary.loops) loops.push_back(projector.project(loop, u_ref, v_ref));
   projector.split_pinches(loops);
@@ -391,15 +391,20 @@ RegionFace region_face(const Mesh& mesh, const FramedSurface& s, const RegionBou
   const double u_ref = central(us, s.u_period), v_ref = central(vs, s.v_period);
   std::string problem = boundary.problem;
   if (problem.empty()) {
-    try {
-      RegionFace f = trimmed_face(mesh, s, boundary, u_ref, v_ref, outward, diagonal, shared);
-      if (outward < 0) f.face.Reverse();
-      return f;
-    } catch (const Standard_Failure& e) {
-      problem = e.GetMessageString();
-      if (problem.empty()) problem = e.DynamicType()->Name();
-    } catch (const std::exception& e) {
-      problem = e.what();
+    // Plain first; when a loop then crosses itself on the surface (a loose
+    // fit folds it), again with its folds undone.
+    for (bool untangle : {false, true}) {
+      try {
+        RegionFace f = trimmed_face(mesh, s, boundary, u_ref, v_ref, outward, diagonal, shared, untangle);
+        if (outward < 0) f.face.Reverse();
+        return f;
+      } catch (const Standard_Failure& e) {
+        problem = e.GetMessageString();
+        if (problem.empty()) problem = e.DynamicType()->Name();
+      } catch (const std::exception& e) {
+        problem = e.what();
+      }
+      if (problem.find("SelfIntersectingWire") == std::string::npos) break;
     }
   }
   // The parameter box of the region's vertices.

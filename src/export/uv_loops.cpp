@@ -11,6 +11,18 @@ constexpr double kPi = 3.14159265358979323846;
 
 gp_Pnt pnt(const Eigen::Vector3d& p) { return gp_Pnt(p.x(), p.y(), p.z()); }
 
+double cross(const gp_Pnt2d& o, const gp_Pnt2d& a, const gp_Pnt2d& b) {
+  return (a.X() - o.X()) * (b.Y() - o.Y()) - (a.Y() - o.Y()) * (b.X() - o.X());
+}
+
+// Where segments ab and cd cross properly (each strictly separates the
+// other's ends), as the parameter along ab; negative when they do not.
+double crossing(const gp_Pnt2d& a, const gp_Pnt2d& b, const gp_Pnt2d& c, const gp_Pnt2d& d) {
+  const double c1 = cross(a, b, c), c2 = cross(a, b, d), c3 = cross(c, d, a), c4 = cross(c, d, b);
+  if (!((c1 > 0 && c2 < 0) || (c1 < 0 && c2 > 0)) || !((c3 > 0 && c4 < 0) || (c3 < 0 && c4 > 0))) return -1;
+  return c3 / (c3 - c4);
+}
+
 }  // namespace
 
 double unwrap(double x, double ref, double period) {
@@ -50,6 +62,7 @@ UvLoop LoopProjector::project(const Loop& loop, double u_ref, double v_ref) {
     }
     out.chains.push_back(std::move(c));
   }
+  if (untangle_) untangle(out);
   finish(out);
   return out;
 }
@@ -107,6 +120,47 @@ gp_Pnt2d LoopProjector::uv_of(int id) {
   if (!std::isfinite(uv.X()) || !std::isfinite(uv.Y())) throw Standard_Failure("non-finite parameters");
   uv_cache_.emplace(id, uv);
   return uv;
+}
+
+int LoopProjector::untangle(UvLoop& loop) const {
+  // The loop's points in order, each once (a chain starts at its
+  // predecessor's last point), the closing point last.
+  std::vector<gp_Pnt2d*> p;
+  for (std::size_t c = 0; c < loop.chains.size(); ++c)
+    for (std::size_t i = (c == 0 ? 0 : 1); i < loop.chains[c].uv.size(); ++i) p.push_back(&loop.chains[c].uv[i]);
+  const std::size_t n = p.size() - 1;  // segments p[k] -> p[k + 1]
+  auto point = [&](std::size_t k) -> gp_Pnt2d& { return *p[k]; };
+  // A chain's first point is a copy of its predecessor's last: keep them equal.
+  auto sync = [&]() {
+    for (std::size_t c = 1; c < loop.chains.size(); ++c) loop.chains[c].uv.front() = loop.chains[c - 1].uv.back();
+  };
+  int folds = 0;
+  for (bool found = true; found && folds < 1000;) {
+    found = false;
+    for (std::size_t i = 0; i + 2 < n && !found; ++i) {
+      if (point(i).SquareDistance(point(i + 1)) == 0) continue;
+      for (std::size_t j = i + 2; j < n && !found; ++j) {
+        if (i == 0 && j + 1 == n) continue;  // neighbours through the closing point
+        const double s = crossing(point(i), point(i + 1), point(j), point(j + 1));
+        if (s < 0) continue;
+        const gp_Pnt2d x(point(i).XY() + s * (point(i + 1).XY() - point(i).XY()));
+        if (2 * (j - i) <= n) {
+          for (std::size_t k = i + 1; k <= j; ++k) point(k) = x;
+        } else {
+          // The shorter side runs through the loop's start: only a loop that
+          // closes on itself (no winding) can lose it.
+          if (point(0).SquareDistance(point(n)) != 0)
+            throw Standard_Failure("a boundary loop that winds around the surface folds over its start");
+          for (std::size_t k = j + 1; k <= n; ++k) point(k) = x;
+          for (std::size_t k = 0; k <= i; ++k) point(k) = x;
+        }
+        sync();
+        ++folds;
+        found = true;
+      }
+    }
+  }
+  return folds;
 }
 
 }  // namespace hvsa::step_export

@@ -46,7 +46,9 @@ struct UvLoop {
 
 class LoopProjector {
  public:
-  LoopProjector(const Mesh& mesh, const FramedSurface& surface) : mesh_(mesh), s_(surface) {}
+  /// With `untangle`, each projected loop's folds are undone (see untangle).
+  LoopProjector(const Mesh& mesh, const FramedSurface& surface, bool untangle = false)
+      : mesh_(mesh), s_(surface), untangle_(untangle) {}
 
   /// The loop's parameters, unwrapped along it from its first vertex, which
   /// goes within half a period of (u_ref, v_ref).
@@ -57,12 +59,22 @@ class LoopProjector {
   /// A loop through a vertex twice (the region touches itself there) as two
   /// loops, each closed at that vertex.
   void split_pinches(std::vector<UvLoop>& loops) const;
+  /// Where a loosely fitted surface folds a boundary loop over itself in
+  /// (u, v) (two of its segments cross), the points of the shorter side of
+  /// the crossing go to the crossing point: the pcurve no longer crosses
+  /// itself, and the edge's tolerance covers the gap to its 3D points.
+  /// Returns the folds undone. O(n²) in the loop's points: only for faces
+  /// whose plain trim crossed itself. \throw Standard_Failure when the
+  /// shorter side runs through the start of a loop that winds around a
+  /// periodic parameter.
+  int untangle(UvLoop& loop) const;
 
  private:
   gp_Pnt2d uv_of(int id);
 
   const Mesh& mesh_;
   const FramedSurface& s_;
+  bool untangle_;
   std::map<int, gp_Pnt2d> uv_cache_;
 };
 
