@@ -216,6 +216,9 @@ ToleranceResult Search::run() {
 
   Candidate best_miss = cur;  // the smallest error seen, for a cap reached
   std::optional<Candidate> lo;  // the last miss below the pick
+  // Merges go no lower: above the last pick the full measurement rejected
+  // (else they would come back to it, and the search would cycle).
+  int floor_k = components;
   for (;;) {
     // Only the regions over the tolerance are split while that pays; when a
     // step gained less than 1 % of the error (the worst place lies between
@@ -248,7 +251,7 @@ ToleranceResult Search::run() {
     // one pair (once when the bisection just tried one proxy fewer).
     const int attempts = lo && lo->k() + 1 == hi.k() ? std::min(1, t_.merge_attempts) : t_.merge_attempts;
     int batch = std::max(1, hi.k() / 20);
-    for (int failures = 0; failures < attempts && hi.k() > components;) {
+    for (int failures = 0; failures < attempts && hi.k() > floor_k;) {
       const auto pairs = merge_order(hi);
       if (pairs.empty()) break;
       Candidate c{hi.vsa, {}, 0, false, {}, {}};
@@ -257,7 +260,7 @@ ToleranceResult Search::run() {
       for (int i = 0; i < hi.k(); ++i) id[i] = i;
       int merged = 0;
       const std::size_t start_pair = batch == 1 ? std::min<std::size_t>(failures, pairs.size() - 1) : 0;
-      for (std::size_t j = start_pair; j < pairs.size() && merged < batch && c.k() > components; ++j) {
+      for (std::size_t j = start_pair; j < pairs.size() && merged < batch && c.k() > floor_k; ++j) {
         const auto [a, b] = pairs[j];
         if (used[a] || used[b]) continue;
         used[a] = used[b] = 1;
@@ -279,8 +282,10 @@ ToleranceResult Search::run() {
       cur = std::move(hi);
       break;
     }
-    // The fast measurement was too kind: grow on from the pick.
+    // The fast measurement was too kind: grow on from the pick, and keep
+    // every later pick above it.
     if (hi.error < best_miss.error) best_miss = hi;
+    floor_k = hi.k() + 1;
     cur = std::move(hi);
     lo.reset();
     if (cur.k() >= cap) break;
