@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <string>
 #include <stdexcept>
 
@@ -12,6 +13,7 @@
 #include "hvsa/errors.h"
 #include "hvsa/io.h"
 #include "hvsa/remesh.h"
+#include "hvsa/tolerance.h"
 #include "support/cad_shapes.h"
 #include "support/meshes.h"
 #include "support/partition_invariants.h"
@@ -268,6 +270,31 @@ TEST(Regression, HybridVsaStepsNeedTheSeedsFirst) {
 }
 
 // Library errors name the option's field, never a command-line flag.
+// The fast measurement met T at k = 10 and the full one missed (1.006 %
+// against 1 %): the search grew to 11, merged back to 10 and confirmed it
+// again, forever. Every confirm is now of a k above the last rejected one;
+// a repeat stops the search here instead of hanging the test.
+TEST(Regression, ARejectedPickIsNeverConfirmedAgain_776caa4) {
+  const std::string path = std::string(HVSA_CGAL_MESHES) + "/rotor_small.off";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not found (libcgal-demo)";
+  const Mesh mesh = read_mesh(path);
+  ToleranceOptions t;
+  t.tolerance = 0.01;
+  int rejected = -1, confirms = 0;
+  t.progress = [&](const SearchStep& s) {
+    if (s.action != "confirm") return;
+    ++confirms;
+    if (s.proxies <= rejected)
+      throw std::runtime_error("confirmed k " + std::to_string(s.proxies) + " after k " + std::to_string(rejected) +
+                               " was rejected");
+    if (!s.met) rejected = s.proxies;
+  };
+  const ToleranceResult r = approximate_to_tolerance(mesh, Options{}, t);
+  EXPECT_TRUE(r.met);
+  EXPECT_LE(r.error, 0.01);
+  EXPECT_GE(confirms, 1);
+}
+
 TEST(Regression, OptionErrorsNameTheFieldNotAFlag) {
   auto message = [](const Options& o) {
     try {
