@@ -17,7 +17,9 @@ set(HVSA_PYTHON_INSTALL_DIR "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSIO
     CACHE STRING "Where `cmake --install` puts the package hvsa, relative to the prefix")
 
 set(package_dir ${CMAKE_CURRENT_BINARY_DIR}/hvsa)
-pybind11_add_module(hvsa_python MODULE
+# NO_EXTRAS: no link-time optimisation (a serial LTO link of the bindings
+# for nothing: the work is in libhvsa, built without it) and no stripping.
+pybind11_add_module(hvsa_python MODULE NO_EXTRAS
   src/module.cpp
   src/errors.cpp
   src/arrays.cpp
@@ -32,10 +34,6 @@ pybind11_add_module(hvsa_python MODULE
 set_target_properties(hvsa_python PROPERTIES OUTPUT_NAME _hvsa LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 target_link_libraries(hvsa_python PRIVATE hvsa hvsa_outputs TBB::tbb)
 target_compile_options(hvsa_python PRIVATE ${HVSA_WARNINGS})
-# pybind11 links Release modules with -flto, where GCC 12 warns of a memcpy
-# bound "exceeding the maximum object size" inside std::string's operator+
-# (a false positive after inlining, not in this code).
-target_link_options(hvsa_python PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-stringop-overflow>)
 
 # The package's .py files, copied next to the module at build time (a new
 # file needs a re-configure: CONFIGURE_DEPENDS does that by itself).
