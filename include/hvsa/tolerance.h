@@ -81,7 +81,8 @@ void validate(const ToleranceOptions& options);
 /// tolerance; then fewer splits from the last miss (bisection) and merges
 /// from the best (each batch converged and teleported), while the
 /// tolerance holds; the pick is confirmed by the
-/// full measurement, and the search goes on when that misses. At the cap
+/// full measurement, and the search goes on when that misses (its later
+/// merges staying above the k rejected, so it ends). At the cap
 /// without success the result with the smallest error is returned, met =
 /// false. options.proxies and options.max_teleports are not used (neither
 /// the start nor a growth step teleports; a merge of m pairs makes up to m
