@@ -10,10 +10,12 @@ jobs=$(nproc 2>/dev/null || echo 2)
 phase "Release tests"
 ctest --test-dir build/release --output-on-failure -j "$jobs"
 phase "Debug build under AddressSanitizer + UBSan"
-# -O1 keeps the sanitizer run's Eigen code from crawling (asserts stay on); -g1
-# (line tables: file and line in the sanitizers' stacks) compiles CGAL's
-# translation units in half the time of -g (src/io/soup.cpp: 95 s against 194 s).
-cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-g1 -O1" -DHVSA_SLOW_TESTS=OFF \
+# -O1 keeps the sanitizer run's Eigen code from crawling (asserts stay on).
+# -g0: the sanitizers' stacks name functions, not lines (rebuild with -g1 to
+# get lines); it compiles CGAL's translation units a quarter faster than -g1
+# and links smaller objects (src/io/soup.cpp: 48 s against 62 s, 11 MB
+# against 19 MB), which keeps the CI run near 30 minutes.
+cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-g0 -O1" -DHVSA_SLOW_TESTS=OFF \
   -DCGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE=TRUE -DHVSA_SANITIZE=ON >/dev/null
 cmake --build build/asan -j "$jobs"
 # The real-mesh hybrid runs (label "slow") take minutes under the sanitizers

@@ -20,10 +20,12 @@ target_compile_options(hvsa_test_support PRIVATE ${HVSA_WARNINGS})
 target_compile_definitions(hvsa_test_support PRIVATE
   HVSA_CGAL_MESHES="${HVSA_CGAL_MESHES}" HVSA_SHARED_MESHES="${HVSA_SHARED_MESHES}")
 
-# hvsa_test(NAME sources... [LABELS l...]): one GoogleTest executable, its
-# tests discovered by CTest.
+# hvsa_test(NAME sources... [LABELS l...] [SLOW pattern...]): one GoogleTest
+# executable, its tests discovered by CTest; the tests matching a SLOW
+# pattern (gtest filter syntax) are labelled slow as well, and left out
+# when HVSA_SLOW_TESTS is OFF.
 function(hvsa_test name)
-  cmake_parse_arguments(T "" "FILTER" "LABELS" ${ARGN})
+  cmake_parse_arguments(T "" "FILTER" "LABELS;SLOW" ${ARGN})
   set(ARGN ${T_UNPARSED_ARGUMENTS})
   if("slow" IN_LIST T_LABELS AND NOT HVSA_SLOW_TESTS)
     return()
@@ -38,8 +40,18 @@ function(hvsa_test name)
   if(NOT T_FILTER)
     set(T_FILTER "*")
   endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${T_FILTER}"
+  if(NOT T_SLOW)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${T_FILTER}"
+                         PROPERTIES TIMEOUT 900 LABELS "${T_LABELS}")
+    return()
+  endif()
+  list(JOIN T_SLOW ":" slow)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${T_FILTER}-${slow}"
                        PROPERTIES TIMEOUT 900 LABELS "${T_LABELS}")
+  if(HVSA_SLOW_TESTS)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${slow}"
+                         PROPERTIES TIMEOUT 900 LABELS "${T_LABELS};slow")
+  endif()
 endfunction()
 
 hvsa_test(fit_test)
@@ -64,12 +76,13 @@ target_compile_definitions(io_regression_test PRIVATE HVSA_FUZZ_REGRESSIONS="${P
 hvsa_test(distance_test)
 hvsa_test(displaced_hausdorff_test)
 hvsa_test(remesh_test)
-hvsa_test(remesh_structure_test)
+hvsa_test(remesh_structure_test SLOW RemeshStructure.OneProxyOnFandiskIsNoWorseThanQem)
 target_link_libraries(remesh_structure_test PRIVATE CGAL::CGAL)
 target_link_libraries(distance_test PRIVATE TBB::tbb)
 hvsa_test(cli_test)
 hvsa_test(structure_test)
-hvsa_test(regression_test)
+# Real-mesh hybrid runs in otherwise fast suites: Release only.
+hvsa_test(regression_test SLOW Regression.ARejectedPickIsNeverConfirmedAgain_776caa4)
 hvsa_test(golden_test LABELS slow)
 hvsa_test(multiresolution_test)
 hvsa_test(cad_shapes_test)
@@ -113,7 +126,7 @@ endif()
 
 # STEP export: links hvsa_step and reads the files back with OpenCASCADE.
 if(TARGET hvsa_step)
-  hvsa_test(step_test)
+  hvsa_test(step_test SLOW Step.FandiskManyRegions)
   target_link_libraries(step_test PRIVATE hvsa_step TKernel TKMath TKG2d TKG3d TKGeomBase TKGeomAlgo TKBRep
                         TKTopAlgo TKXSBase TKSTEP)
   target_include_directories(step_test SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})

@@ -4,6 +4,7 @@
 // far fewer closest-point queries where the displacement bounds the distance.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <stdexcept>
@@ -57,8 +58,9 @@ TEST(DisplacedHausdorff, AVertexProjectionOfFandiskMeasuresAsMeasureDistanceWith
   if (!std::filesystem::exists(path)) GTEST_SKIP() << "CGAL's fandisk.off not installed (libcgal-demo)";
   const Mesh mesh = hvsa::read_mesh(path);
   for (int k : {6, 24}) {
-    hvsa::Options o;
+    hvsa::Options o;  // planes: a projection as good as any here, and quick under the sanitizers
     o.proxies = k;
+    o.primitives = hvsa::Primitives::only({hvsa::ProxyType::Plane});
     const Mesh projected = hvsa::project_vertices(mesh, hvsa::approximate(mesh, o));
     double share = 1;
     expect_same(mesh, projected, &share);
