@@ -15,7 +15,6 @@
 #include "measure/surface_samples.h"
 
 namespace hvsa::detail {
-namespace {
 
 // Whether each vertex, and each edge (u < v, sorted), lies on the surface:
 // belongs to a face of positive area.
@@ -39,6 +38,8 @@ struct OnSurface {
     return std::binary_search(edges.begin(), edges.end(), source);
   }
 };
+
+namespace {
 
 // max over the samples of their distance to `target` (samples in their own
 // frame, `shift` from the target's), querying only those whose bound could
@@ -74,7 +75,8 @@ double bounded_max(const Samples& samples, const std::vector<double>& bound, con
 DisplacedHausdorff::DisplacedHausdorff(const Mesh& original)
     : original_(original),
       surface_(std::make_unique<Surface>(original)),
-      samples_(std::make_unique<Samples>(sample(*surface_, 0, 0, 1))) {}
+      samples_(std::make_unique<Samples>(sample(*surface_, 0, 0, 1))),
+      on_original_(std::make_unique<OnSurface>(*surface_, original.positions.size())) {}
 
 DisplacedHausdorff::~DisplacedHausdorff() = default;
 
@@ -84,7 +86,7 @@ double DisplacedHausdorff::operator()(const Mesh& moved) {
   queries_ = 0;
   const Surface other(moved);
   const Samples other_samples = sample(other, 0, 0, 2);
-  const OnSurface on_original(*surface_, original_.positions.size()), on_moved(other, moved.positions.size());
+  const OnSurface on_moved(other, moved.positions.size());
   std::vector<double> moved_by(original_.positions.size());
   double scale = 0;
   for (std::size_t v = 0; v < moved_by.size(); ++v) {
@@ -110,7 +112,7 @@ double DisplacedHausdorff::operator()(const Mesh& moved) {
   const ClosestPoint moved_tree(other);
   const Eigen::Vector3d original_in_moved = surface_->data.origin - other.data.origin;
   const double forward = bounded_max(*samples_, bounds(*samples_, on_moved), original_in_moved, moved_tree, 0.0, margin, queries_);
-  const std::vector<double> back_bound = bounds(other_samples, on_original);
+  const std::vector<double> back_bound = bounds(other_samples, *on_original_);
   // The original's tree only when some sample of the moved copy could beat
   // the forward distance.
   const double top = *std::max_element(back_bound.begin(), back_bound.end());

@@ -15,6 +15,7 @@
 namespace hvsa::detail {
 
 class ClosestPoint;
+struct OnSurface;
 struct Samples;
 struct Surface;
 
@@ -37,6 +38,7 @@ class DisplacedHausdorff {
   const Mesh& original_;
   std::unique_ptr<Surface> surface_;
   std::unique_ptr<Samples> samples_;
+  std::unique_ptr<OnSurface> on_original_;  // the original's vertices and edges on its surface
   std::unique_ptr<ClosestPoint> tree_;  // built when first needed, then kept
   std::size_t queries_ = 0;
 };
