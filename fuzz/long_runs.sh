@@ -4,6 +4,10 @@
 # its own CPU time (user + system, read from /proc, so a run on a loaded
 # machine still gets its full share), whichever comes first. The watchdog
 # stops a run with SIGINT, on which libFuzzer prints its final stats.
+# libFuzzer's -timeout is wall time: niced on a shared machine, a reader
+# unit of 0.1 s once took over 5 s (CI's smoke run keeps 5 and 10 s), so the
+# long runs allow 30 s (readers) and 60 s (approximate); a slow unit still
+# shows in stat::slowest_unit_time_sec.
 # Logs: build/fuzz/long/<harness>.<ROUND, default 1>.log (GNU time's line last); summary:
 # bash fuzz/summarize.sh long corpus (from build/fuzz).
 #
@@ -31,8 +35,8 @@ for h in "${harnesses[@]}"; do
   mkdir -p corpus/$h artifacts/$h
   cp -n ../../fuzz/corpus/$h/* corpus/$h/ 2>/dev/null
   if [ "$h" = approximate ]; then
-    cap=$approximate_cpu; limit=(-timeout=10); else
-    cap=$reader_cpu; limit=(-timeout=5 -runs=$runs); fi
+    cap=$approximate_cpu; limit=(-timeout=60); else
+    cap=$reader_cpu; limit=(-timeout=30 -runs=$runs); fi
   log=long/$h.${ROUND:-1}.log
   echo "== $h: until ${limit[*]:1}${limit[1]:+ or }$cap CPU s ($(date -u +%H:%M:%S))" >&2
   /usr/bin/time -f "cpu_user %U cpu_sys %S wall %e" -a -o $log nice -n 19 ./fuzz/fuzz_$h \

@@ -82,6 +82,9 @@ for c in "${cases[@]}"; do
     if [ ! -f "$g" ]; then differ+=("$fn(missing)"); continue; fi
     if [ "$fn" = report.json ]; then
       cmp -s <(strip_timings "$f") <(strip_timings "$g") || differ+=("$fn")
+    elif [ "$fn" = primitives.step ]; then
+      # The STEP header holds the time of writing: compare the data section.
+      cmp -s <(sed -n '/^DATA;/,$p' "$f") <(sed -n '/^DATA;/,$p' "$g") || differ+=("$fn")
     else
       cmp -s "$f" "$g" || differ+=("$fn")
     fi
@@ -91,6 +94,20 @@ for c in "${cases[@]}"; do
     echo "compare_results: $name identical"
   else
     echo "compare_results: $name DIFFERS: ${differ[*]}"
+    # What a commit named for a change of results must show (energy within
+    # 1 %, >= 99.9 % of labels unchanged).
+    /usr/bin/python3 - "$work/out/base/$name" "$work/out/head/$name" <<'PY'
+import json, os, sys
+b, h = sys.argv[1], sys.argv[2]
+eb = json.load(open(os.path.join(b, "proxies.json")))["energy"]
+eh = json.load(open(os.path.join(h, "proxies.json")))["energy"]
+lb = open(os.path.join(b, "labels.txt")).read().split()
+lh = open(os.path.join(h, "labels.txt")).read().split()
+same = sum(x == y for x, y in zip(lb, lh)) / max(1, len(lb)) if len(lb) == len(lh) else 0.0
+ok = abs(eh / eb - 1) <= 0.01 if eb > 0 else eh == eb
+print("compare_results:   energy %.10g -> %.10g (ratio %.9f), labels unchanged %.4f %%: %s"
+      % (eb, eh, eh / eb if eb > 0 else 1.0, 100 * same, "within" if ok and same >= 0.999 else "BEYOND"))
+PY
     status=1
   fi
 done

@@ -8,6 +8,7 @@
 #include "proxies/bspline.h"
 #include "proxies/pratt.h"
 #include "proxies/blend.h"
+#include "proxies/levenberg_marquardt.h"
 #include "proxies/metric.h"
 
 namespace hvsa {
@@ -111,16 +112,14 @@ double curve_residual(const std::vector<Eigen::Vector3d>& g, const std::vector<d
 
 bool admissible_path(const Blend& b);
 
-// Levenberg–Marquardt on the geometric distance of the corners (its own loop,
-// not detail::levenberg_marquardt: a dynamic size, a damping metric along the
-// path, admissibility checks and foot points reused by the next Jacobian),
-// Σ w (|x − c(t*)| − r)², over all control points and the radius. The foot
-// points t* are re-solved (globally, on the curve and its rays) at every
-// trial and reused for the next Jacobian; the distance's derivative along the
-// curve vanishes there, so the Jacobian −N(t*)·uᵀ (u the unit direction from
-// the foot to the corner) is exact, also on the rays, where the foot
-// P0 + s(P0 − P1) depends on the two end control points with weights 1 + s
-// and −s.
+// Levenberg–Marquardt (detail::levenberg_marquardt, of dynamic size) on the
+// geometric distance of the corners, Σ w (|x − c(t*)| − r)², over all control
+// points and the radius. The foot points t* are re-solved (globally, on the
+// curve and its rays) at every trial and reused for the next Jacobian; the
+// distance's derivative along the curve vanishes there, so the Jacobian
+// −N(t*)·uᵀ (u the unit direction from the foot to the corner) is exact, also
+// on the rays, where the foot P0 + s(P0 − P1) depends on the two end control
+// points with weights 1 + s and −s.
 //
 // Nothing here may bias an exactly representable blend: a parabola (or a
 // line) is one quadratic polynomial, a clamped uniform quadratic B-spline for
@@ -139,17 +138,16 @@ bool admissible_path(const Blend& b);
 // The damping is in the metric M = (Σw/#control)(DᵀD + 10⁻³ I) on the control
 // points (D: second differences) and 10⁻³ Σw on the radius, so that a damped
 // step is smooth along the path; it acts on the step only and does not move
-// the optimum. Trials that raise the cost, lose the radius' sign or make the
-// path inadmissible are refused (μ × 4); accepted ones lower μ (÷ 3). Stops
-// after `iterations` accepted steps or 2·`iterations` trials, when the step is
-// below 10⁻¹⁰ of the size (the path's length plus r), when the cost falls by
-// less than 10⁻⁶ of itself (converged on inexact data: what remains is far
-// below the noise's effect on the parameters) or below 10⁻²⁴ Σw size² (an
-// exact fit: RMS residual below 10⁻¹² of the size).
+// the optimum. A trial that loses the radius' sign or makes the path
+// inadmissible costs +∞ (refused; the start itself need not be admissible). Stops after `iterations` accepted steps or
+// 2·`iterations` trials, when the step is below 10⁻¹⁰ of the size (the
+// path's length plus r), when the cost falls by less than 10⁻⁶ of itself
+// (converged on inexact data: what remains is far below the noise's effect on
+// the parameters) or below 10⁻²⁴ Σw size² (an exact fit: RMS residual below
+// 10⁻¹² of the size).
 void refine_corners(Blend& b, const std::vector<Eigen::Vector3d>& x, const std::vector<double>& w,
-                  int iterations) {
+                    int iterations) {
   const int nc = static_cast<int>(b.control.size()), n = 3 * nc + 1, segments = nc - 2;
-  std::vector<detail::ClosestOnCurve> feet(x.size()), trial_feet(x.size());
   double wsum = 0;
   for (double v : w) wsum += v;
   // Fairness rows Σ c_a P_{j+a}, zero for every path that is a single
@@ -168,23 +166,86 @@ void refine_corners(Blend& b, const std::vector<Eigen::Vector3d>& x, const std::
     fairness.push_back({nc - 4, {-0.5, 1.5, -2, 1}});
   }
   const double fair = 1e-2 * wsum / nc;
-  auto cost_of = [&](const Blend& c, std::vector<detail::ClosestOnCurve>& f) {
+  Blend trial = b;
+  auto unpack = [&](const Eigen::VectorXd& p) {
+    for (int k = 0; k < nc; ++k) trial.control[k] = p.segment<3>(3 * k);
+    trial.radius = p(n - 1);
+  };
+  // The foot points of the parameters evaluated last (see levenberg_marquardt).
+  std::vector<detail::ClosestOnCurve> feet(x.size());
+  Eigen::VectorXd evaluated;
+  double evaluated_cost = INFINITY;
+  auto cost_of = [&](const Eigen::VectorXd& p) {
+    unpack(p);
+    // The start is refined even when it is not admissible; a trial must be.
+    const bool is_trial = evaluated.size() != 0;
+    evaluated = p;
+    if (is_trial && (!(trial.radius > 0) || !admissible_path(trial))) return evaluated_cost = INFINITY;
     double e = 0;
-    const detail::ExtendedCurve curve(c.control);
+    const detail::ExtendedCurve curve(trial.control);
     for (std::size_t i = 0; i < x.size(); ++i) {
-      f[i] = curve.closest(x[i]);
-      const double d = f[i].distance - c.radius;
+      feet[i] = curve.closest(x[i]);
+      const double d = feet[i].distance - trial.radius;
       e += w[i] * d * d;
     }
     for (const auto& row : fairness) {
       Eigen::Vector3d value = Eigen::Vector3d::Zero();
-      for (int a = 0; a < 4; ++a) value += row.c[a] * c.control[row.j + a];
+      for (int a = 0; a < 4; ++a) value += row.c[a] * trial.control[row.j + a];
       e += fair * value.squaredNorm();
     }
-    return e;
+    return evaluated_cost = e;
   };
-  double cost = cost_of(b, feet);
-  if (!std::isfinite(cost)) return;
+  auto problem = [&](const Eigen::VectorXd& p, Eigen::MatrixXd* JtJ, Eigen::VectorXd* Jtr) {
+    if (!JtJ) return cost_of(p);
+    if (evaluated.size() != p.size() || evaluated != p) cost_of(p);
+    JtJ->setZero(), Jtr->setZero();
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      const auto& foot = feet[i];
+      if (!(foot.distance > 0)) continue;
+      const Eigen::Vector3d u = (x[i] - foot.point) / foot.distance;
+      // c(t*) as a combination of control points.
+      int idx[3];
+      double wt[3];
+      int count = 0;
+      if (foot.t < 0) {
+        const double s = -foot.t * 2 * segments;
+        idx[0] = 0, wt[0] = 1 + s, idx[1] = 1, wt[1] = -s, count = 2;
+      } else if (foot.t > 1) {
+        const double s = (foot.t - 1) * 2 * segments;
+        idx[0] = nc - 1, wt[0] = 1 + s, idx[1] = nc - 2, wt[1] = -s, count = 2;
+      } else {
+        const int j = detail::quadratic_basis(nc, foot.t, wt);
+        idx[0] = j, idx[1] = j + 1, idx[2] = j + 2, count = 3;
+      }
+      // r_i = |x − c| − r;  ∂r_i/∂P_k = −wt_k uᵀ,  ∂r_i/∂r = −1. The row has
+      // at most 3·3 + 1 non-zeros: accumulate only those.
+      int col[10];
+      double val[10];
+      int nz = 0;
+      for (int a = 0; a < count; ++a)
+        for (int c = 0; c < 3; ++c) col[nz] = 3 * idx[a] + c, val[nz++] = -wt[a] * u(c);
+      col[nz] = n - 1, val[nz++] = -1;
+      const double r = foot.distance - p(n - 1);
+      for (int a = 0; a < nz; ++a) {
+        (*Jtr)(col[a]) += w[i] * r * val[a];
+        for (int c = 0; c < nz; ++c) (*JtJ)(col[a], col[c]) += w[i] * val[a] * val[c];
+      }
+    }
+    for (const auto& row : fairness) {
+      Eigen::Vector3d value = Eigen::Vector3d::Zero();
+      for (int a = 0; a < 4; ++a) value += row.c[a] * p.segment<3>(3 * (row.j + a));
+      for (int k = 0; k < 3; ++k)
+        for (int a = 0; a < 4; ++a) {
+          (*Jtr)(3 * (row.j + a) + k) += fair * row.c[a] * value(k);
+          for (int e = 0; e < 4; ++e)
+            (*JtJ)(3 * (row.j + a) + k, 3 * (row.j + e) + k) += fair * row.c[a] * row.c[e];
+        }
+    }
+    return evaluated_cost;
+  };
+  Eigen::VectorXd start(n);
+  for (int k = 0; k < nc; ++k) start.segment<3>(3 * k) = b.control[k];
+  start(n - 1) = b.radius;
   double extent = 0;
   for (int k = 1; k < nc; ++k) extent += (b.control[k] - b.control[k - 1]).norm();
   const double size = extent + b.radius;
@@ -201,77 +262,15 @@ void refine_corners(Blend& b, const std::vector<Eigen::Vector3d>& x, const std::
     for (int k = 0; k < 3 * nc; ++k) M(k, k) += 1e-3 * per_control;
     M(n - 1, n - 1) = 1e-3 * wsum;
   }
-  double mu = 1e-3;
-  int accepted = 0, refused = 0, trials = 0;
-  Eigen::MatrixXd JtJ(n, n);
-  Eigen::VectorXd Jtr(n);
-  bool assemble = true;
-  while (accepted < iterations && trials++ < 2 * iterations && refused < 10) {
-    if (assemble) {
-      JtJ.setZero(), Jtr.setZero();
-      for (std::size_t i = 0; i < x.size(); ++i) {
-        const auto& foot = feet[i];
-        if (!(foot.distance > 0)) continue;
-        const Eigen::Vector3d u = (x[i] - foot.point) / foot.distance;
-        // c(t*) as a combination of control points.
-        int idx[3];
-        double wt[3];
-        int count = 0;
-        if (foot.t < 0) {
-          const double s = -foot.t * 2 * segments;
-          idx[0] = 0, wt[0] = 1 + s, idx[1] = 1, wt[1] = -s, count = 2;
-        } else if (foot.t > 1) {
-          const double s = (foot.t - 1) * 2 * segments;
-          idx[0] = nc - 1, wt[0] = 1 + s, idx[1] = nc - 2, wt[1] = -s, count = 2;
-        } else {
-          const int j = detail::quadratic_basis(nc, foot.t, wt);
-          idx[0] = j, idx[1] = j + 1, idx[2] = j + 2, count = 3;
-        }
-        // r_i = |x − c| − r;  ∂r_i/∂P_k = −wt_k uᵀ,  ∂r_i/∂r = −1. The row has
-        // at most 3·3 + 1 non-zeros: accumulate only those.
-        int col[10];
-        double val[10];
-        int nz = 0;
-        for (int a = 0; a < count; ++a)
-          for (int c = 0; c < 3; ++c) col[nz] = 3 * idx[a] + c, val[nz++] = -wt[a] * u(c);
-        col[nz] = n - 1, val[nz++] = -1;
-        const double r = foot.distance - b.radius;
-        for (int a = 0; a < nz; ++a) {
-          Jtr(col[a]) += w[i] * r * val[a];
-          for (int c = 0; c < nz; ++c) JtJ(col[a], col[c]) += w[i] * val[a] * val[c];
-        }
-      }
-      for (const auto& row : fairness) {
-        Eigen::Vector3d value = Eigen::Vector3d::Zero();
-        for (int a = 0; a < 4; ++a) value += row.c[a] * b.control[row.j + a];
-        for (int k = 0; k < 3; ++k)
-          for (int a = 0; a < 4; ++a) {
-            Jtr(3 * (row.j + a) + k) += fair * row.c[a] * value(k);
-            for (int e = 0; e < 4; ++e) JtJ(3 * (row.j + a) + k, 3 * (row.j + e) + k) += fair * row.c[a] * row.c[e];
-          }
-      }
-      assemble = false;
-    }
-    const Eigen::MatrixXd A = JtJ + mu * M;
-    const Eigen::VectorXd step = A.ldlt().solve(-Jtr);
-    if (!step.allFinite()) {
-      mu *= 4, ++refused;
-      continue;
-    }
-    Blend trial = b;
-    for (int k = 0; k < nc; ++k) trial.control[k] += step.segment<3>(3 * k);
-    trial.radius += step(n - 1);
-    const double c = trial.radius > 0 ? cost_of(trial, trial_feet) : INFINITY;
-    if (!(c < cost) || !admissible_path(trial)) {
-      mu *= 4, ++refused;
-      continue;
-    }
-    const bool small_step = step.lpNorm<Eigen::Infinity>() <= 1e-10 * size;
-    const bool small_gain = cost - c <= 1e-6 * cost;
-    b = std::move(trial), cost = c, std::swap(feet, trial_feet);
-    mu = std::max(mu / 3, 1e-15), refused = 0, ++accepted, assemble = true;
-    if (small_step || small_gain || cost <= 1e-24 * wsum * size * size) return;
-  }
+  detail::LmSettings settings;
+  settings.max_steps = iterations;
+  settings.max_trials = 2 * iterations;
+  settings.min_relative_gain = 1e-6;
+  settings.min_step = 1e-10 * size;
+  settings.min_cost = 1e-24 * wsum * size * size;
+  settings.min_damping = 1e-15;
+  unpack(detail::levenberg_marquardt<Eigen::Dynamic>(problem, start, settings, &M));
+  b = trial;
 }
 
 // A rolling ball needs a centre path that neither turns back on itself at an
