@@ -245,7 +245,9 @@ TEST(TorusFit, CylinderStripGivesNoneOrAValidTorus) {
                                      Vector3d(1, 2, 3));
     const auto t = torus_of(m);
     std::printf("[cylinder %.1f rad] %s\n", angle, t ? "torus" : "none");
-    if (t) EXPECT_TRUE(is_valid(*t)) << angle;
+    if (t) {
+      EXPECT_TRUE(is_valid(*t)) << angle;
+    }
   }
 }
 

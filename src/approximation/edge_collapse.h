@@ -48,13 +48,13 @@ struct CollapseOptions {
   /// Called from several threads
   /// at once: it must not modify shared state. Kept only when it does not
   /// raise the quadric error by more than `placement_slack` times.
-  std::function<Eigen::Vector3d(const int* regions, int count, const Eigen::Vector3d& x)> place;
+  std::function<Eigen::Vector3d(const int* regions, int count, const Eigen::Vector3d& x)> place = {};
   double placement_slack = 4;
   /// Smallest cosine allowed between a triangle's normal before and after a
   /// collapse (0: no triangle turns by more than 90 degrees).
   double min_normal_cosine = 0;
   /// Called now and then with the current triangle count.
-  std::function<void(std::size_t faces)> progress;
+  std::function<void(std::size_t faces)> progress = {};
 };
 
 struct CollapseResult {

@@ -67,15 +67,14 @@ RemeshResult remesh(const Mesh& mesh, const Result& result, const RemeshOptions&
         "power in [2, 64]");
   const Mesh source = options.source == RemeshSource::Projected ? project_vertices(mesh, result) : mesh;
 
-  detail::CollapseOptions co;
-  co.target_faces = options.target_faces;
-  co.regions = result.labels;
-  co.region_boundary_weight = options.boundary_weight;
-  co.boundary_factor = options.boundary_factor;
-  co.anchor_factor = options.anchor_factor;
-  co.factor_of_either_vertex = options.factor_of_either_vertex;
-  co.pin_anchors = options.pin_anchors;
-  co.pin_boundaries = options.pin_boundaries;
+  detail::CollapseOptions co{.target_faces = options.target_faces,
+                             .regions = result.labels,
+                             .region_boundary_weight = options.boundary_weight,
+                             .boundary_factor = options.boundary_factor,
+                             .anchor_factor = options.anchor_factor,
+                             .pin_anchors = options.pin_anchors,
+                             .pin_boundaries = options.pin_boundaries,
+                             .factor_of_either_vertex = options.factor_of_either_vertex};
   if (options.placement == RemeshPlacement::OnProxies)
     co.place = [&result](const int* ids, int count, const Eigen::Vector3d& x) {
       const Proxy& a = result.regions[ids[0]].proxy;

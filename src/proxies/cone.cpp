@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "proxies/l2_residuals.h"
+#include "proxies/axis_tilt.h"
 #include "proxies/levenberg_marquardt.h"
 #include "proxies/region_samples.h"
 
@@ -99,26 +100,24 @@ Cone refine_cone(const FaceData& d, std::span<const int> face_ids, const Cone& s
   const RegionSamples s(d, face_ids);
   if (s.size() == 0) return start;
   const double size = rms_size(s.point, s.weight);
-  const Eigen::Vector3d a0 = start.axis, u = a0.unitOrthogonal(), w0 = a0.cross(u);
+  const AxisTilt tilt(start.axis);
   const Eigen::Vector3d apex0 = start.apex;
-  // x = (axis tilt along u, w0; apex shift in units of size; half-angle change).
+  // x = (axis tilt along u, v; apex shift in units of size; half-angle change).
   using Vec = Eigen::Matrix<double, 6, 1>;
   auto unpack = [&](const Vec& x) {
-    return Cone{apex0 + size * x.segment<3>(2), (a0 + x(0) * u + x(1) * w0).normalized(),
+    return Cone{apex0 + size * x.segment<3>(2), tilt.axis(x(0), x(1)),
                 start.half_angle + x(5)};
   };
   const L2Residuals l2(d, face_ids);
   auto problem = [&](const Vec& x, Eigen::Matrix<double, 6, 6>* JtJ, Vec* Jtr) {
-    const Eigen::Vector3d b = a0 + x(0) * u + x(1) * w0;
-    const double blen = b.norm();
-    const Eigen::Vector3d a = b / blen, apex = apex0 + size * x.segment<3>(2);
+    double blen;
+    const Eigen::Vector3d a = tilt.axis(x(0), x(1), blen), apex = apex0 + size * x.segment<3>(2);
     const double theta = start.half_angle + x(5), cs = std::cos(theta), sn = std::sin(theta);
     return l2.evaluate<6>(
         [&](const Eigen::Vector3d& p, Eigen::Matrix<double, 1, 6>* grad) {
-          const Eigen::Vector3d v = p - apex;
-          const double h = a.dot(v);
-          const Eigen::Vector3d w = v - a * h;
-          const double rho = w.norm();
+          const AxialPoint q(a, apex, p);
+          const Eigen::Vector3d& v = q.offset;
+          const double h = q.h, rho = q.rho;
           const double along = h * cs + rho * sn;  // position along the generator
           if (along < 0) {  // nearest the apex
             const double len = v.norm();
@@ -131,9 +130,9 @@ Cone refine_cone(const FaceData& d, std::span<const int> face_ids, const Cone& s
           if (grad) {
             // d = ρ cos θ − h sin θ: ∂d/∂apex = −n, ∂d/∂θ = −along, and
             // ∂d/∂a·(I − aaᵀ)e = −along (r̂·e) for a tilt e of the axis.
-            const Eigen::Vector3d r = rho > 0 ? Eigen::Vector3d(w / rho) : Eigen::Vector3d::Zero();
+            const Eigen::Vector3d r = rho > 0 ? Eigen::Vector3d(q.w / rho) : Eigen::Vector3d::Zero();
             const Eigen::Vector3d n = r * cs - a * sn;
-            *grad << -along * r.dot(u) / blen, -along * r.dot(w0) / blen, -size * n.transpose(), -along;
+            *grad << -along * r.dot(tilt.u) / blen, -along * r.dot(tilt.v) / blen, -size * n.transpose(), -along;
           }
           return rho * cs - h * sn;
         },

@@ -1,7 +1,5 @@
-// Cone proxies (beyond the paper: chamfers and countersinks are cones).
-// The refinement is callable on a fit made without it, as for the other
-// types: fit_cone(options with refine) == refine_cone(fit_cone(options
-// without refine)).
+// Cone proxies (beyond the paper: chamfers and countersinks are cones); the
+// refinement is callable on a fit made without it (ProxyTypeTraits::refine).
 #pragma once
 #include <optional>
 #include <span>

@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "proxies/l2_residuals.h"
+#include "proxies/axis_tilt.h"
 #include "proxies/levenberg_marquardt.h"
 #include "proxies/pratt.h"
 #include "proxies/region_samples.h"
@@ -63,31 +64,29 @@ std::optional<Cylinder> cylinder_for_axis(const std::vector<Eigen::Vector3d>& g,
 
 // Levenberg–Marquardt on eq. (1) from a starting cylinder.
 Cylinder refine_cylinder(Cylinder c, const detail::L2Residuals& l2) {
-  const Eigen::Vector3d axis = c.axis, u = axis.unitOrthogonal(), v = axis.cross(u);
+  const detail::AxisTilt tilt(c.axis);
+  const Eigen::Vector3d &u = tilt.u, &v = tilt.v;
   const double r0 = c.radius;
   const Eigen::Vector3d p0 = c.point;
   // x = (axis tilt along u, v; point shift along u, v in units of r0; log radius ratio).
   auto unpack = [&](const Eigen::Matrix<double, 5, 1>& x) {
-    const Eigen::Vector3d a = (axis + x(0) * u + x(1) * v).normalized();
+    const Eigen::Vector3d a = tilt.axis(x(0), x(1));
     return Cylinder{p0 + r0 * (x(2) * u + x(3) * v), a, r0 * std::exp(x(4))};
   };
   using Vec = Eigen::Matrix<double, 5, 1>;
   auto problem = [&](const Vec& x, Eigen::Matrix<double, 5, 5>* JtJ, Vec* Jtr) {
-    const Eigen::Vector3d b = axis + x(0) * u + x(1) * v;
-    const double blen = b.norm();
-    const Eigen::Vector3d a = b / blen, point = p0 + r0 * (x(2) * u + x(3) * v);
+    double blen;
+    const Eigen::Vector3d a = tilt.axis(x(0), x(1), blen), point = p0 + r0 * (x(2) * u + x(3) * v);
     const double rad = r0 * std::exp(x(4));
     return l2.evaluate<5>(
         [&](const Eigen::Vector3d& p, Eigen::Matrix<double, 1, 5>* grad) {
-          const Eigen::Vector3d y = p - point;
-          const double along = a.dot(y);
-          const Eigen::Vector3d w = y - a * along;
-          const double n = w.norm();
+          const detail::AxialPoint q(a, point, p);
+          const double along = q.h, n = q.rho;
           if (grad) {
             if (n > 0) {
               // d = |w| − r, w = y − a(a·y): ∂d/∂a = −(a·y) ŵ (ŵ ⟂ a),
               // ∂a/∂x₀ = (I − aaᵀ)u/|b|, ∂d/∂point = −ŵ.
-              const Eigen::Vector3d wh = w / n;
+              const Eigen::Vector3d wh = q.w / n;
               const double wu = wh.dot(u), wv = wh.dot(v);
               *grad << -along * wu / blen, -along * wv / blen, -r0 * wu, -r0 * wv, -rad;
             } else {

@@ -1,8 +1,5 @@
-// Cylinder proxies (paper §3.2).
-// The refinement is callable on a fit made without it: fit_region compares
-// the types unrefined and refines the winner from that very fit, instead of
-// fitting it again; fit_X(options with refine) == refine_X(fit_X(options
-// without refine)).
+// Cylinder proxies (paper §3.2): the fit, and its refinement (callable on a
+// fit made without it: see ProxyTypeTraits::refine in proxies/proxy_types.h).
 #pragma once
 #include <Eigen/Core>
 #include <optional>

@@ -51,7 +51,10 @@ struct ProxyTypeTraits {
   /// faces (the region's previous proxy, or a runner-up); null: no change.
   void (*warm_start)(FitOptions& options) = nullptr;
   /// Refinement from `start` (of this type); empty when it fails. Null when
-  /// the fit is exact (the plane).
+  /// the fit is exact (the plane). It is callable on a fit made without it:
+  /// fit_region compares the types unrefined and refines the winner from
+  /// that very fit instead of fitting it again, so for every type
+  /// fit_X(options with refine) == refine_X(fit_X(options without refine)).
   std::optional<Proxy> (*refine)(const FitInput& in, std::span<const int> faces, const Proxy& start,
                                  const FitOptions& options) = nullptr;
 };

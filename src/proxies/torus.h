@@ -1,8 +1,5 @@
-// Torus proxies (beyond the paper: the fillets and rounds of CAD parts).
-// The refinement is callable on a fit made without it: fit_region compares
-// the types unrefined and refines the winner from that very fit, instead of
-// fitting it again; fit_X(options with refine) == refine_X(fit_X(options
-// without refine)).
+// Torus proxies (beyond the paper: the fillets and rounds of CAD parts);
+// the refinement is callable on a fit made without it (ProxyTypeTraits::refine).
 #pragma once
 #include <optional>
 #include <span>
