@@ -56,12 +56,9 @@ int run_export_step(const ExportStepArgs& a) {
       Mesh m = read_mesh(seg.string());
       if (m.num_faces() == labels) mesh_path = seg.string();
     }
-    if (mesh_path.empty()) {
-      mesh_path = mesh_path_of_report(read_json_file(report_path), report_path);
-      if (!fs::exists(mesh_path))
-        throw InputError(report_path + ": its mesh " + mesh_path +
-                         " does not exist and segmentation.ply does not fit labels.txt (pass --mesh)");
-    }
+    if (mesh_path.empty())
+      mesh_path = mesh_of_report_file(report_path,
+                                      " and segmentation.ply does not fit labels.txt (pass --mesh)");
   }
   const Mesh mesh = read_mesh(mesh_path);
   const std::vector<int> labels = read_labels(labels_path, mesh.num_input_faces());

@@ -113,12 +113,8 @@ int render_directory(const RenderArgs& a) {
   const fs::path dir(a.path);
   const std::string report_path = (dir / "report.json").string();
   std::string mesh_path = a.mesh;
-  if (mesh_path.empty()) {
-    mesh_path = mesh_path_of_report(read_json_file(report_path), report_path);
-    if (!fs::exists(mesh_path))
-      throw InputError(report_path + ": its mesh " + mesh_path +
-                       " does not exist (relative to where approximate ran? pass --mesh)");
-  }
+  if (mesh_path.empty())
+    mesh_path = mesh_of_report_file(report_path, " (relative to where approximate ran? pass --mesh)");
   const Mesh mesh = read_mesh(mesh_path);
   const std::vector<int> labels = read_labels((dir / "labels.txt").string(), mesh.num_input_faces());
   const std::string proxies_path = (dir / "proxies.json").string();

@@ -5,6 +5,7 @@
 
 #include <tbb/global_control.h>
 
+#include "json_file.h"
 #include "outputs.h"
 
 #include "hvsa/errors.h"
@@ -124,6 +125,8 @@ nlohmann::json approximate_report(const ApproximateArgs& a, const Options& opt, 
   return report;
 }
 
+namespace {
+
 std::string mesh_path_of_report(const nlohmann::json& report, const std::string& path) {
   if (!report.is_object() || !report.contains("mesh") || !report["mesh"].is_object() ||
       !report["mesh"].contains("path") || !report["mesh"]["path"].is_string())
@@ -135,6 +138,14 @@ std::string mesh_path_of_report(const nlohmann::json& report, const std::string&
     if (std::filesystem::exists(absolute)) return absolute;
   }
   return report["mesh"]["path"].get<std::string>();
+}
+
+}  // namespace
+
+std::string mesh_of_report_file(const std::string& path, const std::string& hint) {
+  const std::string mesh = mesh_path_of_report(read_json_file(path), path);
+  if (!std::filesystem::exists(mesh)) throw InputError(path + ": its mesh " + mesh + " does not exist" + hint);
+  return mesh;
 }
 
 }  // namespace hvsa::cli

@@ -24,7 +24,9 @@ nlohmann::json remeshed_json(const RemeshOptions& used, const RemeshResult& reme
 nlohmann::json approximate_report(const ApproximateArgs& a, const Options& opt, const Mesh& mesh,
                                   const Result& result, const Derived& derived, double read_seconds);
 
-/// report.json's "mesh": {"path": ...} (the absolute path when it exists).
-std::string mesh_path_of_report(const nlohmann::json& report, const std::string& path);
+/// The mesh that the report.json at `path` names ("mesh": {"path": ...}, the
+/// absolute path when it exists). \throw InputError when the file names none,
+/// or "PATH: its mesh M does not exist" + `hint` when it is not there.
+std::string mesh_of_report_file(const std::string& path, const std::string& hint);
 
 }  // namespace hvsa::cli
