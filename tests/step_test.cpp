@@ -4,10 +4,14 @@
 // 1,000 points per face is the proxy's; BRepCheck accepts it; on closed CAD
 // parts every face is trimmed, its area within 2 % of its region's, and the
 // sewn shell has no free edge.
+#include <BRepBuilderAPI_MakeVertex.hxx>
 #include <BRepCheck_Analyzer.hxx>
+#include <BRepExtrema_DistShapeShape.hxx>
+#include <BRep_Builder.hxx>
 #include <BRepTools.hxx>
 #include <BRep_Tool.hxx>
 #include <GeomAPI_ProjectPointOnSurf.hxx>
+#include <Geom_BSplineCurve.hxx>
 #include <Geom_BSplineSurface.hxx>
 #include <Geom_ConicalSurface.hxx>
 #include <Geom_CylindricalSurface.hxx>
@@ -18,13 +22,17 @@
 #include <Geom_ToroidalSurface.hxx>
 #include <STEPControl_Reader.hxx>
 #include <TopExp_Explorer.hxx>
+#include <TopTools_IndexedMapOfShape.hxx>
 #include <TopoDS.hxx>
+#include <TopoDS_Compound.hxx>
+#include <TopoDS_Edge.hxx>
 #include <TopoDS_Face.hxx>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <random>
 
 #include "hvsa/approximate.h"
@@ -394,6 +402,82 @@ TEST(Step, WrongRadiusOrFlipIsCaught) {
       EXPECT_GT(check_distances(good.faces[i], r, diag, 1).max_error, 1e-5);
     }
   }
+}
+
+// Poles of the 3D curves of the shape's edges (each edge once), and the
+// edges as one compound.
+std::size_t edge_poles(const TopoDS_Shape& shape, TopoDS_Compound& edges) {
+  BRep_Builder b;
+  b.MakeCompound(edges);
+  std::size_t poles = 0;
+  TopTools_IndexedMapOfShape seen;
+  for (TopExp_Explorer x(shape, TopAbs_EDGE); x.More(); x.Next()) {
+    if (seen.Contains(x.Current().Oriented(TopAbs_FORWARD))) continue;
+    seen.Add(x.Current().Oriented(TopAbs_FORWARD));
+    b.Add(edges, x.Current());
+    double t0, t1;
+    const Handle(Geom_Curve) c = BRep_Tool::Curve(TopoDS::Edge(x.Current()), t0, t1);
+    if (const auto bs = Handle(Geom_BSplineCurve)::DownCast(c)) poles += static_cast<std::size_t>(bs->NbPoles());
+  }
+  return poles;
+}
+
+TEST(Step, NoisyFineBoundariesKeepFewPointsWithinTheTrimTolerance) {
+  // A fine rounded box with vertex noise of 2e-5 × the diagonal: its region
+  // boundaries zigzag through thousands of vertices. The trimming curves keep
+  // a third of them at most, and pass within StepOptions::trim_tolerance (1e-4 × the
+  // diagonal) of every one; with 0 they keep nearly all.
+  test::LabelledMesh box = test::rounded_box(2.0, 1.5, 1.0, 0.2, 70);
+  const double diag = bounding_box_diagonal(box.mesh);
+  std::mt19937 rng(5);
+  std::normal_distribution<double> noise(0.0, 2e-5 * diag);
+  for (auto& p : box.mesh.positions)
+    for (int i = 0; i < 3; ++i) p[i] += noise(rng);
+  std::vector<Region> regions;
+  ground_truth(box, regions);
+  check_export(box.mesh, box.patch, regions, "noisy fine rounded box");
+
+  auto poles_and_edges = [&](double trim, TopoDS_Compound& edges) {
+    const fs::path path = temp_file("trim.step");
+    StepOptions opt;
+    opt.trim_tolerance = trim;
+    write_step(box.mesh, box.patch, regions, path.string(), opt);
+    STEPControl_Reader reader;
+    EXPECT_EQ(reader.ReadFile(path.string().c_str()), IFSelect_RetDone);
+    reader.TransferRoots();
+    fs::remove(path);
+    return edge_poles(reader.OneShape(), edges);
+  };
+  TopoDS_Compound edges, all_edges;
+  const std::size_t poles = poles_and_edges(StepOptions{}.trim_tolerance, edges);
+  const std::size_t all_poles = poles_and_edges(0.0, all_edges);
+  // Boundary vertices: those of a triangle with a neighbour in another patch.
+  std::vector<char> on_boundary(box.mesh.num_vertices(), 0);
+  std::map<std::pair<int, int>, int> edge_patch;
+  for (std::size_t t = 0; t < box.mesh.num_faces(); ++t)
+    for (int i = 0; i < 3; ++i) {
+      int a = box.mesh.triangles[t][i], b = box.mesh.triangles[t][(i + 1) % 3];
+      if (a > b) std::swap(a, b);
+      auto [it, fresh] = edge_patch.emplace(std::make_pair(a, b), box.patch[t]);
+      if (!fresh && it->second != box.patch[t]) on_boundary[a] = on_boundary[b] = 1;
+    }
+  std::size_t boundary_vertices = 0;
+  for (char c : on_boundary) boundary_vertices += c;
+  std::printf("[ figures  ] %zu boundary vertices; edge poles %zu at the default trim tolerance, %zu at 0\n",
+              boundary_vertices, poles, all_poles);
+  EXPECT_GE(all_poles, boundary_vertices) << "at 0 every vertex off the curve is kept";
+  EXPECT_LE(3 * poles, all_poles);  // measured: 628 against 2424 (the corner arcs keep most)
+  double worst = 0;
+  for (std::size_t v = 0, n = 0; v < on_boundary.size() && n < 300; v += 7) {
+    if (!on_boundary[v]) continue;
+    ++n;
+    const Eigen::Vector3d& p = box.mesh.positions[v];
+    BRepExtrema_DistShapeShape d(BRepBuilderAPI_MakeVertex(gp_Pnt(p.x(), p.y(), p.z())).Vertex(), edges);
+    ASSERT_TRUE(d.IsDone());
+    worst = std::max(worst, d.Value() / diag);
+  }
+  std::printf("[ figures  ] farthest sampled boundary vertex from the trimming curves: %.2e x diagonal\n", worst);
+  EXPECT_LE(worst, StepOptions{}.trim_tolerance * (1 + 1e-6));
 }
 
 TEST(Step, FandiskApproximation) {

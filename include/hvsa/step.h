@@ -18,6 +18,12 @@ struct StepOptions {
   double sewing_tolerance = 1e-6;
   /// Approximation tolerance of a blend's pipe surface, times the diagonal.
   double blend_tolerance = 1e-7;
+  /// Trimming tolerance, times the diagonal: a face's boundary curves pass
+  /// through the region's boundary vertices, leaving out those within this
+  /// distance of the curve through the rest (Douglas-Peucker). A fine mesh's
+  /// boundary has thousands of nearly collinear points, which cost the B-rep
+  /// check and every reader of the file. 0 keeps every vertex off the curve.
+  double trim_tolerance = 1e-4;
 };
 
 /// What became of one region.

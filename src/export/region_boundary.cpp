@@ -1,5 +1,7 @@
 #include "region_boundary.h"
 
+#include "detail/group_by_key.h"
+
 #include <algorithm>
 #include <cstdint>
 #include <unordered_map>
@@ -19,20 +21,29 @@ struct HalfEdge {
 
 std::vector<RegionBoundary> region_boundaries(const Mesh& mesh, const std::vector<int>& labels, int k) {
   std::vector<RegionBoundary> out(k);
-  // Directed edge -> its triangle; -1 when two triangles hold it (non-manifold
-  // or inconsistently oriented there).
-  std::unordered_map<std::uint64_t, int> triangle_of;
-  triangle_of.reserve(mesh.num_faces() * 3);
-  for (std::size_t t = 0; t < mesh.num_faces(); ++t) {
-    const auto& tri = mesh.triangles[t];
-    for (int i = 0; i < 3; ++i) {
-      auto [it, fresh] = triangle_of.emplace(key(tri[i], tri[(i + 1) % 3]), static_cast<int>(t));
-      if (!fresh) it->second = -1;
-    }
-  }
+  // Directed edges grouped by their first vertex: (second vertex, triangle).
+  std::vector<int> row;
+  std::vector<std::pair<int, int>> directed;
+  detail::group_by_key(
+      mesh.num_vertices(),
+      [&](auto emit) {
+        for (std::size_t t = 0; t < mesh.num_faces(); ++t) {
+          const auto& tri = mesh.triangles[t];
+          for (int i = 0; i < 3; ++i) emit(tri[i], std::pair<int, int>(tri[(i + 1) % 3], static_cast<int>(t)));
+        }
+      },
+      row, directed);
+  // The triangle of directed edge a -> b; -1 when two triangles hold it
+  // (non-manifold or inconsistently oriented there), -2 when none does (a
+  // mesh border).
   auto find = [&](int a, int b) {
-    auto it = triangle_of.find(key(a, b));
-    return it == triangle_of.end() ? -2 : it->second;  // -2: no such edge (mesh border)
+    int found = -2;
+    for (int j = row[a]; j < row[a + 1]; ++j)
+      if (directed[j].first == b) {
+        if (found != -2) return -1;
+        found = directed[j].second;
+      }
+    return found;
   };
 
   // Boundary half-edges of each region, and the degree of every vertex in the

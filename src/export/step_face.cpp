@@ -33,8 +33,9 @@ gp_Pnt pnt(const Eigen::Vector3d& p) { return gp_Pnt(p.x(), p.y(), p.z()); }
 
 class FaceBuilder {
  public:
-  FaceBuilder(const Mesh& mesh, const FramedSurface& s, double diagonal, SharedTopology& shared)
-      : mesh_(mesh), s_(s), floor_(1e-7 * diagonal), shared_(shared) {}
+  FaceBuilder(const Mesh& mesh, const FramedSurface& s, double diagonal, double trim_tolerance,
+              SharedTopology& shared)
+      : mesh_(mesh), s_(s), floor_(1e-7 * diagonal), trim_tolerance_(trim_tolerance), shared_(shared) {}
 
   TopoDS_Vertex vertex(int id) {
     auto it = shared_.vertices.find(id);
@@ -72,11 +73,15 @@ class FaceBuilder {
     auto it = shared_.edges.find(c.ids);
     TopoDS_Edge e;
     if (it == shared_.edges.end()) {
+      const std::vector<int> kept = kept_points(p, c.ids.front() == c.ids.back());
+      keep(kept, p, q, t);
       e = edge(p, q, {}, t, vertex(c.ids.front()), vertex(c.ids.back()));
-      shared_.edges[c.ids] = {e, t, BRep_Tool::Tolerance(e)};
+      shared_.edges[c.ids] = {e, t, kept, BRep_Tool::Tolerance(e)};
     } else {
       SharedTopology::Edge& se = it->second;
-      if (se.knots.size() != t.size()) throw Standard_Failure("a shared chain differs from its neighbour's");
+      if (se.kept.empty() || se.kept.back() + 1 != static_cast<int>(p.size()))
+        throw Standard_Failure("a shared chain differs from its neighbour's");
+      keep(se.kept, p, q, t);
       e = se.edge;
       add_pcurve(e, p, q, se.knots, se.tolerance);
     }
@@ -150,6 +155,60 @@ class FaceBuilder {
   double max_edge_tolerance() const { return max_tol_; }
 
  private:
+  // The points of the polyline p that its trimming curve keeps: the ends and
+  // every point farther than the trim tolerance from the chord between the
+  // points kept around it (Douglas-Peucker). A fine mesh's boundary has
+  // thousands of collinear or zigzagging points; each one costs the B-rep
+  // check and every reader of the file.
+  std::vector<int> kept_points(const std::vector<gp_Pnt>& p, bool closed) const {
+    const int n = static_cast<int>(p.size());
+    std::vector<char> keep(n, 0);
+    keep[0] = keep[n - 1] = 1;
+    // A span's farthest point from its chord (-1 when none is farther than `above`).
+    auto farthest = [&](int a, int b, double above) {
+      const gp_XYZ d = p[b].XYZ() - p[a].XYZ();
+      const double len2 = d.SquareModulus();
+      int far = -1;
+      for (int i = a + 1; i < b; ++i) {
+        const gp_XYZ w = p[i].XYZ() - p[a].XYZ();
+        const double s = len2 > 0 ? std::clamp(w.Dot(d) / len2, 0.0, 1.0) : 0.0;
+        const double dist = (w - d * s).Modulus();
+        if (dist > above) above = dist, far = i;
+      }
+      return far;
+    };
+    // A chain keeps a point besides its ends, and a closed one two, so that
+    // no loop or pair of chains between the same corners collapses.
+    std::vector<std::pair<int, int>> spans;
+    if (closed && n >= 4) {
+      const int a = n / 3, b = (2 * n) / 3;
+      keep[a] = keep[b] = 1;
+      spans = {{0, a}, {a, b}, {b, n - 1}};
+    } else if (const int far = farthest(0, n - 1, -1); far > 0) {
+      keep[far] = 1;
+      spans = {{0, far}, {far, n - 1}};
+    }
+    while (!spans.empty()) {
+      const auto [a, b] = spans.back();
+      spans.pop_back();
+      const int far = farthest(a, b, trim_tolerance_);
+      if (far < 0) continue;
+      keep[far] = 1;
+      spans.push_back({a, far});
+      spans.push_back({far, b});
+    }
+    std::vector<int> kept;
+    for (int i = 0; i < n; ++i)
+      if (keep[i]) kept.push_back(i);
+    return kept;
+  }
+
+  static void keep(const std::vector<int>& kept, std::vector<gp_Pnt>& p, std::vector<gp_Pnt2d>& q,
+                   std::vector<double>& t) {
+    for (std::size_t j = 0; j < kept.size(); ++j) p[j] = p[kept[j]], q[j] = q[kept[j]], t[j] = t[kept[j]];
+    p.resize(kept.size()), q.resize(kept.size()), t.resize(kept.size());
+  }
+
   TopoDS_Edge edge(const std::vector<gp_Pnt>& p, const std::vector<gp_Pnt2d>& q,
                    const std::vector<gp_Pnt2d>& q_reversed, const std::vector<double>& t,
                    const TopoDS_Vertex& v0, const TopoDS_Vertex& v1) {
@@ -230,6 +289,7 @@ class FaceBuilder {
   const Mesh& mesh_;
   const FramedSurface& s_;
   double floor_;
+  double trim_tolerance_;
   SharedTopology& shared_;
   BRep_Builder builder_;
   double max_tol_ = 0;
@@ -257,9 +317,9 @@ std::string first_status(const BRepCheck_Analyzer& analyzer, const TopoDS_Face& 
 
 // Trims by the loops; throws Standard_Failure (with the reason) when it cannot.
 RegionFace trimmed_face(const Mesh& mesh, const FramedSurface& s, const RegionBoundary& boundary,
-                        double u_ref, double v_ref, int outward, double diagonal,
+                        double u_ref, double v_ref, int outward, double diagonal, double trim_tolerance,
                         SharedTopology& shared, bool untangle) {
-  FaceBuilder fb(mesh, s, diagonal, shared);
+  FaceBuilder fb(mesh, s, diagonal, trim_tolerance, shared);
   LoopProjector projector(mesh, s, untangle);
   std::vector<UvLoop> loops;
   for (const Loop& loop : boundary.loops) loops.push_back(projector.project(loop, u_ref, v_ref));
@@ -380,7 +440,7 @@ RegionFace trimmed_face(const Mesh& mesh, const FramedSurface& s, const RegionBo
 
 RegionFace region_face(const Mesh& mesh, const FramedSurface& s, const RegionBoundary& boundary,
                        const std::vector<int>& vertices, int outward, double diagonal,
-                       SharedTopology& shared) {
+                       double trim_tolerance, SharedTopology& shared) {
   // The region's centre in parameters: where unwrapping starts.
   std::vector<double> us, vs;
   std::vector<gp_Pnt2d> raw;
@@ -395,7 +455,7 @@ RegionFace region_face(const Mesh& mesh, const FramedSurface& s, const RegionBou
     // fit folds it), again with its folds undone.
     for (bool untangle : {false, true}) {
       try {
-        RegionFace f = trimmed_face(mesh, s, boundary, u_ref, v_ref, outward, diagonal, shared, untangle);
+        RegionFace f = trimmed_face(mesh, s, boundary, u_ref, v_ref, outward, diagonal, trim_tolerance, shared, untangle);
         if (outward < 0) f.face.Reverse();
         return f;
       } catch (const Standard_Failure& e) {

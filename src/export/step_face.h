@@ -21,6 +21,7 @@ struct SharedTopology {
   struct Edge {
     TopoDS_Edge edge;
     std::vector<double> knots;  ///< chord length at each point kept
+    std::vector<int> kept;      ///< the chain's points kept (indices after dropping repeats)
     double tolerance = 0;
   };
   std::map<std::vector<int>, Edge> edges;  ///< by the chain's vertices, smaller direction first
@@ -40,8 +41,10 @@ struct RegionFace {
 /// the region's mesh vertex ids (for the parameter box). `shared` holds the
 /// edges and vertices of the faces made before: a chain this region shares
 /// with one of them gets its pcurve on this surface added, used reversed.
+/// The edges keep the chain's vertices that are farther than
+/// `trim_tolerance` (a length) from the polyline through the others.
 RegionFace region_face(const Mesh& mesh, const FramedSurface& surface, const RegionBoundary& boundary,
                        const std::vector<int>& vertices, int outward, double diagonal,
-                       SharedTopology& shared);
+                       double trim_tolerance, SharedTopology& shared);
 
 }  // namespace hvsa::step_export
