@@ -4,6 +4,7 @@
 // that OpenCASCADE stays out of the core library.
 #pragma once
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,9 @@ struct StepOptions {
   /// boundary has thousands of nearly collinear points, which cost the B-rep
   /// check and every reader of the file. 0 keeps every vertex off the curve.
   double trim_tolerance = 1e-4;
+  /// Told the share of the export done, 0..1 (faces, then sewing, the
+  /// B-rep check and the STEP translation); empty: silent.
+  std::function<void(double fraction)> progress;
 };
 
 /// What became of one region.

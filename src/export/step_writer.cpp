@@ -103,7 +103,11 @@ std::string step_text(const Mesh& mesh, const std::vector<int>& triangle_labels,
   std::vector<TopoDS_Face> faces(k);
   SharedTopology shared;
   std::vector<StepFace> info(k);
+  auto tell = [&](double fraction) {
+    if (options.progress) options.progress(fraction);
+  };
   for (int r = 0; r < k; ++r) {
+    tell(0.7 * r / k);
     StepFace& f = info[r];
     f.region = r;
     f.type = std::string(type_name(regions[r].proxy));
@@ -145,6 +149,7 @@ std::string step_text(const Mesh& mesh, const std::vector<int>& triangle_labels,
     }
   }
 
+  tell(0.7);
   // Sew where the boundaries meet: two regions' faces share the same polyline.
   BRepBuilderAPI_Sewing sewing(options.sewing_tolerance * diag);
   int added = 0;
@@ -218,6 +223,7 @@ std::string step_text(const Mesh& mesh, const std::vector<int>& triangle_labels,
     if (face_shell[r] < 0) report.faces.push_back(info[r]);  // not in the file
   report.shells = shells.size();
   const TopoDS_Shape shape = shells.size() == 1 ? TopoDS_Shape(shells[0]) : TopoDS_Shape(compound);
+  tell(0.8);
   const BRepCheck_Analyzer analyzer(shape);
   report.valid = !shells.empty() && analyzer.IsValid();
   for (auto& f : report.faces) {
@@ -238,6 +244,7 @@ std::string step_text(const Mesh& mesh, const std::vector<int>& triangle_labels,
     }
   }
 
+  tell(0.9);
   // STEPControl_Writer writes files only: a private temporary one, read back.
   const fs::path tmp = fs::temp_directory_path() /
                        ("hvsa-step-" + std::to_string(::getpid()) + "-" +
@@ -259,6 +266,7 @@ std::string step_text(const Mesh& mesh, const std::vector<int>& triangle_labels,
     std::error_code ec;
     fs::remove(tmp, ec);
   }
+  tell(1.0);
   if (report_out) *report_out = std::move(report);
   return text;
 }
