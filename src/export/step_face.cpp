@@ -441,11 +441,14 @@ RegionFace trimmed_face(const Mesh& mesh, const FramedSurface& s, const RegionBo
 RegionFace region_face(const Mesh& mesh, const FramedSurface& s, const RegionBoundary& boundary,
                        const std::vector<int>& vertices, int outward, double diagonal,
                        double trim_tolerance, SharedTopology& shared) {
-  // The region's centre in parameters: where unwrapping starts.
+  // The region's centre in parameters, where unwrapping starts, from at most
+  // 512 of its vertices spread over it (a pipe's parameters are a
+  // projection, which costs; a region may have 10^5 vertices).
   std::vector<double> us, vs;
   std::vector<gp_Pnt2d> raw;
-  for (int id : vertices) {
-    const gp_Pnt2d uv = s.parameters(mesh.positions[id]);
+  const std::size_t stride = std::max<std::size_t>(1, (vertices.size() + 511) / 512);
+  for (std::size_t i = 0; i < vertices.size(); i += stride) {
+    const gp_Pnt2d uv = s.parameters(mesh.positions[vertices[i]]);
     raw.push_back(uv), us.push_back(uv.X()), vs.push_back(uv.Y());
   }
   const double u_ref = central(us, s.u_period), v_ref = central(vs, s.v_period);
@@ -467,7 +470,15 @@ RegionFace region_face(const Mesh& mesh, const FramedSurface& s, const RegionBou
       if (problem.find("SelfIntersectingWire") == std::string::npos) break;
     }
   }
-  // The parameter box of the region's vertices.
+  // The parameter box of the region's vertices: those sampled and its
+  // boundary's, which hold the rest between them.
+  if (stride > 1)
+    for (const Loop& loop : boundary.loops)
+      for (const Chain& c : loop.chains)
+        for (int id : c.vertices) try {
+            raw.push_back(s.parameters(mesh.positions[id]));
+          } catch (const std::exception&) {
+          }
   double u0 = 1e300, u1 = -1e300, v0 = 1e300, v1 = -1e300;
   for (const auto& uv : raw) {
     const double u = unwrap(uv.X(), u_ref, s.u_period), v = unwrap(uv.Y(), v_ref, s.v_period);

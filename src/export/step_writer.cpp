@@ -224,7 +224,8 @@ std::string step_text(const Mesh& mesh, const std::vector<int>& triangle_labels,
   report.shells = shells.size();
   const TopoDS_Shape shape = shells.size() == 1 ? TopoDS_Shape(shells[0]) : TopoDS_Shape(compound);
   tell(0.8);
-  const BRepCheck_Analyzer analyzer(shape);
+  // In parallel over the sub-shapes: the check of a large shape costs seconds.
+  const BRepCheck_Analyzer analyzer(shape, Standard_True, Standard_True);
   report.valid = !shells.empty() && analyzer.IsValid();
   for (auto& f : report.faces) {
     try {  // Standard_NoSuchObject for a face the shape does not hold
