@@ -81,7 +81,10 @@ for c in "${cases[@]}"; do
     g=$work/out/head/$name/$fn
     if [ ! -f "$g" ]; then differ+=("$fn(missing)"); continue; fi
     if [ "$fn" = report.json ]; then
-      cmp -s <(strip_timings "$f") <(strip_timings "$g") || differ+=("$fn")
+      # Through files: cmp stops at the first difference, which would break a pipe.
+      strip_timings "$f" >"$work/base.json"
+      strip_timings "$g" >"$work/head.json"
+      cmp -s "$work/base.json" "$work/head.json" || differ+=("$fn")
     elif [ "$fn" = primitives.step ]; then
       # The STEP header holds the time of writing: compare the data section.
       cmp -s <(sed -n '/^DATA;/,$p' "$f") <(sed -n '/^DATA;/,$p' "$g") || differ+=("$fn")
