@@ -21,18 +21,22 @@ s = json.load(open(sys.argv[1]))["step"]
 faces = s["face_list"]
 errs = sorted(abs(f["area"] - f["region_area"]) / f["region_area"] for f in faces if f["trimmed"] and f["region_area"] > 0)
 within = sum(e <= 0.02 for e in errs)
+# Against the region projected on its proxy: the trim alone, less the fit's gap.
+perrs = sorted(abs(f["area"] - f["projected_area"]) / f["projected_area"] for f in faces if f["trimmed"] and f.get("projected_area", 0) > 0)
+pwithin = sum(e <= 0.02 for e in perrs)
 types = {}
 for f in faces: types[f["type"]] = types.get(f["type"], 0) + 1
 blend_err = max([f["approximation_error"] / s["diagonal"] for f in faces if f["type"] == "blend"] or [0])
 print(f"| {sys.argv[2]} -k {sys.argv[3]} {sys.argv[4]} | {s['faces']} | {s['trimmed']} ({100*s['trimmed']/s['faces']:.0f} %) "
       f"| {within}/{len(errs)} | {100*(errs[len(errs)//2] if errs else 0):.2f} % | {100*(errs[-1] if errs else 0):.2f} % "
+      f"| {pwithin}/{len(perrs)} | {100*(perrs[-1] if perrs else 0):.2f} % "
       f"| {s['free_edges']} | {s['shells']} | {s['valid']} | {s['max_edge_tolerance']/s['diagonal']:.1e} | {blend_err:.1e} "
       f"| {', '.join(f'{v} {k}' for k, v in sorted(types.items()))} |")
 for f in s["untrimmed"]: print(f"|   untrimmed: region {f['region']} {f['type']}: {f['problem']} |", file=sys.stderr)
 PY
 }
-echo "| mesh | faces | trimmed | area within 2 % | median area error | max area error | free edges | shells | BRepCheck | max edge tol / diag | blend pipe error / diag | types |"
-echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
+echo "| mesh | faces | trimmed | area within 2 % | median area error | max area error | within 2 % of the projected region | max error against it | free edges | shells | BRepCheck | max edge tol / diag | blend pipe error / diag | types |"
+echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
 run fandisk data/cgal/data/meshes/fandisk.off 24
 run fandisk-all data/cgal/data/meshes/fandisk.off 24 --primitives plane,sphere,cylinder,cone,torus,blend
 run shark data/cgal/data/meshes/mech-holes-shark.off 30

@@ -2,8 +2,9 @@
 // export-step`): the file read back with OpenCASCADE has one face per region
 // on the region's surface type, oriented outward, whose signed distance at
 // 1,000 points per face is the proxy's; BRepCheck accepts it; on closed CAD
-// parts every face is trimmed, its area within 2 % of its region's, and the
-// sewn shell has no free edge.
+// parts every face is trimmed, its area within 2 % of its region's (and of
+// its region projected on the proxy, on every mesh), and the sewn shell has
+// no free edge.
 #include <BRepBuilderAPI_MakeVertex.hxx>
 #include <BRepCheck_Analyzer.hxx>
 #include <BRepExtrema_DistShapeShape.hxx>
@@ -235,6 +236,9 @@ void check_export(const Mesh& mesh, const std::vector<int>& labels, const std::v
     if (f.trimmed) {
       ++trimmed;
       EXPECT_NEAR(f.area, f.region_area, want.area_tolerance * f.region_area);
+      // The trim alone: against the region projected on its proxy, without
+      // the fit's gap, every trimmed face within 2 %.
+      EXPECT_NEAR(f.area, f.projected_area, 0.02 * f.projected_area);
       within += std::abs(f.area - f.region_area) <= 0.02 * f.region_area;
     } else {
       EXPECT_FALSE(f.problem.empty());

@@ -51,6 +51,7 @@ nlohmann::json write_primitives_step(const std::string& path, const Mesh& mesh,
                      {"valid", f.valid},
                      {"area", f.area},
                      {"region_area", f.region_area},
+                     {"projected_area", f.projected_area},
                      {"edge_tolerance", f.edge_tolerance},
                      {"approximation_error", f.approximation_error}});
   }

@@ -38,6 +38,10 @@ struct StepFace {
   std::string problem;       ///< why it is not trimmed (empty when trimmed)
   double area = 0;           ///< of the B-rep face, on its surface
   double region_area = 0;    ///< of the region's triangles
+  /// Of the region's triangles with their vertices projected on the proxy:
+  /// what a faithful trim covers, less the fit's own gap (a loose L2,1 fit
+  /// shrinks a region's area on its proxy by about E/(2A)).
+  double projected_area = 0;
   double edge_tolerance = 0; ///< largest tolerance of its edges
   bool valid = false;        ///< BRepCheck_Analyzer accepts it (and its edges) in the shell
   /// Distance bound of the surface from the proxy's (0 for the analytic

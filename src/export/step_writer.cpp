@@ -118,6 +118,17 @@ std::string step_text(const Mesh& mesh, const std::vector<int>& triangle_labels,
     }
     std::sort(vertices.begin(), vertices.end());
     vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+    // Each vertex projected once (a blend's projection is a search).
+    std::vector<Eigen::Vector3d> on_proxy(vertices.size());
+    for (std::size_t i = 0; i < vertices.size(); ++i)
+      on_proxy[i] = project(regions[r].proxy, mesh.positions[vertices[i]]);
+    for (int t : triangles[r]) {
+      Eigen::Vector3d q[3];
+      for (int j = 0; j < 3; ++j)
+        q[j] = on_proxy[std::lower_bound(vertices.begin(), vertices.end(), mesh.triangles[t][j]) - vertices.begin()];
+      const double a = 0.5 * (q[1] - q[0]).cross(q[2] - q[0]).norm();
+      if (std::isfinite(a)) f.projected_area += a;
+    }
     if (vertices.empty()) {
       f.problem = "no triangles";
       continue;
