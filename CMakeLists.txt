@@ -123,6 +123,7 @@ if(HVSA_BUILD_CLI OR HVSA_BUILD_PYTHON)
     apps/hvsa/report_file.cpp
     apps/hvsa/distance_file.cpp
     apps/hvsa/atomic_file.cpp
+    apps/hvsa/progress_line.cpp
   )
   target_include_directories(hvsa_outputs PUBLIC ${PROJECT_SOURCE_DIR}/apps/hvsa)
   target_link_libraries(hvsa_outputs PUBLIC hvsa nlohmann_json::nlohmann_json PRIVATE TBB::tbb)

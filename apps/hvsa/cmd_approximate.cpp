@@ -21,6 +21,7 @@
 #include "json_file.h"
 #include "labels_file.h"
 #include "outputs.h"
+#include "progress_line.h"
 #include "proxies_file.h"
 #include "report_file.h"
 #include "step_output.h"
@@ -163,7 +164,7 @@ int run_approximate(const ApproximateArgs& a) {
   }
 
   check_can_create(a.outdir);
-  const hvsa::Mesh mesh = hvsa::read_mesh(a.mesh);
+  const hvsa::Mesh mesh = hvsa::cli::read_mesh_shown(a.mesh, a.quiet);
   const double read_seconds = since(start);
   hvsa::Result result;
   std::optional<hvsa::ToleranceResult> search;

@@ -4,6 +4,7 @@
 // missing or holds polygons' triangles).
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <fstream>
 
 #include "atomic_file.h"
@@ -15,6 +16,7 @@
 #include "proxies_file.h"
 #include "proxies_reader.h"
 #include "report_file.h"
+#include "progress_line.h"
 #include "step_output.h"
 
 namespace hvsa::cli {
@@ -49,18 +51,19 @@ int run_export_step(const ExportStepArgs& a) {
   const std::vector<Region> regions = regions_of_proxies(proxies, proxies_path);
 
   std::string mesh_path = a.mesh;
+  std::optional<Mesh> read;
   if (mesh_path.empty()) {
     const fs::path seg = dir / "segmentation.ply";
     const std::size_t labels = count_labels(labels_path);
     if (fs::exists(seg)) {
-      Mesh m = read_mesh(seg.string());
-      if (m.num_faces() == labels) mesh_path = seg.string();
+      Mesh m = read_mesh_shown(seg.string(), a.quiet);
+      if (m.num_faces() == labels) mesh_path = seg.string(), read = std::move(m);
     }
     if (mesh_path.empty())
       mesh_path = mesh_of_report_file(report_path,
                                       " and segmentation.ply does not fit labels.txt (pass --mesh)");
   }
-  const Mesh mesh = read_mesh(mesh_path);
+  const Mesh mesh = read ? std::move(*read) : read_mesh_shown(mesh_path, a.quiet);
   const std::vector<int> labels = read_labels(labels_path, mesh.num_input_faces());
   face_types_of_proxies(proxies, proxies_path, mesh.num_input_faces());
   check_labels_match_proxies(labels, labels_path, proxies, proxies_path);

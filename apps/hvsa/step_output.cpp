@@ -1,36 +1,26 @@
 #include "step_output.h"
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 
 #include "atomic_file.h"
+#include "progress_line.h"
 #include "hvsa/step.h"
 
 namespace hvsa::cli {
-
-using Clock = std::chrono::steady_clock;
 
 nlohmann::json write_primitives_step(const std::string& path, const Mesh& mesh,
                                      const std::vector<int>& triangle_labels,
                                      const std::vector<Region>& regions, bool quiet) {
   StepReport report;
   StepOptions options;
-  bool shown = false;
-  if (!quiet)
-    options.progress = [&, start = Clock::now(), last = Clock::now()](double part) mutable {
-      const auto now = Clock::now();
-      const double elapsed = std::chrono::duration<double>(now - start).count();
-      if (part < 1 && std::chrono::duration<double>(now - last).count() < 0.5) return;
-      if (!shown && elapsed < 1) return;  // short exports stay silent
-      last = now;
-      shown = true;
-      std::fprintf(stderr, "\r[step] %s %3.0f %%  %.1f s   ", std::filesystem::path(path).filename().c_str(),
-                   100 * part, elapsed);
-    };
-  std::string text = step_text(mesh, triangle_labels, regions, &report, options);
-  if (shown) std::fprintf(stderr, "\r%119s\r", "");
+  std::string text;
+  {
+    ProgressLine line("step " + std::filesystem::path(path).filename().string(), quiet);
+    options.progress = line.callback();
+    text = step_text(mesh, triangle_labels, regions, &report, options);
+  }
   write_file_atomically(path, text);
   nlohmann::json untrimmed = nlohmann::json::array(), faces = nlohmann::json::array();
   double worst_area = 0;

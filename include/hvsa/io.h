@@ -3,6 +3,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -16,8 +17,10 @@ namespace hvsa {
 /// \throw InputError "PATH: problem" for a missing or unreadable file, an
 /// unknown extension, garbled or truncated content, NaN/Inf coordinates, a face
 /// index out of range or a file with no faces (with the line number where
-/// the format has lines).
-Mesh read_mesh(const std::string& path);
+/// the format has lines). `progress`, when given, is told the share done,
+/// 0..1, after each stage (loading, parsing, welding, orienting,
+/// triangulating): a mesh of 10^6 faces takes seconds.
+Mesh read_mesh(const std::string& path, const std::function<void(double fraction)>& progress = {});
 
 /// A binary little-endian PLY with one RGB colour per triangle (gray where
 /// face_colors has none), as bytes: any mesh, non-manifold as it is.

@@ -49,7 +49,14 @@ namespace hvsa {
 
 namespace io {
 
-Mesh read_mesh_from_memory(std::string content, const std::string& path, Format format) {
+Mesh read_mesh_from_memory(std::string content, const std::string& path, Format format,
+                           const std::function<void(double)>& progress) {
+  // Shares of the time as seen on a 1.3M-face binary PLY: loading, checks and
+  // parsing 40 %, welding and orienting 60 %, triangulating next to nothing.
+  auto tell = [&](double fraction) {
+    if (progress) progress(fraction);
+  };
+  tell(0.1);
   // A UTF-8 byte-order mark (some Windows editors write one) is not content.
   // (A binary STL's 80-byte header may hold anything, but its records hold
   // NUL bytes; an ASCII STL has none.)
@@ -85,15 +92,19 @@ Mesh read_mesh_from_memory(std::string content, const std::string& path, Format 
       fail(path, *problem);
     }
     content = std::string();
+    tell(0.4);
 
     if (soup.points.size() > static_cast<std::size_t>(std::numeric_limits<int>::max()) ||
         soup.polygons.size() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
       fail(path, "mesh too large (" + std::to_string(soup.points.size()) + " vertices, " +
                      std::to_string(soup.polygons.size()) + " faces)");
     weld(soup);
+    tell(0.45);
     orient(soup);
+    tell(0.99);
     Mesh mesh;
     triangulate(soup, mesh);
+    tell(1.0);
     return mesh;
   } catch (const InputError&) {
     throw;
@@ -113,9 +124,10 @@ Mesh read_mesh_from_memory(std::string content, const std::string& path, Format 
 /// triangles are kept, quads are cut along their inner (else shorter) diagonal,
 /// larger ones get CGAL's optimal polyline triangulation. Nothing is removed:
 /// zero-area, duplicate and non-manifold faces and isolated vertices are kept.
-Mesh read_mesh(const std::string& path) {
+Mesh read_mesh(const std::string& path, const std::function<void(double)>& progress) {
   const io::Format format = io::format_of(path);
-  return io::read_mesh_from_memory(io::read_file(path), path, format);
+  if (progress) progress(0);
+  return io::read_mesh_from_memory(io::read_file(path), path, format, progress);
 }
 
 }  // namespace hvsa
