@@ -37,7 +37,6 @@ struct Derived {
   RemeshResult remeshed;
   std::optional<DistanceReport> projected_error, remeshed_error;
   double seconds_project = 0, seconds_remesh = 0, seconds_errors = 0;
-  bool progress_shown = false;
   std::optional<ToleranceResult> search;  // -k auto
 };
 

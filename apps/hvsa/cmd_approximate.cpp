@@ -58,32 +58,18 @@ Derived derive(const ApproximateArgs& a, const hvsa::Mesh& mesh, const hvsa::Res
     d.remesh_options = a.remesh;
     d.remesh_options.target_faces = target;
   }
-  auto last = Clock::now();
-  if (!a.quiet)
-    d.remesh_options.progress = [&, start = Clock::now()](const hvsa::RemeshProgress& p) {
-      if (since(last) < 0.5 && p.fraction < 1) return;
-      if (!d.progress_shown && since(start) < 1) return;  // short runs stay silent
-      last = Clock::now();
-      std::fprintf(stderr, "\r[remesh %s] %3.0f %%  %.1f s   ", p.phase.c_str(), 100 * p.fraction,
-                   since(start));
-      d.progress_shown = true;
-    };
-  d.remeshed = hvsa::remesh(mesh, result, d.remesh_options);
-  if (d.progress_shown) std::fprintf(stderr, "\r%119s\r", "");
+  {
+    hvsa::cli::ProgressLine line("remesh", a.quiet);
+    if (!a.quiet)
+      d.remesh_options.progress = [&](const hvsa::RemeshProgress& p) { line.update(p.fraction, p.phase); };
+    d.remeshed = hvsa::remesh(mesh, result, d.remesh_options);
+  }
   d.seconds_remesh = since(t);
   if (a.distance.samples > 0) {
     t = Clock::now();
     hvsa::DistanceOptions dopt = a.distance;
-    bool shown = false;
-    if (!a.quiet)
-      dopt.progress = [&, start = Clock::now(), last = Clock::now()](double part) mutable {
-        if (since(last) < 0.5 && part < 1) return;
-        if (!shown && since(start) < 1) return;  // short runs stay silent
-        last = Clock::now();
-        shown = true;
-        std::fprintf(stderr, "\r[errors] projected.ply and remeshed.ply against the input %3.0f %%  %.1f s   ",
-                     100 * part, since(t));
-      };
+    hvsa::cli::ProgressLine line("errors: projected.ply and remeshed.ply against the input", a.quiet);
+    dopt.progress = line.callback();
     // One search tree of the input for both.
     std::vector<const hvsa::Mesh*> others;
     if (!known) others.push_back(&d.projected);
@@ -92,7 +78,6 @@ Derived derive(const ApproximateArgs& a, const hvsa::Mesh& mesh, const hvsa::Res
                                        : hvsa::measure_distances(mesh, others, dopt);
     d.projected_error = known ? *known : errors[0];
     if (d.remeshed.mesh.num_faces() > 0) d.remeshed_error = errors.back();
-    if (shown) std::fprintf(stderr, "\r%119s\r", "");
     d.seconds_errors = since(t);
   }
   return d;

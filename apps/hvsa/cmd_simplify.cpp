@@ -8,6 +8,7 @@
 #include <string>
 
 #include "commands.h"
+#include "progress_line.h"
 #include "threads.h"
 #include "hvsa/errors.h"
 #include "atomic_file.h"
@@ -32,24 +33,12 @@ int run_simplify(const SimplifyArgs& a) {
     throw UsageError("-o " + a.output + ": the output is written as PLY; name it *.ply");
   if (std::filesystem::is_directory(a.output))
     throw InputError(a.output + ": is a directory");
-  const Mesh mesh = read_mesh(a.mesh);
-  using Clock = std::chrono::steady_clock;
-  const auto start = Clock::now();
-  auto last = start;
-  bool shown = false;
-  std::function<void(double)> progress;
-  if (!a.quiet)
-    progress = [&](double fraction) {
-      const auto now = Clock::now();
-      if (now - last < std::chrono::milliseconds(500) && fraction < 1) return;
-      if (!shown && now - start < std::chrono::seconds(1)) return;  // short runs stay silent
-      last = now;
-      shown = true;
-      std::fprintf(stderr, "\r[simplify] %3.0f %%  %.1f s   ", 100 * fraction,
-                   std::chrono::duration<double>(now - start).count());
-    };
-  const Mesh coarse = simplify_qem(mesh, static_cast<std::size_t>(a.faces), progress);
-  if (shown) std::fprintf(stderr, "\r%79s\r", "");
+  const Mesh mesh = read_mesh_shown(a.mesh, a.quiet);
+  Mesh coarse;
+  {
+    ProgressLine line("simplify", a.quiet);
+    coarse = simplify_qem(mesh, static_cast<std::size_t>(a.faces), line.callback());
+  }
   write_file_atomically(a.output, colored_ply(coarse, {}));
   if (!a.quiet)
     std::fprintf(stderr, "hvsa: %zu -> %zu triangles%s -> %s\n", mesh.num_faces(), coarse.num_faces(),

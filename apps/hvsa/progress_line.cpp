@@ -13,7 +13,7 @@ ProgressLine::~ProgressLine() {
   if (shown_) std::fprintf(stderr, "\r%119s\r", "");
 }
 
-void ProgressLine::update(double fraction) {
+void ProgressLine::update(double fraction, const std::string& stage) {
   if (quiet_) return;
   const auto now = Clock::now();
   if (fraction < 1 && now - last_ < std::chrono::milliseconds(500)) return;
@@ -21,7 +21,8 @@ void ProgressLine::update(double fraction) {
   if (!shown_ && elapsed < 1) return;
   last_ = now;
   shown_ = true;
-  std::fprintf(stderr, "\r[%s] %3.0f %%  %.1f s   ", label_.c_str(), 100 * fraction, elapsed);
+  std::fprintf(stderr, "\r[%s%s%s] %3.0f %%  %.1f s   ", label_.c_str(), stage.empty() ? "" : " ", stage.c_str(),
+               100 * fraction, elapsed);
 }
 
 std::function<void(double)> ProgressLine::callback() {

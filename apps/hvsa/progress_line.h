@@ -18,8 +18,8 @@ class ProgressLine {
   ProgressLine(const ProgressLine&) = delete;
   ProgressLine& operator=(const ProgressLine&) = delete;
 
-  /// Prints "[label]  42 %  1.3 s" when due.
-  void update(double fraction);
+  /// Prints "[label]  42 %  1.3 s" when due ("[label stage] ..." with a stage).
+  void update(double fraction, const std::string& stage = "");
   /// update() as a callback for the library's progress options (empty when quiet).
   std::function<void(double)> callback();
 
