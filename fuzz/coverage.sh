@@ -17,8 +17,11 @@ rm -rf "$cov/profiles"
 mkdir -p "$cov/profiles"
 objects=()
 for h in "${readers[@]}"; do
+  # libFuzzer stops at a directory that is not there: only those that are.
+  dirs=()
+  for d in "$root/$h" fuzz/regressions/"$h"; do [ -d "$d" ] && dirs+=("$d"); done
   LLVM_PROFILE_FILE="$cov/profiles/$h.profraw" nice -n 19 "$cov/fuzz/fuzz_$h" -runs=0 \
-    "$root/$h" fuzz/regressions/"$h" >/dev/null 2>&1 || true
+    "${dirs[@]}" >/dev/null 2>&1 || true
   objects+=(-object "$cov/fuzz/fuzz_$h")
 done
 llvm-profdata-14 merge -sparse "$cov"/profiles/*.profraw -o "$cov/io.profdata"
