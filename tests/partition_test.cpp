@@ -13,7 +13,10 @@
 #include "proxies/metric.h"
 #include "support/meshes.h"
 #include "support/partition_invariants.h"
+#include "support/cad_shapes.h"
 #include "support/shapes.h"
+#include "vsa/engine.h"
+#include "vsa/seeding.h"
 
 using namespace hvsa;
 using Eigen::Vector3d;
@@ -410,4 +413,47 @@ TEST(Partition, TeleportReseedsAtTheWorstFace) {
     for (const Region& old : before.regions) EXPECT_NE(old.faces, g.faces) << "region " << old.id;
   }
   EXPECT_EQ(tried, 3) << "seedings that leave a cube side without a proxy";
+}
+
+// Engine::converge_below, the re-convergence that judges a teleport: on a
+// random seeding that Lloyd still has far to take (the rounded box, no
+// relaxation), an energy below zero is out of reach and the run is cut short
+// (fewer steps than a full converge, which goes on while it gains); its
+// energy is the lowest it saw. Against a bound it cannot miss (infinity) it
+// runs as converge does, to the same partition.
+TEST(Partition, ConvergeBelowStopsEarlyOnlyWhenTheBoundIsOutOfReach) {
+  const Mesh m = test::rounded_box(2.0, 1.5, 1.0, 0.25).mesh;
+  Options o;
+  o.proxies = 12;
+  o.seeding = Seeding::Random;
+  o.relaxations = 0;
+  o.primitives = Primitives::only({ProxyType::Plane});
+  constexpr int kIterations = 12;
+  int cut = 0;
+  for (std::uint64_t seed = 0; seed < 4; ++seed) {
+    o.seed = seed;
+    detail::Engine start;
+    detail::initialize(start.s, m, o);
+    detail::seed_random(start.s);
+    start.step();
+
+    detail::Engine full = start;
+    full.converge(kIterations, false);
+    const int full_steps = full.s.iterations - start.s.iterations;
+
+    detail::Engine unbounded = start;
+    EXPECT_TRUE(unbounded.converge_below(kIterations, std::numeric_limits<double>::infinity()));
+    EXPECT_EQ(unbounded.s.label, full.s.label) << "seed " << seed;
+    EXPECT_EQ(unbounded.s.energy, full.s.energy) << "seed " << seed;
+
+    detail::Engine hopeless = start;
+    EXPECT_FALSE(hopeless.converge_below(kIterations, -1.0));
+    const int steps = hopeless.s.iterations - start.s.iterations;
+    EXPECT_LE(steps, full_steps) << "seed " << seed;
+    cut += steps < full_steps;
+    // The partition kept is the best of those it stepped through.
+    EXPECT_LE(hopeless.s.energy, start.s.energy) << "seed " << seed;
+    expect_partition_invariants(m, detail::make_result(hopeless), o);
+  }
+  EXPECT_GT(cut, 0) << "no hopeless re-convergence was cut short";
 }

@@ -62,6 +62,10 @@ struct Engine {
   // best partition seen is restored. Only new bests are recorded, so the
   // recorded energies never increase.
   bool converge(int max_iterations, bool record);
+  /// The re-convergence that judges a teleport: converge without recording,
+  /// cut short when the energy's decline cannot take it below `to_beat` in
+  /// time; returns whether the energy is below `to_beat`.
+  bool converge_below(int max_iterations, double to_beat);
 };
 
 /// Up to `count` teleports at once (see HybridVsa::teleport); returns how

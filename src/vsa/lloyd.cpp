@@ -1,5 +1,7 @@
 // Lloyd iteration (CSAD04, paper §2): flood from the proxies, refit, and
 // keep the best partition seen.
+#include <algorithm>
+
 #include "vsa/engine.h"
 #include "vsa/flooding.h"
 #include "vsa/region_fitting.h"
@@ -36,6 +38,32 @@ bool Engine::converge(int max_iterations, bool record) {
   }
   if (s.energy > best.energy) restore(std::move(best));
   return false;
+}
+
+bool Engine::converge_below(int max_iterations, double to_beat) {
+  // Lloyd's gains shrink as it settles. A re-convergence whose energy stays
+  // above to_beat by more than its larger recent gain times the iterations
+  // left will not get below it in time, and is cut short.
+  Snapshot best = snapshot();
+  double last_gain = 0;
+  int misses = 0;
+  for (int it = 0; it < max_iterations; ++it) {
+    step();
+    if (s.energy < best.energy) {
+      const double gain = best.energy - s.energy;
+      const double previous = best.energy;
+      best = snapshot();
+      misses = 0;
+      if (gain <= convergence().tolerance * previous) break;
+      const int left = max_iterations - it - 1;
+      if (last_gain > 0 && s.energy - std::max(gain, last_gain) * left > to_beat) break;
+      last_gain = gain;
+    } else if (++misses > convergence().patience) {
+      break;
+    }
+  }
+  if (s.energy > best.energy) restore(std::move(best));
+  return s.energy < to_beat;
 }
 
 }  // namespace hvsa::detail

@@ -256,8 +256,9 @@ int teleport(Engine& e, int count) {
   for (bool split : {e.hybrid(), false}) {
     Engine::Snapshot before = e.snapshot();
     const bool used_split = apply_moves(s, moves, split);
-    e.converge(used_split ? std::max(1, e.convergence().teleport_iterations / 2) : e.convergence().teleport_iterations, false);
-    if (s.energy < before.energy * (1.0 - 1e-12)) {
+    const int iterations = used_split ? std::max(1, e.convergence().teleport_iterations / 2)
+                                      : e.convergence().teleport_iterations;
+    if (e.converge_below(iterations, before.energy * (1.0 - 1e-12))) {
       e.teleports += static_cast<int>(moves.size());
       s.history.push_back(s.energy);
       e.rejected.clear();
