@@ -1,7 +1,9 @@
 // `hvsa approximate`: partition a mesh, fit proxies, write the outputs.
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <future>
 #include <unistd.h>
 #include <optional>
 #include <iostream>
@@ -86,8 +88,8 @@ Derived derive(const ApproximateArgs& a, const hvsa::Mesh& mesh, const hvsa::Res
 
 
 void write_outputs(const ApproximateArgs& a, const hvsa::Options& opt, const hvsa::Mesh& mesh,
-                   const hvsa::Result& result, const Derived& derived, double read_seconds,
-                   Clock::time_point start, Clock::time_point write_start);
+                   const hvsa::Result& result, const Derived& derived, const StepExport& step,
+                   double read_seconds, Clock::time_point start, Clock::time_point write_start);
 
 // Fails before the work when OUTDIR cannot be made: its nearest existing
 // ancestor must be a directory we can create entries in (tried with an
@@ -164,8 +166,32 @@ int run_approximate(const ApproximateArgs& a) {
     throw hvsa::InputError(a.mesh + ": " + e.what());
   }
   if (progress_shown) std::fprintf(stderr, "\r%119s\r", "");
+  // primitives.step depends on the partition alone, and its making, like
+  // the remesh, is mostly serial: with more than one thread allowed it is
+  // made on a thread of its own beside the remesh and the errors, and its
+  // progress line shows once they are done.
+  const bool step_beside =
+      tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism) > 1;
+  std::atomic<double> step_fraction{0};
+  std::future<StepExport> step_future;
+  if (step_beside)
+    step_future = std::async(std::launch::async, [&] {
+      return make_primitives_step(mesh, result.labels, result.regions,
+                                  [&](double f) { step_fraction = f; });
+    });
   Derived derived = derive(a, mesh, result, search && a.distance.samples > 0 ? &search->distance : nullptr);
   derived.search = std::move(search);
+  StepExport step;
+  {
+    ProgressLine line(std::string("step ") + kStepFile, a.quiet);
+    if (step_beside) {
+      while (step_future.wait_for(std::chrono::milliseconds(100)) != std::future_status::ready)
+        line.update(step_fraction);
+      step = step_future.get();
+    } else {
+      step = make_primitives_step(mesh, result.labels, result.regions, line.callback());
+    }
+  }
 
   const auto write_start = Clock::now();
   const char* names[] = {"labels.txt",    "proxies.json", "segmentation.ply",
@@ -179,7 +205,7 @@ int run_approximate(const ApproximateArgs& a) {
   fs::create_directories(a.outdir, ec);
   if (ec) throw hvsa::InputError(a.outdir + ": cannot create directory (" + ec.message() + ")");
   try {
-    write_outputs(a, opt, mesh, result, derived, read_seconds, start, write_start);
+    write_outputs(a, opt, mesh, result, derived, step, read_seconds, start, write_start);
   } catch (...) {
     // All or nothing: what this run wrote before the failure goes.
     for (const char* name : names) fs::remove(fs::path(a.outdir) / name, ec);
@@ -205,8 +231,8 @@ int run_approximate(const ApproximateArgs& a) {
 }
 
 void write_outputs(const ApproximateArgs& a, const hvsa::Options& opt, const hvsa::Mesh& mesh,
-                   const hvsa::Result& result, const Derived& derived, double read_seconds,
-                   Clock::time_point start, Clock::time_point write_start) {
+                   const hvsa::Result& result, const Derived& derived, const StepExport& step,
+                   double read_seconds, Clock::time_point start, Clock::time_point write_start) {
   const std::vector<int> labels = hvsa::input_face_labels(mesh, result);
   hvsa::cli::write_labels((fs::path(a.outdir) / "labels.txt").string(), labels);
   hvsa::cli::write_json((fs::path(a.outdir) / "proxies.json").string(),
@@ -229,10 +255,8 @@ void write_outputs(const ApproximateArgs& a, const hvsa::Options& opt, const hvs
     report["options"]["k"] = "auto";
     report["tolerance"] = tolerance_json(*derived.search, a.tolerance);
   }
-  const auto step_start = Clock::now();
-  report["step"] = hvsa::cli::write_primitives_step((fs::path(a.outdir) / hvsa::cli::kStepFile).string(),
-                                                    mesh, result.labels, result.regions, a.quiet);
-  report["seconds"]["step"] = since(step_start);
+  report["step"] = write_primitives_step((fs::path(a.outdir) / kStepFile).string(), step, a.quiet);
+  report["seconds"]["step"] = step.seconds;
   report["seconds"]["write"] = since(write_start);
   report["seconds"]["total"] = since(start);
   hvsa::cli::write_json((fs::path(a.outdir) / "report.json").string(), report);

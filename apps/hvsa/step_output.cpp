@@ -1,5 +1,6 @@
 #include "step_output.h"
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -10,18 +11,31 @@
 
 namespace hvsa::cli {
 
+StepExport make_primitives_step(const Mesh& mesh, const std::vector<int>& triangle_labels,
+                                const std::vector<Region>& regions, std::function<void(double)> progress) {
+  const auto start = std::chrono::steady_clock::now();
+  StepExport step;
+  StepOptions options;
+  options.progress = std::move(progress);
+  step.text = step_text(mesh, triangle_labels, regions, &step.report, options);
+  step.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return step;
+}
+
 nlohmann::json write_primitives_step(const std::string& path, const Mesh& mesh,
                                      const std::vector<int>& triangle_labels,
                                      const std::vector<Region>& regions, bool quiet) {
-  StepReport report;
-  StepOptions options;
-  std::string text;
+  StepExport step;
   {
     ProgressLine line("step " + std::filesystem::path(path).filename().string(), quiet);
-    options.progress = line.callback();
-    text = step_text(mesh, triangle_labels, regions, &report, options);
+    step = make_primitives_step(mesh, triangle_labels, regions, line.callback());
   }
-  write_file_atomically(path, text);
+  return write_primitives_step(path, step, quiet);
+}
+
+nlohmann::json write_primitives_step(const std::string& path, const StepExport& step, bool quiet) {
+  const StepReport& report = step.report;
+  write_file_atomically(path, step.text);
   nlohmann::json untrimmed = nlohmann::json::array(), faces = nlohmann::json::array();
   double worst_area = 0;
   double worst_tolerance = 0;
