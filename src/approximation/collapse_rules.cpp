@@ -135,6 +135,19 @@ Plan Decimator::plan(int a, int b, Scratch& s) const {
   return p;
 }
 
+double Decimator::estimate(int a, int b) const {
+  const Quadric q = quadric_[a] + quadric_[b];
+  const Eigen::Vector3d& pa = position_[a];
+  const Eigen::Vector3d& pb = position_[b];
+  const Eigen::Vector3d mid = 0.5 * (pa + pb);
+  double best = std::min({q(q.minimiser(mid)), q(pa), q(pb), q(mid)});
+  // Where plan() keeps an end or places the vertex elsewhere, its error is
+  // no less; its factor is one of these.
+  const double least_factor =
+      structure_ ? std::min({1.0, options_.boundary_factor, options_.anchor_factor}) : 1.0;
+  return least_factor * best + 1e-9 * q.weight() * (pa - pb).squaredNorm();
+}
+
 bool Decimator::legal(const Plan& p) {
   const int u = p.removed, v = p.kept;
   const std::uint32_t tag = scratch_.next_tag();

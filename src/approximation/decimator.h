@@ -141,6 +141,9 @@ class Decimator {
   };
   Plan plan(int a, int b, Scratch& s) const;
   Plan plan(int a, int b) { return plan(a, b, scratch_); }
+  /// About the least cost plan(a, b) can give, from the two quadrics alone
+  /// (no neighbourhood scan): the key of an edge pushed after a collapse.
+  double estimate(int a, int b) const;
   void push_all_edges();
   bool legal(const Plan& p);
   bool fallback(Plan& p);

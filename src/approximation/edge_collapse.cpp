@@ -42,10 +42,14 @@ void Decimator::apply(const Plan& p) {
 }
 
 void Decimator::push(int a, int b) {
+  // Keyed by the estimate, not planned: most entries go stale (an end
+  // changes) before they come up, and one that comes up is planned then and
+  // waits again when its cost is higher (run()), so the order stays nearly
+  // that of the planned costs at a fraction of the neighbourhood scans.
   if (a > b) std::swap(a, b);
-  const Plan p = plan(a, b);
-  if (!p.allowed) return;
-  heap_.push({key(p.cost), stamp_of(a, b), a, b});
+  const double cost = estimate(a, b);
+  if (!std::isfinite(cost)) return;
+  heap_.push({key(cost), stamp_of(a, b), a, b});
 }
 
 void Decimator::push_edges_of(int v) {
