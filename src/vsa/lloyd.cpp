@@ -42,8 +42,11 @@ bool Engine::converge(int max_iterations, bool record) {
 
 bool Engine::converge_below(int max_iterations, double to_beat) {
   // Lloyd's gains shrink as it settles. A re-convergence whose energy stays
-  // above to_beat by more than its larger recent gain times the iterations
-  // left will not get below it in time, and is cut short.
+  // above to_beat by more than twice its larger recent gain times the
+  // iterations left will not get below it in time, and is cut short. (Once
+  // the gain alone, not twice it: that cut teleports that would have been
+  // kept, bunny00 k = 200 L2 ended 12 % higher.)
+  constexpr double kSafety = 2.0;
   Snapshot best = snapshot();
   double last_gain = 0;
   int misses = 0;
@@ -56,7 +59,7 @@ bool Engine::converge_below(int max_iterations, double to_beat) {
       misses = 0;
       if (gain <= convergence().tolerance * previous) break;
       const int left = max_iterations - it - 1;
-      if (last_gain > 0 && s.energy - std::max(gain, last_gain) * left > to_beat) break;
+      if (last_gain > 0 && s.energy - kSafety * std::max(gain, last_gain) * left > to_beat) break;
       last_gain = gain;
     } else if (++misses > convergence().patience) {
       break;
