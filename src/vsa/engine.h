@@ -66,6 +66,10 @@ struct Engine {
   /// cut short when the energy's decline cannot take it below `to_beat` in
   /// time; returns whether the energy is below `to_beat`.
   bool converge_below(int max_iterations, double to_beat);
+
+ private:
+  /// Both: returns whether it converged (by the tolerance or the patience).
+  bool settle(int max_iterations, bool record, double to_beat);
 };
 
 /// Up to `count` teleports at once (see HybridVsa::teleport); returns how
