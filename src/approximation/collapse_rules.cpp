@@ -141,8 +141,11 @@ double Decimator::estimate(int a, int b) const {
   const Eigen::Vector3d& pb = position_[b];
   const Eigen::Vector3d mid = 0.5 * (pa + pb);
   double best = std::min({q(q.minimiser(mid)), q(pa), q(pb), q(mid)});
-  // Where plan() keeps an end or places the vertex elsewhere, its error is
-  // no less; its factor is one of these.
+  // plan() gives the same where the vertex may go anywhere at factor 1 (the
+  // common case, and every collapse of `hvsa simplify`); where it keeps an
+  // end, places the vertex on a proxy or solves around the kept end, its
+  // error is seldom less. Its factor is one of these. A key above the
+  // planned cost only lets the collapse come up a little late.
   const double least_factor =
       structure_ ? std::min({1.0, options_.boundary_factor, options_.anchor_factor}) : 1.0;
   return least_factor * best + 1e-9 * q.weight() * (pa - pb).squaredNorm();
