@@ -29,6 +29,28 @@ struct ExportStepArgs {
   bool quiet = false;
 };
 
+int run_export_step(const ExportStepArgs& a);
+
+}  // namespace
+
+// Registered beside the arguments it fills.
+Command add_export_step_command(CLI::App& parent) {
+  auto args = std::make_shared<ExportStepArgs>();
+  ExportStepArgs& a = *args;
+  auto* cmd = parent.add_subcommand(
+      "export-step",
+      "Write OUTDIR/primitives.step (ISO 10303-21): one face per region on its plane, sphere, "
+      "cylinder, cone, torus or blend pipe, trimmed by the region's boundary and sewn into "
+      "shells, from an `approximate` output directory (proxies.json, labels.txt, "
+      "segmentation.ply or the mesh report.json names)");
+  cmd->add_option("OUTDIR", a.outdir, "An `hvsa approximate` output directory")->required();
+  cmd->add_option("--mesh", a.mesh, "The input mesh, instead of segmentation.ply or report.json's");
+  cmd->add_flag("-q,--quiet", a.quiet, "Nothing on stderr but errors");
+  return {cmd, [args] { return run_export_step(*args); }};
+}
+
+namespace {
+
 // Lines of labels.txt with something on them (its reader checks the rest).
 std::size_t count_labels(const std::string& path) {
   std::ifstream in(path);
@@ -95,20 +117,5 @@ int run_export_step(const ExportStepArgs& a) {
 }
 
 }  // namespace
-
-Command add_export_step_command(CLI::App& parent) {
-  auto args = std::make_shared<ExportStepArgs>();
-  ExportStepArgs& a = *args;
-  auto* cmd = parent.add_subcommand(
-      "export-step",
-      "Write OUTDIR/primitives.step (ISO 10303-21): one face per region on its plane, sphere, "
-      "cylinder, cone, torus or blend pipe, trimmed by the region's boundary and sewn into "
-      "shells, from an `approximate` output directory (proxies.json, labels.txt, "
-      "segmentation.ply or the mesh report.json names)");
-  cmd->add_option("OUTDIR", a.outdir, "An `hvsa approximate` output directory")->required();
-  cmd->add_option("--mesh", a.mesh, "The input mesh, instead of segmentation.ply or report.json's");
-  cmd->add_flag("-q,--quiet", a.quiet, "Nothing on stderr but errors");
-  return {cmd, [args] { return run_export_step(*args); }};
-}
 
 }  // namespace hvsa::cli
