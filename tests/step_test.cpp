@@ -313,15 +313,83 @@ TEST(Step, AFoldedBoundaryLoopIsUntangledAtItsCrossing) {
   ASSERT_EQ(fixed.size(), plain.size());
   EXPECT_EQ(crossings(plain), 1);
   EXPECT_EQ(crossings(fixed), 0);
-  // Points 4 and 5 (the fold) go to where segment 3-4 (y = 4) crossed
-  // segment 5-6 (y = 3.5 + 1.6 (x - 2)): (2.3125, 4). The others stay.
-  EXPECT_NEAR(fixed[4].Distance(gp_Pnt2d(2.3125, 4)), 0, 1e-12);
-  EXPECT_NEAR(fixed[5].Distance(gp_Pnt2d(2.3125, 4)), 0, 1e-12);
+  // Points 4 and 5 (the fold) go, in order, onto the first thousandth of the
+  // way from where segment 3-4 (y = 4) crossed segment 5-6 (y = 3.5 + 1.6
+  // (x - 2)), x = (2.3125, 4), to point 6: at 1/3 and 2/3 of it. Distinct
+  // points: a pcurve that stands still over a parameter interval meets
+  // itself, which the B-rep check rejects. The others stay.
+  const gp_XY x(2.3125, 4), to6 = gp_XY(2.5, 4.3) - x;
+  EXPECT_NEAR(fixed[4].Distance(gp_Pnt2d(x + to6 * (1e-3 / 3))), 0, 1e-12);
+  EXPECT_NEAR(fixed[5].Distance(gp_Pnt2d(x + to6 * (2e-3 / 3))), 0, 1e-12);
+  for (std::size_t i = 0; i + 1 < fixed.size(); ++i) EXPECT_GT(fixed[i].Distance(fixed[i + 1]), 1e-6) << "point " << i;
   for (std::size_t i : {0, 1, 2, 3, 6, 7, 8}) EXPECT_EQ(fixed[i].Distance(plain[i]), 0) << "point " << i;
   // A loop without a fold is left as it is.
   const std::vector<Eigen::Vector2d> square = {{0, 0}, {4, 0}, {4, 4}, {2, 4}, {0, 4}};
   const auto a = untangled(square, false), b = untangled(square, true);
   for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i].Distance(b[i]), 0) << "point " << i;
+}
+
+TEST(Step, ABandsSeamStartsWhereItCrossesNoHole) {
+  // A band's lower loop in (u, v), u of period 2π, in three chains starting
+  // at u = 0, 2π/3 and 4π/3; a hole around u = 0 (and so around 2π, where
+  // the seam's copy one period on runs). The seam goes straight up to v = 1.
+  const double period = 2 * 3.14159265358979323846;
+  using hvsa::step_export::UvChain;
+  using hvsa::step_export::UvLoop;
+  UvLoop lower;
+  for (int c = 0; c < 3; ++c) {
+    UvChain chain;
+    for (int i = 0; i <= 10; ++i) {
+      chain.ids.push_back(c * 10 + i);
+      chain.uv.emplace_back(period * (c + i / 10.0) / 3, 0.0);
+      chain.xyz.emplace_back(0, 0, 0);
+    }
+    lower.chains.push_back(chain);
+  }
+  UvLoop hole;
+  UvChain ring;
+  for (int i = 0; i <= 8; ++i) {
+    const double t = -period * i / 8;  // clockwise, as holes run
+    ring.ids.push_back(100 + i % 8);
+    ring.uv.emplace_back(0.3 * std::cos(t), 0.5 + 0.2 * std::sin(t));
+    ring.xyz.emplace_back(0, 0, 0);
+  }
+  hole.chains.push_back(ring);
+  auto up = [](const gp_Pnt2d& p) { return gp_Pnt2d(p.X(), 1.0); };
+  EXPECT_EQ(hvsa::step_export::free_seam_start(lower, up, {&hole}, period), 1u);
+  // Taken once the hole moves away from u = 0 (to u = π: chain 1 covers it).
+  UvLoop moved = hole;
+  for (auto& uv : moved.chains[0].uv) uv.SetX(uv.X() + period / 2);
+  EXPECT_EQ(hvsa::step_export::free_seam_start(lower, up, {&moved}, period), 0u);
+  // Rotated to chain 1: it starts there, each chain where the last ended, and
+  // the loop ends one period on.
+  UvLoop rotated = lower;
+  hvsa::step_export::rotate(rotated, 1);
+  ASSERT_EQ(rotated.chains.size(), 3u);
+  EXPECT_EQ(rotated.chains[0].ids.front(), 10);
+  EXPECT_NEAR(rotated.chains[0].uv.front().X(), period / 3, 1e-12);
+  for (std::size_t c = 1; c < 3; ++c)
+    EXPECT_NEAR(rotated.chains[c].uv.front().Distance(rotated.chains[c - 1].uv.back()), 0, 1e-12) << c;
+  EXPECT_NEAR(rotated.chains[2].uv.back().X(), period / 3 + period, 1e-12);
+}
+
+TEST(Step, ALoopEnclosesWhatLiesInsideIt) {
+  // An L-shaped loop in two chains: (0,0) (2,0) (2,1) | (1,1) (1,2) (0,2) (0,0).
+  using hvsa::step_export::UvChain;
+  using hvsa::step_export::UvLoop;
+  UvLoop l;
+  UvChain a, b;
+  for (auto [u, v] : std::vector<std::pair<double, double>>{{0, 0}, {2, 0}, {2, 1}}) a.uv.emplace_back(u, v);
+  for (auto [u, v] : std::vector<std::pair<double, double>>{{2, 1}, {1, 1}, {1, 2}, {0, 2}, {0, 0}}) b.uv.emplace_back(u, v);
+  l.chains = {a, b};
+  EXPECT_TRUE(hvsa::step_export::encloses(l, gp_Pnt2d(0.5, 1.5)));
+  EXPECT_TRUE(hvsa::step_export::encloses(l, gp_Pnt2d(1.5, 0.5)));
+  EXPECT_FALSE(hvsa::step_export::encloses(l, gp_Pnt2d(1.5, 1.5)));  // the notch
+  EXPECT_FALSE(hvsa::step_export::encloses(l, gp_Pnt2d(-0.5, 0.5)));
+  // The mean of its 8 points (the shared (2,1) and the closing (0,0) twice).
+  const gp_Pnt2d c = hvsa::step_export::centroid(l);
+  EXPECT_NEAR(c.X(), 8.0 / 8, 1e-12);
+  EXPECT_NEAR(c.Y(), 7.0 / 8, 1e-12);
 }
 
 TEST(Step, GeneratedPartGroundTruth) {

@@ -25,6 +25,13 @@ struct StepOptions {
   /// boundary has thousands of nearly collinear points, which cost the B-rep
   /// check and every reader of the file. 0 keeps every vertex off the curve.
   double trim_tolerance = 1e-4;
+  /// Where a region's boundary zigzags along the mesh's edges (a fine or
+  /// noisy mesh), its curves may leave out points up to this fraction of
+  /// its median boundary edge from them (the boundary is known to about
+  /// half an edge): capped by the zigzag's own size, so that a boundary
+  /// along a clean feature line keeps its shape, and by a tenth of the
+  /// region's area over its boundary length. 0: trim_tolerance alone.
+  double trim_edge_fraction = 0.5;
   /// Told the share of the export done, 0..1 (faces, then sewing, the
   /// B-rep check and the STEP translation); empty: silent.
   std::function<void(double fraction)> progress;

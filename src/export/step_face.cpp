@@ -34,9 +34,12 @@ gp_Pnt pnt(const Eigen::Vector3d& p) { return gp_Pnt(p.x(), p.y(), p.z()); }
 
 class FaceBuilder {
  public:
+  /// `adaptive`: chains are simplified by shared.trim_tolerance where it is
+  /// set (never below `trim_tolerance`), else by `trim_tolerance` alone.
   FaceBuilder(const Mesh& mesh, const FramedSurface& s, double diagonal, double trim_tolerance,
-              SharedTopology& shared)
-      : mesh_(mesh), s_(s), floor_(1e-7 * diagonal), trim_tolerance_(trim_tolerance), shared_(shared) {}
+              SharedTopology& shared, bool adaptive)
+      : mesh_(mesh), s_(s), floor_(1e-7 * diagonal), trim_tolerance_(trim_tolerance), adaptive_(adaptive),
+        shared_(shared) {}
 
   TopoDS_Vertex vertex(int id) {
     auto it = shared_.vertices.find(id);
@@ -74,10 +77,17 @@ class FaceBuilder {
     auto it = shared_.edges.find(c.ids);
     TopoDS_Edge e;
     if (it == shared_.edges.end()) {
-      const std::vector<int> kept = kept_points(p, c.ids.front() == c.ids.back(), trim_tolerance_);
+      double tolerance = trim_tolerance_;
+      if (adaptive_ && !shared_.trim_tolerance.empty()) {
+        tolerance = shared_.trim_tolerance[c.ids.front()];
+        for (int id : c.ids) tolerance = std::min(tolerance, shared_.trim_tolerance[id]);
+        tolerance = std::max(tolerance, trim_tolerance_);
+      }
+      const std::vector<int> kept = kept_points(p, c.ids.front() == c.ids.back(), tolerance);
       keep(kept, p, q, t);
       e = edge(p, q, {}, t, vertex(c.ids.front()), vertex(c.ids.back()));
       shared_.edges[c.ids] = {e, t, kept, BRep_Tool::Tolerance(e)};
+      shared_.made.push_back(c.ids);
     } else {
       SharedTopology::Edge& se = it->second;
       if (se.kept.empty() || se.kept.back() + 1 != static_cast<int>(p.size()))
@@ -243,6 +253,7 @@ class FaceBuilder {
   const FramedSurface& s_;
   double floor_;
   double trim_tolerance_;
+  bool adaptive_;
   SharedTopology& shared_;
   BRep_Builder builder_;
   double max_tol_ = 0;
@@ -272,7 +283,7 @@ std::string first_status(const BRepCheck_Analyzer& analyzer, const TopoDS_Face& 
 RegionFace trimmed_face(const Mesh& mesh, const FramedSurface& s, const RegionBoundary& boundary,
                         double u_ref, double v_ref, int outward, double diagonal, double trim_tolerance,
                         SharedTopology& shared, bool untangle) {
-  FaceBuilder fb(mesh, s, diagonal, trim_tolerance, shared);
+  FaceBuilder fb(mesh, s, diagonal, trim_tolerance, shared, !untangle);
   LoopProjector projector(mesh, s, untangle);
   std::vector<UvLoop> loops;
   for (const Loop& loop : boundary.loops) loops.push_back(projector.project(loop, u_ref, v_ref));
@@ -301,11 +312,16 @@ RegionFace trimmed_face(const Mesh& mesh, const FramedSurface& s, const RegionBo
     // surface (a sphere less a cap), which needs the surface's own bounds.
     if (loops[outer].area < 0)
       throw Standard_Failure("the region lies outside its boundary loops (the rest of the surface)");
-    for (std::size_t i = 0; i < loops.size(); ++i)
-      if (i != outer && loops[i].area > 0) throw Standard_Failure("a hole loop runs anticlockwise");
-    for (const auto& l : loops) {
+    for (std::size_t i = 0; i < loops.size(); ++i) {
+      // A hole that runs anticlockwise inside the outer loop: the region's
+      // triangles fold over an island there (a loose fit turns the island's
+      // projection over), so they cover it, and so does the face.
+      if (i != outer && loops[i].area > 0) {
+        if (!encloses(loops[outer], centroid(loops[i]))) throw Standard_Failure("a hole loop runs anticlockwise");
+        continue;
+      }
       wires.emplace_back();
-      add_loop(l, wires.back());
+      add_loop(loops[i], wires.back());
     }
   } else if (plus.size() == 1 && minus.size() == 1) {
     // A band around the surface: one wire, the lower loop forward, a seam
@@ -313,16 +329,27 @@ RegionFace trimmed_face(const Mesh& mesh, const FramedSurface& s, const RegionBo
     if (loops[plus[0]].mean_v > loops[minus[0]].mean_v)
       throw Standard_Failure("the region lies outside the band between its loops");
     UvLoop& lower = loops[plus[0]];
+    UvLoop& up0 = loops[minus[0]];
     // The upper loop starts at its chain start nearest in u to the lower's start.
+    auto nearest_upper = [&](const gp_Pnt2d& p) {
+      std::size_t best = 0;
+      double best_du = 1e300;
+      for (std::size_t j = 0; j < up0.chains.size(); ++j) {
+        const double du = std::abs(unwrap(up0.chains[j].uv.front().X(), p.X(), s.u_period) - p.X());
+        if (du < best_du) best_du = du, best = j;
+      }
+      return best;
+    };
+    // The seam starts where it crosses no hole.
+    std::vector<const UvLoop*> holes;
+    for (int i : flat) holes.push_back(&loops[i]);
+    rotate(lower, free_seam_start(lower, [&](const gp_Pnt2d& p) {
+      const gp_Pnt2d q = up0.chains[nearest_upper(p)].uv.front();
+      return gp_Pnt2d(unwrap(q.X(), p.X(), s.u_period), unwrap(q.Y(), p.Y(), s.v_period));
+    }, holes, s.u_period));
     const gp_Pnt2d a = lower.chains.front().uv.front();
     const int ia = lower.chains.front().ids.front();
-    UvLoop& up0 = loops[minus[0]];
-    std::size_t best = 0;
-    double best_du = 1e300;
-    for (std::size_t j = 0; j < up0.chains.size(); ++j) {
-      const double du = std::abs(unwrap(up0.chains[j].uv.front().X(), a.X(), s.u_period) - a.X());
-      if (du < best_du) best_du = du, best = j;
-    }
+    const std::size_t best = nearest_upper(a);
     Loop rotated;
     for (std::size_t j = 0; j < up0.chains.size(); ++j) {
       Chain c{up0.chains[(best + j) % up0.chains.size()].ids};
@@ -341,7 +368,7 @@ RegionFace trimmed_face(const Mesh& mesh, const FramedSurface& s, const RegionBo
     add_loop(upper, w);
     w.push_back(TopoDS::Edge(seam.Reversed()));
     for (int i : flat) {
-      if (loops[i].area > 0) throw Standard_Failure("a hole loop runs anticlockwise");
+      if (loops[i].area > 0) continue;  // an island the region folds over (see above)
       // Inside the band's period [ua, ua + period], between the seam's two uses.
       const double shift = unwrap(loops[i].chains.front().uv.front().X(), a.X() + 0.5 * s.u_period, s.u_period) -
                            loops[i].chains.front().uv.front().X();
@@ -357,6 +384,9 @@ RegionFace trimmed_face(const Mesh& mesh, const FramedSurface& s, const RegionBo
     UvLoop& loop = loops[plus.empty() ? minus[0] : plus[0]];
     const double vp = w > 0 ? s.v_max : s.v_min;
     if (!std::isfinite(vp)) throw Standard_Failure("a boundary loop winds around the axis away from an apex");
+    std::vector<const UvLoop*> holes;
+    for (int i : flat) holes.push_back(&loops[i]);
+    rotate(loop, free_seam_start(loop, [&](const gp_Pnt2d& p) { return gp_Pnt2d(p.X(), vp); }, holes, s.u_period));
     const gp_Pnt2d a = loop.chains.front().uv.front();
     const double du = loop.chains.back().uv.back().X() - a.X();  // ± one period
     const auto [seam, degenerate] = fb.pole_edges(loop.chains.front().ids.front(), a, vp, du);
@@ -367,7 +397,7 @@ RegionFace trimmed_face(const Mesh& mesh, const FramedSurface& s, const RegionBo
     wire.push_back(degenerate);
     wire.push_back(TopoDS::Edge(seam.Reversed()));
     for (int i : flat) {
-      if (loops[i].area > 0) throw Standard_Failure("a hole loop runs anticlockwise");
+      if (loops[i].area > 0) continue;  // an island the region folds over
       const double shift = unwrap(loops[i].chains.front().uv.front().X(), a.X() + 0.5 * du, s.u_period) -
                            loops[i].chains.front().uv.front().X();
       for (auto& c : loops[i].chains)
@@ -408,8 +438,11 @@ RegionFace region_face(const Mesh& mesh, const FramedSurface& s, const RegionBou
   std::string problem = boundary.problem;
   if (problem.empty()) {
     // Plain first; when a loop then crosses itself on the surface (a loose
-    // fit folds it), again with its folds undone.
+    // fit folds it, or a simplified chain cuts across another), again with
+    // its folds undone and its own chains simplified by the trim tolerance
+    // alone.
     for (bool untangle : {false, true}) {
+      shared.made.clear();
       try {
         RegionFace f = trimmed_face(mesh, s, boundary, u_ref, v_ref, outward, diagonal, trim_tolerance, shared, untangle);
         if (outward < 0) f.face.Reverse();
@@ -420,6 +453,8 @@ RegionFace region_face(const Mesh& mesh, const FramedSurface& s, const RegionBou
       } catch (const std::exception& e) {
         problem = e.what();
       }
+      // The edges of a face that was not made are not its neighbours' to share.
+      for (const std::vector<int>& ids : shared.made) shared.edges.erase(ids);
       if (problem.find("SelfIntersectingWire") == std::string::npos) break;
     }
   }

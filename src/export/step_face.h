@@ -27,6 +27,11 @@ struct SharedTopology {
   std::map<std::vector<int>, Edge> edges;  ///< by the chain's vertices, smaller direction first
   std::map<int, TopoDS_Vertex> vertices;   ///< by mesh vertex id
   std::map<int, double> vertex_tolerance;
+  /// Per mesh vertex, the trim tolerance of the chains through it
+  /// (boundary_trim_tolerances); empty: the face's trim_tolerance everywhere.
+  std::vector<double> trim_tolerance;
+  /// The edges the face being made added (removed again when it fails).
+  std::vector<std::vector<int>> made;
 };
 
 struct RegionFace {

@@ -25,6 +25,7 @@
 #include "hvsa/step.h"
 #include "region_boundary.h"
 #include "step_face.h"
+#include "trim_points.h"
 #include "step_surface.h"
 
 namespace hvsa {
@@ -102,6 +103,14 @@ std::string step_text(const Mesh& mesh, const std::vector<int>& triangle_labels,
 
   std::vector<TopoDS_Face> faces(k);
   SharedTopology shared;
+  {
+    std::vector<double> area(k, 0.0);
+    for (int r = 0; r < k; ++r)
+      for (int t : triangles[r]) area[r] += triangle_area(mesh, t);
+    if (options.trim_tolerance > 0 && options.trim_edge_fraction > 0)
+      shared.trim_tolerance = boundary_trim_tolerances(mesh, boundaries, area, options.trim_tolerance * diag,
+                                                       options.trim_edge_fraction);
+  }
   std::vector<StepFace> info(k);
   auto tell = [&](double fraction) {
     if (options.progress) options.progress(fraction);

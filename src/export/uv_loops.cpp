@@ -3,6 +3,7 @@
 #include <Standard_Failure.hxx>
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace hvsa::step_export {
 namespace {
@@ -39,6 +40,56 @@ double central(const std::vector<double>& xs, double period) {
   double c = 0, s = 0;
   for (double x : xs) c += std::cos(2 * kPi * x / period), s += std::sin(2 * kPi * x / period);
   return (c == 0 && s == 0) ? xs.front() : std::atan2(s, c) * period / (2 * kPi);
+}
+
+gp_Pnt2d centroid(const UvLoop& loop) {
+  gp_XY sum(0, 0);
+  std::size_t n = 0;
+  for (const UvChain& c : loop.chains)
+    for (const gp_Pnt2d& uv : c.uv) sum += uv.XY(), ++n;
+  return n ? gp_Pnt2d(sum / double(n)) : gp_Pnt2d(0, 0);
+}
+
+bool encloses(const UvLoop& loop, const gp_Pnt2d& p) {
+  bool in = false;
+  for (const UvChain& c : loop.chains)
+    for (std::size_t i = 0; i + 1 < c.uv.size(); ++i) {
+      const gp_Pnt2d &a = c.uv[i], &b = c.uv[i + 1];
+      if ((a.Y() > p.Y()) != (b.Y() > p.Y()) &&
+          p.X() < a.X() + (p.Y() - a.Y()) * (b.X() - a.X()) / (b.Y() - a.Y()))
+        in = !in;
+    }
+  return in;
+}
+
+void rotate(UvLoop& loop, std::size_t m) {
+  if (m == 0 || m >= loop.chains.size()) return;
+  const gp_XY turn = loop.chains.back().uv.back().XY() - loop.chains.front().uv.front().XY();
+  for (std::size_t c = 0; c < m; ++c)
+    for (auto& uv : loop.chains[c].uv) uv.SetXY(uv.XY() + turn);
+  std::rotate(loop.chains.begin(), loop.chains.begin() + static_cast<std::ptrdiff_t>(m), loop.chains.end());
+}
+
+std::size_t free_seam_start(const UvLoop& loop, const std::function<gp_Pnt2d(const gp_Pnt2d&)>& seam_end,
+                            const std::vector<const UvLoop*>& holes, double u_period) {
+  for (std::size_t m = 0; m < loop.chains.size(); ++m) {
+    const gp_Pnt2d p = loop.chains[m].uv.front(), e = seam_end(p);
+    const gp_XY period(u_period, 0);
+    bool crossed = false;
+    for (const UvLoop* h : holes) {
+      const double u0 = h->chains.front().uv.front().X();
+      const gp_XY shift(unwrap(u0, p.X() + 0.5 * u_period, u_period) - u0, 0);
+      for (const UvChain& c : h->chains)
+        for (std::size_t i = 0; i + 1 < c.uv.size() && !crossed; ++i) {
+          const gp_Pnt2d a(c.uv[i].XY() + shift), b(c.uv[i + 1].XY() + shift);
+          crossed = crossing(p, e, a, b) >= 0 ||
+                    crossing(gp_Pnt2d(p.XY() + period), gp_Pnt2d(e.XY() + period), a, b) >= 0;
+        }
+      if (crossed) break;
+    }
+    if (!crossed) return m;
+  }
+  return 0;
 }
 
 UvLoop LoopProjector::project(const Loop& loop, double u_ref, double v_ref) {
@@ -144,15 +195,27 @@ int LoopProjector::untangle(UvLoop& loop) const {
         const double s = crossing(point(i), point(i + 1), point(j), point(j + 1));
         if (s < 0) continue;
         const gp_Pnt2d x(point(i).XY() + s * (point(i + 1).XY() - point(i).XY()));
+        // The shorter side's points go in order onto the first thousandth of
+        // the way from the crossing to the point after them: all on the
+        // crossing path, none on another (a pcurve that stands still over a
+        // parameter interval meets itself, which the B-rep check rejects).
+        auto spread = [&](const std::vector<std::size_t>& side, const gp_Pnt2d& towards) {
+          const gp_XY step = (towards.XY() - x.XY()) * (1e-3 / static_cast<double>(side.size() + 1));
+          for (std::size_t m = 0; m < side.size(); ++m) point(side[m]) = gp_Pnt2d(x.XY() + step * double(m + 1));
+        };
+        std::vector<std::size_t> side;
         if (2 * (j - i) <= n) {
-          for (std::size_t k = i + 1; k <= j; ++k) point(k) = x;
+          for (std::size_t k = i + 1; k <= j; ++k) side.push_back(k);
+          spread(side, point(j + 1));
         } else {
           // The shorter side runs through the loop's start: only a loop that
           // closes on itself (no winding) can lose it.
           if (point(0).SquareDistance(point(n)) != 0)
             throw Standard_Failure("a boundary loop that winds around the surface folds over its start");
-          for (std::size_t k = j + 1; k <= n; ++k) point(k) = x;
-          for (std::size_t k = 0; k <= i; ++k) point(k) = x;
+          for (std::size_t k = j + 1; k <= n; ++k) side.push_back(k);
+          for (std::size_t k = 1; k <= i; ++k) side.push_back(k);
+          spread(side, point(i + 1));
+          point(0) = point(n);
         }
         sync();
         ++folds;

@@ -2,6 +2,7 @@
 // vertex, unwrapped across the seams of periodic parameters, with their
 // windings and signed areas, and split where a loop passes a vertex twice.
 #pragma once
+#include <functional>
 #include <gp_Pnt.hxx>
 #include <gp_Pnt2d.hxx>
 #include <map>
@@ -43,6 +44,26 @@ struct UvLoop {
     u_winding = -u_winding, v_winding = -v_winding, area = -area;
   }
 };
+
+/// The mean of a loop's points.
+gp_Pnt2d centroid(const UvLoop& loop);
+
+/// Whether p lies inside the loop (even-odd rule; the loop as it is, not
+/// moved by periods).
+bool encloses(const UvLoop& loop, const gp_Pnt2d& p);
+
+/// The loop started at its chain m: the chains before m follow the last,
+/// moved on by the loop's own turn (its last point less its first).
+void rotate(UvLoop& loop, std::size_t m);
+
+/// A chain of `loop` (a loop around the periodic u) whose first point p can
+/// start a seam, the straight segment from p to seam_end(p), that crosses
+/// no hole loop, and neither does its copy one period on; each hole taken
+/// where the face puts it: moved by whole periods to start within half a
+/// period of p.u + u_period / 2. A seam across a hole makes the face's
+/// wires intersect. The first such chain; 0 when there is none.
+std::size_t free_seam_start(const UvLoop& loop, const std::function<gp_Pnt2d(const gp_Pnt2d&)>& seam_end,
+                            const std::vector<const UvLoop*>& holes, double u_period);
 
 class LoopProjector {
  public:
