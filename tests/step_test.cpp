@@ -586,6 +586,31 @@ TEST(Step, FandiskManyRegions) {
   check_export(mesh, result.labels, result.regions, "fandisk k=200", want);
 }
 
+TEST(Step, AShapeThatSewingBreaksIsGroupedByItsSharedEdges) {
+  // cheese.off at k = 20: plane regions spread over the walls of its
+  // spherical holes fold over them, so a dozen faces are bounded by their
+  // parameter boxes, and sewing the rest along those free edges rebuilt five
+  // valid faces into invalid ones (nested wires). The faces already share
+  // their common edges: grouped by them, the shape handed to the STEP writer
+  // is valid, every face of it. (Read back, OpenCASCADE's reader rebuilds
+  // two of the faces with many holes into invalid ones and splits one: a
+  // segmentation this coarse of a part with 133 holes is not a CAD model.)
+  const std::string path = test::find_mesh("cheese.off");
+  ASSERT_FALSE(path.empty()) << "cheese.off not found in " << test::mesh_search_path();
+  const Mesh mesh = read_mesh(path);
+  Options opt;
+  opt.proxies = 20;
+  const Result result = approximate(mesh, opt);
+  StepReport report;
+  const std::string text = step_text(mesh, result.labels, result.regions, &report);
+  EXPECT_NE(text.find("ADVANCED_FACE"), std::string::npos);
+  ASSERT_EQ(report.faces.size(), result.regions.size());
+  EXPECT_TRUE(report.valid);
+  for (const StepFace& f : report.faces) EXPECT_TRUE(f.valid) << "region " << f.region;
+  std::printf("[ figures  ] cheese k=20: %zu trimmed of %zu, %zu free edges, %zu shells\n", report.trimmed,
+              report.faces.size(), report.free_edges, report.shells);
+}
+
 TEST(Step, GeneratedPartApproximation) {
   const test::LabelledMesh part = test::random_cad_part(3);
   Options opt;

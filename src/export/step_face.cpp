@@ -95,6 +95,7 @@ class FaceBuilder {
       keep(se.kept, p, q, t);
       e = se.edge;
       add_pcurve(e, p, q, se.knots, se.tolerance);
+      shared_.touched.push_back(e);
     }
     return reversed ? TopoDS::Edge(e.Reversed()) : e;
   }
@@ -443,6 +444,7 @@ RegionFace region_face(const Mesh& mesh, const FramedSurface& s, const RegionBou
     // alone.
     for (bool untangle : {false, true}) {
       shared.made.clear();
+      shared.touched.clear();
       try {
         RegionFace f = trimmed_face(mesh, s, boundary, u_ref, v_ref, outward, diagonal, trim_tolerance, shared, untangle);
         if (outward < 0) f.face.Reverse();
@@ -453,8 +455,13 @@ RegionFace region_face(const Mesh& mesh, const FramedSurface& s, const RegionBou
       } catch (const std::exception& e) {
         problem = e.what();
       }
-      // The edges of a face that was not made are not its neighbours' to share.
+      // The edges of a face that was not made are not its neighbours' to
+      // share, and the pcurves it put on theirs go (a null curve removes the
+      // one on its surface): the B-rep check of the shell would check them.
       for (const std::vector<int>& ids : shared.made) shared.edges.erase(ids);
+      BRep_Builder builder;
+      for (const TopoDS_Edge& e : shared.touched)
+        builder.UpdateEdge(e, Handle(Geom2d_Curve)(), s.surface, TopLoc_Location(), BRep_Tool::Tolerance(e));
       if (problem.find("SelfIntersectingWire") == std::string::npos) break;
     }
   }

@@ -32,6 +32,8 @@ struct SharedTopology {
   std::vector<double> trim_tolerance;
   /// The edges the face being made added (removed again when it fails).
   std::vector<std::vector<int>> made;
+  /// The neighbours' edges it put a pcurve on (taken off again when it fails).
+  std::vector<TopoDS_Edge> touched;
 };
 
 struct RegionFace {

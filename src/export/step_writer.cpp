@@ -11,6 +11,10 @@
 #include <STEPControl_Writer.hxx>
 #include <Standard_Failure.hxx>
 #include <TopExp_Explorer.hxx>
+#include <memory>
+#include <TopTools_ListOfShape.hxx>
+#include <TopTools_IndexedDataMapOfShapeListOfShape.hxx>
+#include <TopExp.hxx>
 #include <TopoDS.hxx>
 #include <TopoDS_Compound.hxx>
 #include <TopoDS_Shell.hxx>
@@ -77,6 +81,110 @@ void silence_occt() {
 }
 
 }  // namespace
+
+// The faces in shells, in region order shell by shell (report.faces in that
+// order, then the regions without a face); sewn, or grouped by the edges
+// they share. Fills report's free_edges, shells and sewing_problem, and
+// face[r], region r's face as the shape holds it.
+TopoDS_Shape assemble(const std::vector<TopoDS_Face>& faces, const std::vector<StepFace>& info, double tolerance,
+                      bool sew, StepReport& report, std::vector<TopoDS_Face>& face) {
+  const int k = static_cast<int>(faces.size());
+  BRep_Builder builder;
+  TopoDS_Compound all;
+  builder.MakeCompound(all);
+  for (const auto& f : faces)
+    if (!f.IsNull()) builder.Add(all, f);
+  face = faces;
+  // Per region, the shell it goes in (-1: none yet).
+  std::vector<int> shell_of(k, -1);
+  int shells = 0;
+  if (sew) {
+    BRepBuilderAPI_Sewing sewing(tolerance);
+    for (const auto& f : faces)
+      if (!f.IsNull()) sewing.Add(f);
+    try {
+      sewing.Perform();
+      const TopoDS_Shape sewn = sewing.SewedShape();
+      report.free_edges = static_cast<std::size_t>(sewing.NbFreeEdges());
+      for (int r = 0; r < k; ++r)
+        if (!faces[r].IsNull() && sewing.IsModified(faces[r])) face[r] = TopoDS::Face(sewing.Modified(faces[r]));
+      for (TopExp_Explorer sh(sewn, TopAbs_SHELL); sh.More(); sh.Next(), ++shells)
+        for (TopExp_Explorer fe(sh.Current(), TopAbs_FACE); fe.More(); fe.Next())
+          for (int r = 0; r < k; ++r)
+            if (shell_of[r] < 0 && !face[r].IsNull() && fe.Current().IsSame(face[r])) {
+              face[r] = TopoDS::Face(fe.Current());
+              shell_of[r] = shells;
+              break;
+            }
+    } catch (const Standard_Failure& e) {
+      report.sewing_problem = e.GetMessageString();
+      face = faces;
+      std::fill(shell_of.begin(), shell_of.end(), -1);
+      shells = 0;
+    }
+  } else {
+    // Faces that share an edge are in one shell; an edge of one face only
+    // (not a seam it uses twice, not a pole's degenerate edge) is free.
+    TopTools_IndexedDataMapOfShapeListOfShape by_edge;
+    TopExp::MapShapesAndUniqueAncestors(all, TopAbs_EDGE, TopAbs_FACE, by_edge);
+    std::vector<int> root(k);
+    for (int r = 0; r < k; ++r) root[r] = r;
+    auto find = [&](int r) {
+      while (root[r] != r) r = root[r] = root[root[r]];
+      return r;
+    };
+    auto region_of = [&](const TopoDS_Shape& f) {
+      for (int r = 0; r < k; ++r)
+        if (!faces[r].IsNull() && faces[r].IsSame(f)) return r;
+      return -1;
+    };
+    report.free_edges = 0;
+    for (int i = 1; i <= by_edge.Extent(); ++i) {
+      const TopoDS_Edge& e = TopoDS::Edge(by_edge.FindKey(i));
+      const TopTools_ListOfShape& owners = by_edge.FindFromIndex(i);
+      if (owners.Extent() == 1) {
+        const TopoDS_Face& f = TopoDS::Face(owners.First());
+        if (!BRep_Tool::Degenerated(e) && !BRep_Tool::IsClosed(e, f)) ++report.free_edges;
+        continue;
+      }
+      const int first = region_of(owners.First());
+      for (TopTools_ListIteratorOfListOfShape it(owners); it.More(); it.Next()) {
+        const int r = region_of(it.Value());
+        if (first >= 0 && r >= 0) root[find(r)] = find(first);
+      }
+    }
+    std::vector<int> index(k, -1);
+    for (int r = 0; r < k; ++r)
+      if (!faces[r].IsNull()) {
+        int& i = index[find(r)];
+        if (i < 0) i = shells++;
+        shell_of[r] = i;
+      }
+  }
+  // Faces the shells do not hold (sewing failed, or left one out): one each.
+  for (int r = 0; r < k; ++r)
+    if (shell_of[r] < 0 && !face[r].IsNull()) shell_of[r] = shells++;
+  report.faces.clear();
+  TopoDS_Compound compound;
+  builder.MakeCompound(compound);
+  std::vector<TopoDS_Shell> list;
+  for (int i = 0; i < shells; ++i) {
+    TopoDS_Shell shell;
+    builder.MakeShell(shell);
+    for (int r = 0; r < k; ++r)
+      if (shell_of[r] == i) {
+        builder.Add(shell, face[r]);
+        report.faces.push_back(info[r]);
+      }
+    shell.Closed(BRep_Tool::IsClosed(shell));
+    builder.Add(compound, shell);
+    list.push_back(shell);
+  }
+  for (int r = 0; r < k; ++r)
+    if (shell_of[r] < 0) report.faces.push_back(info[r]);  // not in the file
+  report.shells = list.size();
+  return list.size() == 1 ? TopoDS_Shape(list[0]) : TopoDS_Shape(compound);
+}
 
 std::string step_text(const Mesh& mesh, const std::vector<int>& triangle_labels,
                       const std::vector<Region>& regions, StepReport* report_out,
@@ -170,89 +278,36 @@ std::string step_text(const Mesh& mesh, const std::vector<int>& triangle_labels,
   }
 
   tell(0.7);
-  // Sew where the boundaries meet: two regions' faces share the same polyline.
-  BRepBuilderAPI_Sewing sewing(options.sewing_tolerance * diag);
-  int added = 0;
-  for (const auto& f : faces)
-    if (!f.IsNull()) sewing.Add(f), ++added;
-  TopoDS_Shape sewn;
-  bool sewn_ok = false;
-  if (added > 0) {
-    try {
-      sewing.Perform();
-      sewn = sewing.SewedShape();
-      report.free_edges = static_cast<std::size_t>(sewing.NbFreeEdges());
-      sewn_ok = true;
-    } catch (const Standard_Failure& e) {
-      // The faces already share their common edges: keep them unsewn.
-      report.sewing_problem = e.GetMessageString();
-      BRep_Builder b;
-      TopoDS_Compound c;
-      b.MakeCompound(c);
-      for (const auto& f : faces)
-        if (!f.IsNull()) b.Add(c, f);
-      sewn = c;
-    }
-  }
-  // The faces in region order, shell by shell.
-  BRep_Builder builder;
-  std::vector<TopoDS_Shell> shells;
-  std::vector<std::vector<std::pair<int, TopoDS_Face>>> shell_faces;
-  std::vector<int> face_shell(k, -1);
+  // Sew where the boundaries meet: two regions' faces share the same
+  // polyline. Sewing may still rebuild a face (on a part whose fallback
+  // faces leave many free edges, cheese at k = 20, it made five valid faces
+  // invalid); then the faces, which already share their common edges, are
+  // grouped into shells by those edges instead, when that passes the check.
   std::vector<TopoDS_Face> sewn_face(k);
-  for (int r = 0; r < k; ++r)
-    if (!faces[r].IsNull())
-      try {
-        sewn_face[r] = TopoDS::Face(sewn_ok && sewing.IsModified(faces[r]) ? sewing.Modified(faces[r]) : faces[r]);
-      } catch (const Standard_Failure&) {
-        sewn_face[r] = faces[r];
-      }
-  if (!sewn.IsNull()) {
-    int index = 0;
-    for (TopExp_Explorer sh(sewn, TopAbs_SHELL); sh.More(); sh.Next(), ++index) {
-      shell_faces.emplace_back();
-      for (TopExp_Explorer fe(sh.Current(), TopAbs_FACE); fe.More(); fe.Next())
-        for (int r = 0; r < k; ++r)
-          if (face_shell[r] < 0 && !sewn_face[r].IsNull() && fe.Current().IsSame(sewn_face[r])) {
-            face_shell[r] = index;
-            shell_faces.back().emplace_back(r, TopoDS::Face(fe.Current()));
-            break;
-          }
+  std::unique_ptr<BRepCheck_Analyzer> analyzer;
+  TopoDS_Shape shape;
+  for (bool sew : {true, false}) {
+    StepReport attempt = report;
+    std::vector<TopoDS_Face> attempt_face(k);
+    const TopoDS_Shape assembled = assemble(faces, info, options.sewing_tolerance * diag, sew, attempt, attempt_face);
+    tell(0.8);
+    // In parallel over the sub-shapes: the check of a large shape costs seconds.
+    auto check = std::make_unique<BRepCheck_Analyzer>(assembled, Standard_True, Standard_True);
+    attempt.valid = attempt.shells > 0 && check->IsValid();
+    if (sew || attempt.valid) {
+      report = std::move(attempt);
+      sewn_face = std::move(attempt_face);
+      analyzer = std::move(check);
+      shape = assembled;
     }
-    for (int r = 0; r < k; ++r)
-      if (face_shell[r] < 0 && !sewn_face[r].IsNull()) {
-        face_shell[r] = static_cast<int>(shell_faces.size());
-        shell_faces.push_back({{r, sewn_face[r]}});
-      }
+    if (report.valid) break;
   }
-  TopoDS_Compound compound;
-  builder.MakeCompound(compound);
-  for (auto& list : shell_faces) {
-    std::sort(list.begin(), list.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-    TopoDS_Shell shell;
-    builder.MakeShell(shell);
-    for (const auto& [r, f] : list) {
-      builder.Add(shell, f);
-      report.faces.push_back(info[r]);
-    }
-    shell.Closed(BRep_Tool::IsClosed(shell));
-    builder.Add(compound, shell);
-    shells.push_back(shell);
-  }
-  for (int r = 0; r < k; ++r)
-    if (face_shell[r] < 0) report.faces.push_back(info[r]);  // not in the file
-  report.shells = shells.size();
-  const TopoDS_Shape shape = shells.size() == 1 ? TopoDS_Shape(shells[0]) : TopoDS_Shape(compound);
-  tell(0.8);
-  // In parallel over the sub-shapes: the check of a large shape costs seconds.
-  const BRepCheck_Analyzer analyzer(shape, Standard_True, Standard_True);
-  report.valid = !shells.empty() && analyzer.IsValid();
   for (auto& f : report.faces) {
     try {  // Standard_NoSuchObject for a face the shape does not hold
-      f.valid = !sewn_face[f.region].IsNull() && analyzer.IsValid(sewn_face[f.region]);
+      f.valid = !sewn_face[f.region].IsNull() && analyzer->IsValid(sewn_face[f.region]);
       if (f.valid)
         for (TopExp_Explorer e(sewn_face[f.region], TopAbs_EDGE); e.More(); e.Next())
-          f.valid = f.valid && analyzer.IsValid(e.Current());
+          f.valid = f.valid && analyzer->IsValid(e.Current());
     } catch (const Standard_Failure&) {
       f.valid = false;
     }
