@@ -356,11 +356,11 @@ TEST(Step, ABandsSeamStartsWhereItCrossesNoHole) {
   }
   hole.chains.push_back(ring);
   auto up = [](const gp_Pnt2d& p) { return gp_Pnt2d(p.X(), 1.0); };
-  EXPECT_EQ(hvsa::step_export::free_seam_start(lower, up, {&hole}, period), 1u);
+  EXPECT_EQ(hvsa::step_export::free_seam_start(lower, up, {&hole}, {&lower}, period), 1u);
   // Taken once the hole moves away from u = 0 (to u = π: chain 1 covers it).
   UvLoop moved = hole;
   for (auto& uv : moved.chains[0].uv) uv.SetX(uv.X() + period / 2);
-  EXPECT_EQ(hvsa::step_export::free_seam_start(lower, up, {&moved}, period), 0u);
+  EXPECT_EQ(hvsa::step_export::free_seam_start(lower, up, {&moved}, {&lower}, period), 0u);
   // Rotated to chain 1: it starts there, each chain where the last ended, and
   // the loop ends one period on.
   UvLoop rotated = lower;

@@ -347,7 +347,7 @@ RegionFace trimmed_face(const Mesh& mesh, const FramedSurface& s, const RegionBo
     rotate(lower, free_seam_start(lower, [&](const gp_Pnt2d& p) {
       const gp_Pnt2d q = up0.chains[nearest_upper(p)].uv.front();
       return gp_Pnt2d(unwrap(q.X(), p.X(), s.u_period), unwrap(q.Y(), p.Y(), s.v_period));
-    }, holes, s.u_period));
+    }, holes, {&lower, &up0}, s.u_period));
     const gp_Pnt2d a = lower.chains.front().uv.front();
     const int ia = lower.chains.front().ids.front();
     const std::size_t best = nearest_upper(a);
@@ -387,7 +387,8 @@ RegionFace trimmed_face(const Mesh& mesh, const FramedSurface& s, const RegionBo
     if (!std::isfinite(vp)) throw Standard_Failure("a boundary loop winds around the axis away from an apex");
     std::vector<const UvLoop*> holes;
     for (int i : flat) holes.push_back(&loops[i]);
-    rotate(loop, free_seam_start(loop, [&](const gp_Pnt2d& p) { return gp_Pnt2d(p.X(), vp); }, holes, s.u_period));
+    rotate(loop, free_seam_start(loop, [&](const gp_Pnt2d& p) { return gp_Pnt2d(p.X(), vp); }, holes, {&loop},
+                                 s.u_period));
     const gp_Pnt2d a = loop.chains.front().uv.front();
     const double du = loop.chains.back().uv.back().X() - a.X();  // ± one period
     const auto [seam, degenerate] = fb.pole_edges(loop.chains.front().ids.front(), a, vp, du);

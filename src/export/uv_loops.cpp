@@ -71,22 +71,28 @@ void rotate(UvLoop& loop, std::size_t m) {
 }
 
 std::size_t free_seam_start(const UvLoop& loop, const std::function<gp_Pnt2d(const gp_Pnt2d&)>& seam_end,
-                            const std::vector<const UvLoop*>& holes, double u_period) {
+                            const std::vector<const UvLoop*>& holes, const std::vector<const UvLoop*>& walls,
+                            double u_period) {
+  // Whether a polyline, moved by `shift`, crosses the seam or its copy.
+  auto crosses = [&](const gp_Pnt2d& p, const gp_Pnt2d& e, const UvLoop& l, double shift) {
+    const gp_XY period(u_period, 0), by(shift, 0);
+    for (const UvChain& c : l.chains)
+      for (std::size_t i = 0; i + 1 < c.uv.size(); ++i) {
+        const gp_Pnt2d a(c.uv[i].XY() + by), b(c.uv[i + 1].XY() + by);
+        if (crossing(p, e, a, b) >= 0 || crossing(gp_Pnt2d(p.XY() + period), gp_Pnt2d(e.XY() + period), a, b) >= 0)
+          return true;
+      }
+    return false;
+  };
   for (std::size_t m = 0; m < loop.chains.size(); ++m) {
     const gp_Pnt2d p = loop.chains[m].uv.front(), e = seam_end(p);
-    const gp_XY period(u_period, 0);
     bool crossed = false;
     for (const UvLoop* h : holes) {
       const double u0 = h->chains.front().uv.front().X();
-      const gp_XY shift(unwrap(u0, p.X() + 0.5 * u_period, u_period) - u0, 0);
-      for (const UvChain& c : h->chains)
-        for (std::size_t i = 0; i + 1 < c.uv.size() && !crossed; ++i) {
-          const gp_Pnt2d a(c.uv[i].XY() + shift), b(c.uv[i + 1].XY() + shift);
-          crossed = crossing(p, e, a, b) >= 0 ||
-                    crossing(gp_Pnt2d(p.XY() + period), gp_Pnt2d(e.XY() + period), a, b) >= 0;
-        }
-      if (crossed) break;
+      crossed = crossed || crosses(p, e, *h, unwrap(u0, p.X() + 0.5 * u_period, u_period) - u0);
     }
+    for (const UvLoop* w : walls)
+      for (int turns = -2; turns <= 2 && !crossed && u_period > 0; ++turns) crossed = crosses(p, e, *w, turns * u_period);
     if (!crossed) return m;
   }
   return 0;

@@ -58,12 +58,15 @@ void rotate(UvLoop& loop, std::size_t m);
 
 /// A chain of `loop` (a loop around the periodic u) whose first point p can
 /// start a seam, the straight segment from p to seam_end(p), that crosses
-/// no hole loop, and neither does its copy one period on; each hole taken
-/// where the face puts it: moved by whole periods to start within half a
-/// period of p.u + u_period / 2. A seam across a hole makes the face's
-/// wires intersect. The first such chain; 0 when there is none.
+/// no hole loop and no wall, and neither does its copy one period on. Each
+/// hole is taken where the face puts it (moved by whole periods to start
+/// within half a period of p.u + u_period / 2); each wall (the band's own
+/// loops, ragged ones rising past the seam) at every whole period around.
+/// A seam across a hole makes the face's wires intersect, across a wall its
+/// own wire. The first such chain; 0 when there is none.
 std::size_t free_seam_start(const UvLoop& loop, const std::function<gp_Pnt2d(const gp_Pnt2d&)>& seam_end,
-                            const std::vector<const UvLoop*>& holes, double u_period);
+                            const std::vector<const UvLoop*>& holes, const std::vector<const UvLoop*>& walls,
+                            double u_period);
 
 class LoopProjector {
  public:
