@@ -39,6 +39,7 @@
 #include "hvsa/approximate.h"
 #include "hvsa/errors.h"
 #include "hvsa/io.h"
+#include "export/seam_path.h"
 #include "export/uv_loops.h"
 #include "hvsa/step.h"
 #include "support/cad_generator.h"
@@ -356,11 +357,16 @@ TEST(Step, ABandsSeamStartsWhereItCrossesNoHole) {
   }
   hole.chains.push_back(ring);
   auto up = [](const gp_Pnt2d& p) { return gp_Pnt2d(p.X(), 1.0); };
-  EXPECT_EQ(hvsa::step_export::free_seam_start(lower, up, {&hole}, {&lower}, period), 1u);
+  EXPECT_EQ(hvsa::step_export::free_seam_start(lower, up, {&hole}, {&lower}, period), std::optional<std::size_t>(1));
   // Taken once the hole moves away from u = 0 (to u = π: chain 1 covers it).
   UvLoop moved = hole;
   for (auto& uv : moved.chains[0].uv) uv.SetX(uv.X() + period / 2);
-  EXPECT_EQ(hvsa::step_export::free_seam_start(lower, up, {&moved}, {&lower}, period), 0u);
+  EXPECT_EQ(hvsa::step_export::free_seam_start(lower, up, {&moved}, {&lower}, period), std::optional<std::size_t>(0));
+  // A hole at every chain's start: no straight seam is clear.
+  std::vector<UvLoop> three(3, hole);
+  for (int c = 0; c < 3; ++c)
+    for (auto& uv : three[c].chains[0].uv) uv.SetX(uv.X() + period * c / 3);
+  EXPECT_FALSE(hvsa::step_export::free_seam_start(lower, up, {&three[0], &three[1], &three[2]}, {&lower}, period));
   // Rotated to chain 1: it starts there, each chain where the last ended, and
   // the loop ends one period on.
   UvLoop rotated = lower;
@@ -371,6 +377,37 @@ TEST(Step, ABandsSeamStartsWhereItCrossesNoHole) {
   for (std::size_t c = 1; c < 3; ++c)
     EXPECT_NEAR(rotated.chains[c].uv.front().Distance(rotated.chains[c - 1].uv.back()), 0, 1e-12) << c;
   EXPECT_NEAR(rotated.chains[2].uv.back().X(), period / 3 + period, 1e-12);
+}
+
+TEST(Step, ASeamPathRunsInsideTheRegionAroundWhatItMustAvoid) {
+  // A 5 x 3 grid of vertices (ids y * 5 + x), two triangles per cell. From
+  // vertex 0 to vertex 4 along the bottom row, with 1, 2 and 3 avoided: the
+  // path climbs to the middle row and comes back down.
+  hvsa::Mesh m;
+  for (int y = 0; y < 3; ++y)
+    for (int x = 0; x < 5; ++x) m.positions.emplace_back(x, y, 0);
+  std::vector<int> triangles;
+  for (int y = 0; y < 2; ++y)
+    for (int x = 0; x < 4; ++x) {
+      const int v = y * 5 + x;
+      m.triangles.push_back({v, v + 1, v + 6});
+      m.triangles.push_back({v, v + 6, v + 5});
+    }
+  for (int t = 0; t < static_cast<int>(m.triangles.size()); ++t) triangles.push_back(t);
+  std::vector<char> avoid(m.positions.size(), 0);
+  avoid[1] = avoid[2] = avoid[3] = 1;
+  avoid[0] = avoid[4] = 1;  // the ends may be marked: they are the ends
+  const std::vector<int> path = hvsa::step_export::inner_path(m, triangles, 0, 4, avoid);
+  ASSERT_GE(path.size(), 3u);
+  EXPECT_EQ(path.front(), 0);
+  EXPECT_EQ(path.back(), 4);
+  for (std::size_t i = 1; i + 1 < path.size(); ++i) EXPECT_FALSE(avoid[path[i]]) << "vertex " << path[i];
+  // Shortest: up the diagonal 0 -> 6, along the middle row, down 9 -> 4 (the
+  // cells' diagonals run from (x, y) to (x + 1, y + 1): 8 and 4 share none).
+  EXPECT_EQ(path, (std::vector<int>{0, 6, 7, 8, 9, 4}));
+  // Walled off: nothing.
+  avoid[5] = avoid[6] = avoid[7] = avoid[8] = avoid[9] = 1;
+  EXPECT_TRUE(hvsa::step_export::inner_path(m, triangles, 0, 4, avoid).empty());
 }
 
 TEST(Step, ALoopEnclosesWhatLiesInsideIt) {

@@ -1,5 +1,6 @@
 #include "step_face.h"
 
+#include "seam_path.h"
 #include "trim_points.h"
 #include "uv_loops.h"
 
@@ -26,6 +27,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 
 namespace hvsa::step_export {
 namespace {
@@ -103,24 +105,29 @@ class FaceBuilder {
   // The seam edge from vertex a to b of a band: a straight pcurve (ua, va) ->
   // (ub, vb) for the reversed use and one period on for the forward use; the
   // 3D curve follows the surface between the two mesh vertices.
-  TopoDS_Edge seam_edge(int a, int b, gp_Pnt2d from, gp_Pnt2d to, double du, double dv) {
-    return seam_edge(pnt(mesh_.positions[a]), vertex(a), pnt(mesh_.positions[b]), vertex(b), from, to, du, dv);
+  // `path`: the pcurve of the reversed use, a polyline from a to b (two
+  // points: straight).
+  TopoDS_Edge seam_edge(int a, int b, const std::vector<gp_Pnt2d>& path, double du, double dv) {
+    return seam_edge(pnt(mesh_.positions[a]), vertex(a), pnt(mesh_.positions[b]), vertex(b), path, du, dv);
   }
 
   TopoDS_Edge seam_edge(const gp_Pnt& pa, const TopoDS_Vertex& va, const gp_Pnt& pb, const TopoDS_Vertex& vb,
-                        gp_Pnt2d from, gp_Pnt2d to, double du, double dv) {
-    const int n = 64;
+                        const std::vector<gp_Pnt2d>& path, double du, double dv) {
+    const int segments = static_cast<int>(path.size()) - 1;
+    const int per = std::max(1, 64 / segments);  // samples per segment
     std::vector<gp_Pnt> p;
     std::vector<gp_Pnt2d> q, q_forward;
     std::vector<double> t;
-    for (int i = 0; i <= n; ++i) {
-      const double s = double(i) / n;
-      const gp_Pnt2d uv(from.X() + s * (to.X() - from.X()), from.Y() + s * (to.Y() - from.Y()));
-      p.push_back(i == 0 ? pa : i == n ? pb : s_.surface->Value(uv.X(), uv.Y()));
-      q.push_back(uv);
-      q_forward.emplace_back(uv.X() + du, uv.Y() + dv);
-      t.push_back(s);
-    }
+    for (int j = 0; j < segments; ++j)
+      for (int i = 0; i < per || (j + 1 == segments && i == per); ++i) {
+        const double s = double(i) / per;
+        const gp_Pnt2d uv(path[j].XY() * (1 - s) + path[j + 1].XY() * s);
+        const bool first = j == 0 && i == 0, last = j + 1 == segments && i == per;
+        p.push_back(first ? pa : last ? pb : s_.surface->Value(uv.X(), uv.Y()));
+        q.push_back(uv);
+        q_forward.emplace_back(uv.X() + du, uv.Y() + dv);
+        t.push_back((j + s) / segments);
+      }
     return edge(p, q_forward, q, t, va, vb);
   }
 
@@ -132,7 +139,7 @@ class FaceBuilder {
     TopoDS_Vertex v;
     builder_.MakeVertex(v, pole, floor_);
     const TopoDS_Edge seam =
-        seam_edge(pnt(mesh_.positions[a]), vertex(a), pole, v, from, gp_Pnt2d(from.X(), vp), du, 0);
+        seam_edge(pnt(mesh_.positions[a]), vertex(a), pole, v, {from, gp_Pnt2d(from.X(), vp)}, du, 0);
     TopoDS_Edge d;
     builder_.MakeEdge(d);
     builder_.Add(d, v.Oriented(TopAbs_FORWARD));
@@ -282,8 +289,8 @@ std::string first_status(const BRepCheck_Analyzer& analyzer, const TopoDS_Face& 
 
 // Trims by the loops; throws Standard_Failure (with the reason) when it cannot.
 RegionFace trimmed_face(const Mesh& mesh, const FramedSurface& s, const RegionBoundary& boundary,
-                        double u_ref, double v_ref, int outward, double diagonal, double trim_tolerance,
-                        SharedTopology& shared, bool untangle) {
+                        std::span<const int> triangles, double u_ref, double v_ref, int outward, double diagonal,
+                        double trim_tolerance, SharedTopology& shared, bool untangle) {
   FaceBuilder fb(mesh, s, diagonal, trim_tolerance, shared, !untangle);
   LoopProjector projector(mesh, s, untangle);
   std::vector<UvLoop> loops;
@@ -344,10 +351,11 @@ RegionFace trimmed_face(const Mesh& mesh, const FramedSurface& s, const RegionBo
     // The seam starts where it crosses no hole.
     std::vector<const UvLoop*> holes;
     for (int i : flat) holes.push_back(&loops[i]);
-    rotate(lower, free_seam_start(lower, [&](const gp_Pnt2d& p) {
+    const std::optional<std::size_t> free = free_seam_start(lower, [&](const gp_Pnt2d& p) {
       const gp_Pnt2d q = up0.chains[nearest_upper(p)].uv.front();
       return gp_Pnt2d(unwrap(q.X(), p.X(), s.u_period), unwrap(q.Y(), p.Y(), s.v_period));
-    }, holes, {&lower, &up0}, s.u_period));
+    }, holes, {&lower, &up0}, s.u_period);
+    rotate(lower, free.value_or(0));
     const gp_Pnt2d a = lower.chains.front().uv.front();
     const int ia = lower.chains.front().ids.front();
     const std::size_t best = nearest_upper(a);
@@ -364,7 +372,26 @@ RegionFace trimmed_face(const Mesh& mesh, const FramedSurface& s, const RegionBo
     wires.emplace_back();
     auto& w = wires.back();
     add_loop(lower, w);
-    const TopoDS_Edge seam = fb.seam_edge(ia, ib, a, gp_Pnt2d(b.X() - du, b.Y()), du, 0);
+    const gp_Pnt2d to(b.X() - du, b.Y());
+    std::vector<gp_Pnt2d> path = {a, to};
+    if (!free) {
+      // No straight seam is clear: one along the region's inner edges.
+      std::vector<char> avoid(mesh.num_vertices(), 0);
+      for (const Loop& l : boundary.loops)
+        for (const Chain& c : l.chains)
+          for (int v : c.vertices) avoid[v] = 1;
+      const std::vector<int> inner = inner_path(mesh, triangles, ia, ib, avoid);
+      std::vector<gp_Pnt2d> uv = {a};
+      for (std::size_t i = 1; i < inner.size(); ++i) {
+        const gp_Pnt2d raw = s.parameters(mesh.positions[inner[i]]);
+        uv.emplace_back(unwrap(raw.X(), uv.back().X(), s.u_period), unwrap(raw.Y(), uv.back().Y(), s.v_period));
+      }
+      if (inner.size() >= 2 && uv.back().Distance(to) <= 1e-9 * (1 + std::abs(to.X()) + std::abs(to.Y()))) {
+        uv.back() = to;
+        path = uv;
+      }
+    }
+    const TopoDS_Edge seam = fb.seam_edge(ia, ib, path, du, 0);
     w.push_back(seam);
     add_loop(upper, w);
     w.push_back(TopoDS::Edge(seam.Reversed()));
@@ -388,7 +415,8 @@ RegionFace trimmed_face(const Mesh& mesh, const FramedSurface& s, const RegionBo
     std::vector<const UvLoop*> holes;
     for (int i : flat) holes.push_back(&loops[i]);
     rotate(loop, free_seam_start(loop, [&](const gp_Pnt2d& p) { return gp_Pnt2d(p.X(), vp); }, holes, {&loop},
-                                 s.u_period));
+                                 s.u_period)
+                     .value_or(0));
     const gp_Pnt2d a = loop.chains.front().uv.front();
     const double du = loop.chains.back().uv.back().X() - a.X();  // ± one period
     const auto [seam, degenerate] = fb.pole_edges(loop.chains.front().ids.front(), a, vp, du);
@@ -424,8 +452,8 @@ RegionFace trimmed_face(const Mesh& mesh, const FramedSurface& s, const RegionBo
 }  // namespace
 
 RegionFace region_face(const Mesh& mesh, const FramedSurface& s, const RegionBoundary& boundary,
-                       const std::vector<int>& vertices, int outward, double diagonal,
-                       double trim_tolerance, SharedTopology& shared) {
+                       std::span<const int> triangles, const std::vector<int>& vertices, int outward,
+                       double diagonal, double trim_tolerance, SharedTopology& shared) {
   // The region's centre in parameters, where unwrapping starts, from at most
   // 512 of its vertices spread over it (a pipe's parameters are a
   // projection, which costs; a region may have 10^5 vertices).
@@ -447,7 +475,8 @@ RegionFace region_face(const Mesh& mesh, const FramedSurface& s, const RegionBou
       shared.made.clear();
       shared.touched.clear();
       try {
-        RegionFace f = trimmed_face(mesh, s, boundary, u_ref, v_ref, outward, diagonal, trim_tolerance, shared, untangle);
+        RegionFace f = trimmed_face(mesh, s, boundary, triangles, u_ref, v_ref, outward, diagonal, trim_tolerance, shared,
+                                    untangle);
         if (outward < 0) f.face.Reverse();
         return f;
       } catch (const Standard_Failure& e) {

@@ -6,6 +6,7 @@
 #include <TopoDS_Face.hxx>
 #include <TopoDS_Vertex.hxx>
 #include <map>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -45,13 +46,14 @@ struct RegionFace {
 
 /// `outward` is +1 when the region's outward normal is the surface's normal
 /// (∂u × ∂v), −1 when opposite; the face is reversed then. `vertices` are
-/// the region's mesh vertex ids (for the parameter box). `shared` holds the
+/// the region's mesh vertex ids (for the parameter box), `triangles` its
+/// triangles (a band's seam may run along their edges). `shared` holds the
 /// edges and vertices of the faces made before: a chain this region shares
 /// with one of them gets its pcurve on this surface added, used reversed.
 /// The edges keep the chain's vertices that are farther than
 /// `trim_tolerance` (a length) from the polyline through the others.
 RegionFace region_face(const Mesh& mesh, const FramedSurface& surface, const RegionBoundary& boundary,
-                       const std::vector<int>& vertices, int outward, double diagonal,
-                       double trim_tolerance, SharedTopology& shared);
+                       std::span<const int> triangles, const std::vector<int>& vertices, int outward,
+                       double diagonal, double trim_tolerance, SharedTopology& shared);
 
 }  // namespace hvsa::step_export

@@ -262,7 +262,8 @@ std::string step_text(const Mesh& mesh, const std::vector<int>& triangle_labels,
             framed_surface(regions[r].proxy, points, options.blend_tolerance * diag, variant);
         f.approximation_error = s.approximation_error;
         const int outward = outward_sign(mesh, triangles[r], regions[r], s);
-        RegionFace attempt = region_face(mesh, s, boundaries[r], vertices, outward, diag, options.trim_tolerance * diag, shared);
+        RegionFace attempt = region_face(mesh, s, boundaries[r], triangles[r], vertices, outward, diag,
+                                                 options.trim_tolerance * diag, shared);
         if (variant == 0 || attempt.trimmed) rf = attempt;
       }
       faces[r] = rf.face;

@@ -70,7 +70,7 @@ void rotate(UvLoop& loop, std::size_t m) {
   std::rotate(loop.chains.begin(), loop.chains.begin() + static_cast<std::ptrdiff_t>(m), loop.chains.end());
 }
 
-std::size_t free_seam_start(const UvLoop& loop, const std::function<gp_Pnt2d(const gp_Pnt2d&)>& seam_end,
+std::optional<std::size_t> free_seam_start(const UvLoop& loop, const std::function<gp_Pnt2d(const gp_Pnt2d&)>& seam_end,
                             const std::vector<const UvLoop*>& holes, const std::vector<const UvLoop*>& walls,
                             double u_period) {
   // Whether a polyline, moved by `shift`, crosses the seam or its copy.
@@ -95,7 +95,7 @@ std::size_t free_seam_start(const UvLoop& loop, const std::function<gp_Pnt2d(con
       for (int turns = -2; turns <= 2 && !crossed && u_period > 0; ++turns) crossed = crosses(p, e, *w, turns * u_period);
     if (!crossed) return m;
   }
-  return 0;
+  return std::nullopt;
 }
 
 UvLoop LoopProjector::project(const Loop& loop, double u_ref, double v_ref) {

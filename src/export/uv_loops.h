@@ -3,6 +3,7 @@
 // windings and signed areas, and split where a loop passes a vertex twice.
 #pragma once
 #include <functional>
+#include <optional>
 #include <gp_Pnt.hxx>
 #include <gp_Pnt2d.hxx>
 #include <map>
@@ -63,8 +64,8 @@ void rotate(UvLoop& loop, std::size_t m);
 /// within half a period of p.u + u_period / 2); each wall (the band's own
 /// loops, ragged ones rising past the seam) at every whole period around.
 /// A seam across a hole makes the face's wires intersect, across a wall its
-/// own wire. The first such chain; 0 when there is none.
-std::size_t free_seam_start(const UvLoop& loop, const std::function<gp_Pnt2d(const gp_Pnt2d&)>& seam_end,
+/// own wire. The first such chain; none when there is none.
+std::optional<std::size_t> free_seam_start(const UvLoop& loop, const std::function<gp_Pnt2d(const gp_Pnt2d&)>& seam_end,
                             const std::vector<const UvLoop*>& holes, const std::vector<const UvLoop*>& walls,
                             double u_period);
 
