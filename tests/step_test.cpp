@@ -366,7 +366,7 @@ TEST(Step, ABandsSeamStartsWhereItCrossesNoHole) {
   std::vector<UvLoop> three(3, hole);
   for (int c = 0; c < 3; ++c)
     for (auto& uv : three[c].chains[0].uv) uv.SetX(uv.X() + period * c / 3);
-  EXPECT_FALSE(hvsa::step_export::free_seam_start(lower, up, {&three[0], &three[1], &three[2]}, {&lower}, period));
+  EXPECT_EQ(hvsa::step_export::free_seam_start(lower, up, {&three[0], &three[1], &three[2]}, {&lower}, period), std::nullopt);
   // Rotated to chain 1: it starts there, each chain where the last ended, and
   // the loop ends one period on.
   UvLoop rotated = lower;

@@ -1,10 +1,13 @@
 #include "seam_path.h"
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <limits>
 #include <queue>
 #include <utility>
+
+#include "uv_loops.h"
 
 namespace hvsa::step_export {
 
@@ -50,6 +53,23 @@ std::vector<int> inner_path(const Mesh& mesh, std::span<const int> triangles, in
   for (int i = to; i >= 0; i = back[i]) path.push_back(ids[i]);
   std::reverse(path.begin(), path.end());
   return path;
+}
+
+std::vector<gp_Pnt2d> inner_seam(const Mesh& mesh, const FramedSurface& surface, const RegionBoundary& boundary,
+                                 std::span<const int> triangles, int ia, int ib, gp_Pnt2d from, gp_Pnt2d to) {
+  std::vector<char> avoid(mesh.num_vertices(), 0);
+  for (const Loop& l : boundary.loops)
+    for (const Chain& c : l.chains)
+      for (int v : c.vertices) avoid[v] = 1;
+  const std::vector<int> inner = inner_path(mesh, triangles, ia, ib, avoid);
+  std::vector<gp_Pnt2d> uv = {from};
+  for (std::size_t i = 1; i < inner.size(); ++i) {
+    const gp_Pnt2d raw = surface.parameters(mesh.positions[inner[i]]);
+    uv.emplace_back(unwrap(raw.X(), uv.back().X(), surface.u_period), unwrap(raw.Y(), uv.back().Y(), surface.v_period));
+  }
+  if (inner.size() < 2 || uv.back().Distance(to) > 1e-9 * (1 + std::abs(to.X()) + std::abs(to.Y()))) return {from, to};
+  uv.back() = to;
+  return uv;
 }
 
 }  // namespace hvsa::step_export

@@ -1,11 +1,14 @@
 // A band's seam through the inside of its region: where the region's loops
 // are ragged, a straight seam in the surface's parameters crosses them, and
-// a path along the region's own edges cannot. Pure mesh topology.
+// a path along the region's own edges cannot.
 #pragma once
+#include <gp_Pnt2d.hxx>
 #include <span>
 #include <vector>
 
 #include "hvsa/mesh.h"
+#include "region_boundary.h"
+#include "step_surface.h"
 
 namespace hvsa::step_export {
 
@@ -14,5 +17,13 @@ namespace hvsa::step_export {
 /// `avoid` (per mesh vertex) but a and b; empty when there is none.
 std::vector<int> inner_path(const Mesh& mesh, std::span<const int> triangles, int a, int b,
                             const std::vector<char>& avoid);
+
+/// The pcurve of a band's seam from its boundary vertex ia, at parameters
+/// `from`, to ib at `to`: through the parameters of the inner_path between
+/// them that avoids every vertex of the region's boundary, unwrapped along
+/// it from `from`; straight, {from, to}, when there is no such path or it
+/// comes to another period of `to`.
+std::vector<gp_Pnt2d> inner_seam(const Mesh& mesh, const FramedSurface& surface, const RegionBoundary& boundary,
+                                 std::span<const int> triangles, int ia, int ib, gp_Pnt2d from, gp_Pnt2d to);
 
 }  // namespace hvsa::step_export

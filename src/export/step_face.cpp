@@ -1,14 +1,12 @@
 #include "step_face.h"
 
+#include "brep_status.h"
 #include "seam_path.h"
 #include "trim_points.h"
 #include "uv_loops.h"
 
 #include <BRepBuilderAPI_MakeFace.hxx>
-#include <BRepCheck.hxx>
 #include <BRepCheck_Analyzer.hxx>
-#include <BRepCheck_Result.hxx>
-#include <sstream>
 #include <BRep_Builder.hxx>
 #include <BRep_Tool.hxx>
 #include <Geom2d_BSplineCurve.hxx>
@@ -267,26 +265,6 @@ class FaceBuilder {
   double max_tol_ = 0;
 };
 
-// The first problem BRepCheck finds on the face's wires, edges, vertices or
-// the face itself (the face's own status follows from its wires': a wire
-// that crosses itself makes the face unorientable, the wire says why).
-std::string first_status(const BRepCheck_Analyzer& analyzer, const TopoDS_Face& face) {
-  for (TopAbs_ShapeEnum kind : {TopAbs_WIRE, TopAbs_EDGE, TopAbs_VERTEX, TopAbs_FACE})
-    for (TopExp_Explorer x(face, kind); x.More(); x.Next()) {
-      const Handle(BRepCheck_Result)& r = analyzer.Result(x.Current());
-      if (r.IsNull()) continue;
-      for (BRepCheck_Status status : r->Status())
-        if (status != BRepCheck_NoError) {
-          std::ostringstream name;
-          BRepCheck::Print(status, name);
-          std::string text = name.str();
-          while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
-          return text;
-        }
-    }
-  return "in context";
-}
-
 // Trims by the loops; throws Standard_Failure (with the reason) when it cannot.
 RegionFace trimmed_face(const Mesh& mesh, const FramedSurface& s, const RegionBoundary& boundary,
                         std::span<const int> triangles, double u_ref, double v_ref, int outward, double diagonal,
@@ -373,24 +351,9 @@ RegionFace trimmed_face(const Mesh& mesh, const FramedSurface& s, const RegionBo
     auto& w = wires.back();
     add_loop(lower, w);
     const gp_Pnt2d to(b.X() - du, b.Y());
-    std::vector<gp_Pnt2d> path = {a, to};
-    if (!free) {
-      // No straight seam is clear: one along the region's inner edges.
-      std::vector<char> avoid(mesh.num_vertices(), 0);
-      for (const Loop& l : boundary.loops)
-        for (const Chain& c : l.chains)
-          for (int v : c.vertices) avoid[v] = 1;
-      const std::vector<int> inner = inner_path(mesh, triangles, ia, ib, avoid);
-      std::vector<gp_Pnt2d> uv = {a};
-      for (std::size_t i = 1; i < inner.size(); ++i) {
-        const gp_Pnt2d raw = s.parameters(mesh.positions[inner[i]]);
-        uv.emplace_back(unwrap(raw.X(), uv.back().X(), s.u_period), unwrap(raw.Y(), uv.back().Y(), s.v_period));
-      }
-      if (inner.size() >= 2 && uv.back().Distance(to) <= 1e-9 * (1 + std::abs(to.X()) + std::abs(to.Y()))) {
-        uv.back() = to;
-        path = uv;
-      }
-    }
+    // No straight seam is clear: one along the region's inner edges.
+    const std::vector<gp_Pnt2d> path =
+        free ? std::vector<gp_Pnt2d>{a, to} : inner_seam(mesh, s, boundary, triangles, ia, ib, a, to);
     const TopoDS_Edge seam = fb.seam_edge(ia, ib, path, du, 0);
     w.push_back(seam);
     add_loop(upper, w);

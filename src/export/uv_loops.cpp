@@ -24,6 +24,17 @@ double crossing(const gp_Pnt2d& a, const gp_Pnt2d& b, const gp_Pnt2d& c, const g
   return c3 / (c3 - c4);
 }
 
+// Whether segments ab and cd meet: cross, or touch (an end on the other, or
+// overlapping on one line).
+bool meet(const gp_Pnt2d& a, const gp_Pnt2d& b, const gp_Pnt2d& c, const gp_Pnt2d& d) {
+  const double c1 = cross(a, b, c), c2 = cross(a, b, d), c3 = cross(c, d, a), c4 = cross(c, d, b);
+  if ((c1 > 0 && c2 > 0) || (c1 < 0 && c2 < 0) || (c3 > 0 && c4 > 0) || (c3 < 0 && c4 < 0)) return false;
+  if (c1 != 0 || c2 != 0 || c3 != 0 || c4 != 0) return true;
+  // On one line: overlapping boxes.
+  return std::max(std::min(a.X(), b.X()), std::min(c.X(), d.X())) <= std::min(std::max(a.X(), b.X()), std::max(c.X(), d.X())) &&
+         std::max(std::min(a.Y(), b.Y()), std::min(c.Y(), d.Y())) <= std::min(std::max(a.Y(), b.Y()), std::max(c.Y(), d.Y()));
+}
+
 }  // namespace
 
 double unwrap(double x, double ref, double period) {
@@ -73,23 +84,25 @@ void rotate(UvLoop& loop, std::size_t m) {
 std::optional<std::size_t> free_seam_start(const UvLoop& loop, const std::function<gp_Pnt2d(const gp_Pnt2d&)>& seam_end,
                             const std::vector<const UvLoop*>& holes, const std::vector<const UvLoop*>& walls,
                             double u_period) {
-  // Whether a polyline, moved by `shift`, crosses the seam or its copy.
+  // Whether a polyline, moved by `shift`, meets the seam or its copy. The
+  // seam is taken less a billionth at either end, where it meets its loops.
   auto crosses = [&](const gp_Pnt2d& p, const gp_Pnt2d& e, const UvLoop& l, double shift) {
     const gp_XY period(u_period, 0), by(shift, 0);
     for (const UvChain& c : l.chains)
       for (std::size_t i = 0; i + 1 < c.uv.size(); ++i) {
         const gp_Pnt2d a(c.uv[i].XY() + by), b(c.uv[i + 1].XY() + by);
-        if (crossing(p, e, a, b) >= 0 || crossing(gp_Pnt2d(p.XY() + period), gp_Pnt2d(e.XY() + period), a, b) >= 0)
-          return true;
+        if (meet(p, e, a, b) || meet(gp_Pnt2d(p.XY() + period), gp_Pnt2d(e.XY() + period), a, b)) return true;
       }
     return false;
   };
   for (std::size_t m = 0; m < loop.chains.size(); ++m) {
-    const gp_Pnt2d p = loop.chains[m].uv.front(), e = seam_end(p);
+    const gp_Pnt2d start = loop.chains[m].uv.front(), end = seam_end(start);
+    const gp_XY along = (end.XY() - start.XY()) * 1e-9;
+    const gp_Pnt2d p(start.XY() + along), e(end.XY() - along);
     bool crossed = false;
     for (const UvLoop* h : holes) {
       const double u0 = h->chains.front().uv.front().X();
-      crossed = crossed || crosses(p, e, *h, unwrap(u0, p.X() + 0.5 * u_period, u_period) - u0);
+      crossed = crossed || crosses(p, e, *h, unwrap(u0, start.X() + 0.5 * u_period, u_period) - u0);
     }
     for (const UvLoop* w : walls)
       for (int turns = -2; turns <= 2 && !crossed && u_period > 0; ++turns) crossed = crosses(p, e, *w, turns * u_period);
