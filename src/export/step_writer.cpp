@@ -90,10 +90,6 @@ TopoDS_Shape assemble(const std::vector<TopoDS_Face>& faces, const std::vector<S
                       bool sew, StepReport& report, std::vector<TopoDS_Face>& face) {
   const int k = static_cast<int>(faces.size());
   BRep_Builder builder;
-  TopoDS_Compound all;
-  builder.MakeCompound(all);
-  for (const auto& f : faces)
-    if (!f.IsNull()) builder.Add(all, f);
   face = faces;
   // Per region, the shell it goes in (-1: none yet).
   std::vector<int> shell_of(k, -1);
@@ -125,6 +121,10 @@ TopoDS_Shape assemble(const std::vector<TopoDS_Face>& faces, const std::vector<S
   } else {
     // Faces that share an edge are in one shell; an edge of one face only
     // (not a seam it uses twice, not a pole's degenerate edge) is free.
+    TopoDS_Compound all;
+    builder.MakeCompound(all);
+    for (const auto& f : faces)
+      if (!f.IsNull()) builder.Add(all, f);
     TopTools_IndexedDataMapOfShapeListOfShape by_edge;
     TopExp::MapShapesAndUniqueAncestors(all, TopAbs_EDGE, TopAbs_FACE, by_edge);
     std::vector<int> root(k);
@@ -211,14 +211,12 @@ std::string step_text(const Mesh& mesh, const std::vector<int>& triangle_labels,
 
   std::vector<TopoDS_Face> faces(k);
   SharedTopology shared;
-  {
-    std::vector<double> area(k, 0.0);
-    for (int r = 0; r < k; ++r)
-      for (int t : triangles[r]) area[r] += triangle_area(mesh, t);
-    if (options.trim_tolerance > 0 && options.trim_edge_fraction > 0)
-      shared.trim_tolerance = boundary_trim_tolerances(mesh, boundaries, area, options.trim_tolerance * diag,
-                                                       options.trim_edge_fraction);
-  }
+  std::vector<double> area(k, 0.0);
+  for (int r = 0; r < k; ++r)
+    for (int t : triangles[r]) area[r] += triangle_area(mesh, t);
+  if (options.trim_tolerance > 0 && options.trim_edge_fraction > 0)
+    shared.trim_tolerance =
+        boundary_trim_tolerances(mesh, boundaries, area, options.trim_tolerance * diag, options.trim_edge_fraction);
   std::vector<StepFace> info(k);
   auto tell = [&](double fraction) {
     if (options.progress) options.progress(fraction);
@@ -228,9 +226,9 @@ std::string step_text(const Mesh& mesh, const std::vector<int>& triangle_labels,
     StepFace& f = info[r];
     f.region = r;
     f.type = std::string(type_name(regions[r].proxy));
+    f.region_area = area[r];
     std::vector<int> vertices;
     for (int t : triangles[r]) {
-      f.region_area += triangle_area(mesh, t);
       for (int v : mesh.triangles[t]) vertices.push_back(v);
     }
     std::sort(vertices.begin(), vertices.end());
