@@ -44,8 +44,9 @@ Options with_stage_progress(const Options& options, PipelineProgress& progress) 
   return run_options;
 }
 
-PhaseRun converge_and_teleport(HybridVsa& vsa, const Options& options, const Convergence& rules, int attempts,
+PhaseRun converge_and_teleport(HybridVsa& vsa, const Options& options, bool hybrid, int attempts,
                                PipelineProgress& progress) {
+  const Convergence& rules = hybrid ? options.hybrid : options.planar;
   using Clock = std::chrono::steady_clock;
   const auto a = Clock::now();
   PhaseRun run;
@@ -75,6 +76,9 @@ PhaseRun converge_and_teleport(HybridVsa& vsa, const Options& options, const Con
     kept += ok;
     failures = ok ? 0 : failures + 1;
   }
+  // Beyond the planar phase teleports are judged by local re-convergences:
+  // the whole partition settles once more after them.
+  if (kept > 0 && hybrid) run.converged = vsa.run_to_convergence(rules.max_iterations);
   run.kept = kept;
   run.lloyd_seconds = seconds(a, b);
   run.teleport_seconds = seconds(b, Clock::now());
@@ -90,9 +94,9 @@ Result run_pipeline(HybridVsa& vsa, const Options& options, PipelineProgress& pr
   double lloyd = 0, teleport = 0;
   bool converged = false;
   const int attempts = options.max_teleports.value_or(options.proxies);
-  auto run_phase = [&](const char* name, const Convergence& rules) {
+  auto run_phase = [&](const char* name, bool hybrid) {
     const int it0 = vsa.iterations();
-    const PhaseRun run = converge_and_teleport(vsa, options, rules, attempts, progress);
+    const PhaseRun run = converge_and_teleport(vsa, options, hybrid, attempts, progress);
     converged = run.converged;
     lloyd += run.lloyd_seconds;
     teleport += run.teleport_seconds;
@@ -117,7 +121,7 @@ Result run_pipeline(HybridVsa& vsa, const Options& options, PipelineProgress& pr
     if (!allowed) continue;
     progress.stage = name;
     if (phase > 0) vsa.set_phase(phase);
-    run_phase(name.c_str(), phase == 0 ? options.planar : options.hybrid);
+    run_phase(name.c_str(), phase > 0);
   }
   const auto t3 = Clock::now();
   std::vector<PhaseReport> phases = std::move(r.phases);

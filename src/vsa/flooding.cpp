@@ -9,7 +9,7 @@
 
 namespace hvsa::detail {
 
-void choose_seeds(VsaState& s, const std::vector<int>& forced) {
+void choose_seeds(VsaState& s, const std::vector<int>& forced, const std::vector<char>& active) {
   const int k = s.num_proxies(), nf = s.num_faces();
   s.seeds.assign(k, -1);
   std::vector<char> claimed(nf, 0);
@@ -19,6 +19,7 @@ void choose_seeds(VsaState& s, const std::vector<int>& forced) {
   std::vector<char> taken(s.num_polygons, 0);
   std::vector<int> again;
   auto is_forced = [&](int i) { return i < static_cast<int>(forced.size()) && forced[i] >= 0; };
+  auto on = [&](int i) { return active.empty() || (i >= 0 && i < static_cast<int>(active.size()) && active[i]); };
   for (int i = 0; i < k; ++i)
     if (is_forced(i)) {
       if (taken[s.polygon[forced[i]]]) {
@@ -49,10 +50,11 @@ void choose_seeds(VsaState& s, const std::vector<int>& forced) {
   };
   for (int f = 0; f < nf; ++f) {
     const int i = s.label[f];
-    if (i < 0 || i >= k || claimed[f] || is_forced(i)) continue;
+    if (i < 0 || i >= k || claimed[f] || is_forced(i) || !on(i)) continue;
     consider(f, i);
   }
   for (int i = 0; i < k; ++i) {
+    if (!on(i)) continue;
     if (is_forced(i) || s.seeds[i] < 0) {
       if (!is_forced(i)) again.push_back(i);  // a region without faces
       continue;
@@ -72,7 +74,7 @@ void choose_seeds(VsaState& s, const std::vector<int>& forced) {
       if (s.label[f] == i && !taken[s.polygon[f]]) consider(f, i);
     if (s.seeds[i] < 0)
       for (int f = 0; f < nf; ++f)
-        if (!taken[s.polygon[f]]) consider(f, i);
+        if (!taken[s.polygon[f]] && on(s.label[f])) consider(f, i);
     if (s.seeds[i] >= 0) taken[s.polygon[s.seeds[i]]] = 1;
   }
 }

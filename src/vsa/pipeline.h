@@ -27,8 +27,9 @@ struct PhaseRun {
 
 /// Converges by the current phase's rules, then teleports (batches first
 /// when options.teleport_batch > 0) until three attempts in a row fail or
-/// `attempts` are made.
-PhaseRun converge_and_teleport(HybridVsa& vsa, const Options& options, const Convergence& rules, int attempts,
+/// `attempts` are made; `hybrid`: beyond the planar phase, where teleports
+/// are judged locally and the partition converges once more after them.
+PhaseRun converge_and_teleport(HybridVsa& vsa, const Options& options, bool hybrid, int attempts,
                                PipelineProgress& progress);
 
 /// Seeds `vsa` (built from with_stage_progress(options, progress)) and runs

@@ -57,6 +57,12 @@ void accumulate_moments(VsaState& s) {
   for (int f = 0; f < s.num_faces(); ++f) s.moments[s.label[f]].add_face(s.faces, f);
 }
 
+void faces_of_marked(const VsaState& s, const std::vector<char>& marked, std::vector<int>& faces) {
+  faces.clear();
+  for (int f = 0; f < s.num_faces(); ++f)
+    if (marked[s.label[f]]) faces.push_back(f);
+}
+
 void evaluate_energy(VsaState& s) {
   const int nf = s.num_faces();
   s.face_error_valid = true;

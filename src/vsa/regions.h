@@ -19,6 +19,9 @@ double fitted_energy(const VsaState& s, const PlaneMoments& m);
 /// faces of region i are faces[offsets[i] .. offsets[i+1]), ascending.
 void faces_by_region(const VsaState& s, std::vector<int>& offsets, std::vector<int>& faces);
 
+/// The faces, in order, of the regions that `marked` marks.
+void faces_of_marked(const VsaState& s, const std::vector<char>& marked, std::vector<int>& faces);
+
 /// Number of input polygons in each region.
 std::vector<int> polygons_per_region(const VsaState& s);
 

@@ -1,7 +1,7 @@
 // Teleportation (CSAD04 §3.5): proxies are taken from the cheapest merges of
 // two adjacent regions and re-seeded at the worst faces of the worst
 // regions; the moves are kept only when the energy falls after a
-// re-convergence that judges them together. Beyond the planar phase a freed
+// re-convergence of the regions around them that judges them together. Beyond the planar phase a freed
 // proxy starts from a split of the worst region (split_for_freed), the
 // classic plane start being the fallback, and the worst region may be
 // re-split with a neighbour (docs/algorithm.md, "Teleportation").
@@ -202,10 +202,24 @@ bool split_for_freed(VsaState& s, int freed, int worst_face) {
   return true;
 }
 
+/// The regions a teleport's judge re-converges (Engine::local): those of
+/// the moves (the pair merged, the region of the worst face) and every
+/// region next to one of them, in the partition before the moves.
+std::vector<char> neighbourhood(const VsaState& s, const std::vector<Move>& moves) {
+  std::vector<char> core(s.num_proxies(), 0);
+  for (const Move& m : moves) core[m.keep] = core[m.freed] = core[s.label[m.worst_face]] = 1;
+  std::vector<char> near = core;
+  for (int f = 0; f < s.num_faces(); ++f)
+    if (core[s.label[f]])
+      for (int g : s.adjacency.of(f)) near[s.label[g]] = 1;
+  return near;
+}
+
 /// Merges, re-seeds each freed proxy (as the plane of its worst face, or
 /// with `split` from a split of the worst face's region), and runs one Lloyd
-/// iteration from there. Returns whether a split was used.
-bool apply_moves(VsaState& s, const std::vector<Move>& moves, bool split) {
+/// iteration from there, over the regions `local` marks. Returns whether a
+/// split was used.
+bool apply_moves(VsaState& s, const std::vector<Move>& moves, bool split, const std::vector<char>& local) {
   const int k = s.num_proxies();
   std::vector<int> into(k);
   for (int i = 0; i < k; ++i) into[i] = i;
@@ -223,8 +237,10 @@ bool apply_moves(VsaState& s, const std::vector<Move>& moves, bool split) {
     forced[m.freed] = m.worst_face;
     s.proxies[m.freed] = {plane_through_face(s.faces, m.worst_face), false};
   }
-  choose_seeds(s, forced);
-  flood(s);
+  choose_seeds(s, forced, local);
+  std::vector<int> faces;
+  faces_of_marked(s, local, faces);
+  flood_within(s, faces);
   fit_proxies(s);
   evaluate_energy(s);
   ++s.iterations;
@@ -252,13 +268,20 @@ int teleport(Engine& e, int count) {
   // Beyond the planar phase the freed proxies start from splits first; when
   // that fails, from the planes of the worst faces (CSAD04's start), which
   // wins on other parts (a plane through a fillet's worst face on
-  // anchor_dense).
+  // anchor_dense). Beyond the planar phase each start is judged by a local
+  // re-convergence, from the regions around the moves as far as their
+  // change spreads (Engine::judging; docs/algorithm.md, "Teleportation").
+  const std::vector<char> local =
+      e.hybrid() ? neighbourhood(s, moves) : std::vector<char>(s.num_proxies(), 1);
   for (bool split : {e.hybrid(), false}) {
     Engine::Snapshot before = e.snapshot();
-    const bool used_split = apply_moves(s, moves, split);
-    const int iterations = used_split ? std::max(1, e.convergence().teleport_iterations / 2)
-                                      : e.convergence().teleport_iterations;
-    if (e.converge_below(iterations, before.energy * (1.0 - 1e-12))) {
+    const bool used_split = apply_moves(s, moves, split, local);
+    const int iterations = e.convergence().teleport_iterations;
+    e.local = local;
+    e.judging = e.hybrid();
+    const bool lower = e.converge_below(iterations, before.energy * (1.0 - 1e-12));
+    e.judging = false;
+    if (lower) {
       e.teleports += static_cast<int>(moves.size());
       s.history.push_back(s.energy);
       e.rejected.clear();

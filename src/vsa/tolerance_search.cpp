@@ -122,7 +122,7 @@ class Search {
 
   // Converges after a change, with teleports for the proxies moved.
   void settle(HybridVsa& vsa, int attempts) {
-    detail::converge_and_teleport(vsa, options_, hybrid_ ? options_.hybrid : options_.planar, attempts, progress_);
+    detail::converge_and_teleport(vsa, options_, hybrid_, attempts, progress_);
   }
 
   // Splits in two up to `count` regions of `from`, worst first (with
