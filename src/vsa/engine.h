@@ -48,15 +48,13 @@ struct Engine {
     s.fit_label = s.label;  // the snapshot's proxies were fitted to its labels
     s.face_error_valid = true;  // snapshots are taken right after an evaluation
   }
-  // A local re-convergence (the judge of a teleport): while `judging`, a
-  // step re-seeds and re-floods only the regions `local` marks, every other
-  // label and proxy staying as it is, and the next step those whose faces
-  // changed and their neighbours: a change spreads as far as it goes, and
-  // stops where the partition is stable (no region marked). A whole-mesh
-  // step costs k / |local| times as much.
+  // A local re-convergence (the judge of a teleport beyond the planar
+  // phase): while `judging`, a step re-seeds and re-floods only the regions
+  // `local` marks, every other label and proxy staying as it is. A
+  // whole-mesh step costs about k / |local| times as much.
   bool judging = false;
   std::vector<char> local;
-  std::vector<int> local_faces, local_before;
+  std::vector<int> local_faces;
   bool hybrid() const { return s.allowed.beyond_base(); }
   /// The convergence rules of the current phase.
   const Convergence& convergence() const { return hybrid() ? s.options.hybrid : s.options.planar; }

@@ -10,50 +10,14 @@
 
 namespace hvsa::detail {
 
-namespace {
-
-// A region that traded under this part of its area in a local step barely
-// moved its proxy: Lloyd's boundaries jitter by a few faces even when
-// settled, and re-flooding such regions would spread a teleport's judge over
-// the whole mesh. Against the whole-mesh judge on 24 bench cases (4 meshes,
-// both metrics, k = 27, 30, 33): every change marked, 0.95x the energy and
-// 0.99x the time; this, 0.93x and 0.88x.
-constexpr double kSettled = 0.02;
-
-// After a local step over `faces` (labelled `before` ahead of it): the
-// regions that traded more than kSettled of their area, and their
-// neighbours.
-std::vector<char> regions_to_reflood(const VsaState& s, const std::vector<int>& faces,
-                                     const std::vector<int>& before) {
-  const int k = s.num_proxies();
-  std::vector<double> moved(k, 0.0), area(k, 0.0);
-  for (std::size_t j = 0; j < faces.size(); ++j) {
-    const int f = faces[j], now = s.label[f], was = before[j];
-    area[now] += s.faces.area[f];
-    if (now != was) moved[now] += s.faces.area[f], moved[was] += s.faces.area[f];
-  }
-  std::vector<char> changed(k, 0);
-  for (int i = 0; i < k; ++i) changed[i] = moved[i] > kSettled * area[i];
-  std::vector<char> marked = changed;
-  for (int f : faces)
-    if (changed[s.label[f]])
-      for (int g : s.adjacency.of(f)) marked[s.label[g]] = 1;
-  return marked;
-}
-
-}  // namespace
-
 double Engine::step() {
   if (!judging) {
     choose_seeds(s, {});
     flood(s);
   } else {
     faces_of_marked(s, local, local_faces);
-    local_before.resize(local_faces.size());
-    for (std::size_t j = 0; j < local_faces.size(); ++j) local_before[j] = s.label[local_faces[j]];
     choose_seeds(s, {}, local);
     flood_within(s, local_faces);
-    local = regions_to_reflood(s, local_faces, local_before);
   }
   fit_proxies(s);
   evaluate_energy(s);
@@ -81,8 +45,6 @@ bool Engine::settle(int max_iterations, bool record, double to_beat) {
   double last_gain = 0;
   int misses = 0;
   for (int it = 0; it < max_iterations; ++it) {
-    // A local re-convergence with no region left to change has settled.
-    if (judging && std::find(local.begin(), local.end(), 1) == local.end()) break;
     step();
     if (s.energy < best.energy) {
       const double gain = best.energy - s.energy;

@@ -269,8 +269,8 @@ int teleport(Engine& e, int count) {
   // that fails, from the planes of the worst faces (CSAD04's start), which
   // wins on other parts (a plane through a fillet's worst face on
   // anchor_dense). Beyond the planar phase each start is judged by a local
-  // re-convergence, from the regions around the moves as far as their
-  // change spreads (Engine::judging; docs/algorithm.md, "Teleportation").
+  // re-convergence of the regions around the moves (Engine::judging;
+  // docs/algorithm.md, "Teleportation").
   const std::vector<char> local =
       e.hybrid() ? neighbourhood(s, moves) : std::vector<char>(s.num_proxies(), 1);
   for (bool split : {e.hybrid(), false}) {
