@@ -17,12 +17,11 @@
 // of the worst region after each kept teleport: fandisk 0.0006743 to
 // 0.0006731, shark 0.0869 to 0.0674 (its mean over the same 5 random
 // seedings 0.0763, it was 0.0797), cheese unchanged. Again when teleports
-// beyond the planar phase were judged by a local re-convergence
-// (Engine::judging, 0.75x the hybrid time of bench/hybrid_compare): fandisk
-// 0.0006745 (within 1.01x), shark 0.0674 to 0.0685 at the default seeding
+// beyond the planar phase were judged by a local re-convergence where the
+// regions around them hold at most half the area (Engine::judging): fandisk
+// 0.0006743 (within 1.01x), shark 0.0674 to 0.0684 at the default seeding
 // but its mean over 5 random seedings (--seeding random --seed 1..5) 0.0760
-// to 0.0755, cheese 1.088e-6 to 9.309e-7 with 5 of its spherical holes
-// spheres (3 before). Re-measure with
+// to 0.0754, cheese unchanged. Re-measure with
 //   build/release/tests/golden_test | grep golden:
 // which prints one "golden:" line per case; the values are pasted below.
 // Region counts are compared exactly (the engine is deterministic, also
@@ -80,8 +79,8 @@ TEST_P(GoldenSummary, TypesAndEnergy) {
 INSTANTIATE_TEST_SUITE_P(
     CgalMeshes, GoldenSummary,
     ::testing::Values(Golden{"fandisk.off", 24, Metric::L21, {10, 2, 10, 0, 0, 2}, 0.0006731247076},
-                      Golden{"mech-holes-shark.off", 30, Metric::L21, {1, 4, 23, 0, 0, 2}, 0.06846520864},
-                      Golden{"cheese.off", 30, Metric::L2, {20, 5, 5, 0, 0, 0}, 9.309461359e-07}),
+                      Golden{"mech-holes-shark.off", 30, Metric::L21, {1, 5, 24, 0, 0, 0}, 0.06840825618},
+                      Golden{"cheese.off", 30, Metric::L2, {25, 3, 2, 0, 0, 0}, 1.087739295e-06}),
     [](const auto& param_info) {
       std::string n = param_info.param.mesh;
       n = n.substr(0, n.find('.'));

@@ -76,9 +76,6 @@ PhaseRun converge_and_teleport(HybridVsa& vsa, const Options& options, bool hybr
     kept += ok;
     failures = ok ? 0 : failures + 1;
   }
-  // Beyond the planar phase teleports are judged by local re-convergences:
-  // the whole partition settles once more after them.
-  if (kept > 0 && hybrid) run.converged = vsa.run_to_convergence(rules.max_iterations);
   run.kept = kept;
   run.lloyd_seconds = seconds(a, b);
   run.teleport_seconds = seconds(b, Clock::now());

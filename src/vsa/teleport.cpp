@@ -215,6 +215,22 @@ std::vector<char> neighbourhood(const VsaState& s, const std::vector<Move>& move
   return near;
 }
 
+/// Beyond this share of the area, a teleport's neighbourhood is judged by a
+/// whole-mesh re-convergence: it would save little, and at small k a
+/// teleport may reshape the whole partition (the ABC nut at k = 10, 15
+/// patches: a local judge there gave 1.2-3.4x the energy).
+constexpr double kLocalShare = 0.5;
+
+/// The part of the surface's area in the regions `local` marks.
+double local_share(const VsaState& s, const std::vector<char>& local) {
+  double in = 0, all = 0;
+  for (int f = 0; f < s.num_faces(); ++f) {
+    all += s.faces.area[f];
+    if (local[s.label[f]]) in += s.faces.area[f];
+  }
+  return all > 0 ? in / all : 1.0;
+}
+
 /// Merges, re-seeds each freed proxy (as the plane of its worst face, or
 /// with `split` from a split of the worst face's region), and runs one Lloyd
 /// iteration from there, over the regions `local` marks. Returns whether a
@@ -271,14 +287,18 @@ int teleport(Engine& e, int count) {
   // anchor_dense). Beyond the planar phase each start is judged by a local
   // re-convergence of the regions around the moves (Engine::judging;
   // docs/algorithm.md, "Teleportation").
-  const std::vector<char> local =
-      e.hybrid() ? neighbourhood(s, moves) : std::vector<char>(s.num_proxies(), 1);
+  std::vector<char> local = e.hybrid() ? neighbourhood(s, moves) : std::vector<char>(s.num_proxies(), 1);
+  const bool judge_locally = e.hybrid() && local_share(s, local) <= kLocalShare;
+  if (!judge_locally) local.assign(s.num_proxies(), 1);
   for (bool split : {e.hybrid(), false}) {
     Engine::Snapshot before = e.snapshot();
     const bool used_split = apply_moves(s, moves, split, local);
-    const int iterations = e.convergence().teleport_iterations;
+    // A whole-mesh judge of a split start stops after half the iterations
+    // (its cost); a local one is cheap.
+    const int iterations = used_split && !judge_locally ? std::max(1, e.convergence().teleport_iterations / 2)
+                                                         : e.convergence().teleport_iterations;
     e.local = local;
-    e.judging = e.hybrid();
+    e.judging = judge_locally;
     const bool lower = e.converge_below(iterations, before.energy * (1.0 - 1e-12));
     e.judging = false;
     if (lower) {
