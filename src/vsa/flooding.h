@@ -11,7 +11,7 @@ namespace hvsa::detail {
 /// Seed face of each region: its face of smallest error density against its
 /// proxy; `forced` entries >= 0 fix the seed of a proxy (new proxies).
 /// A non-empty `active` seeds only the regions it marks, from their own
-/// faces (a local re-convergence, see Engine::local); the others get -1.
+/// faces (a local re-convergence, see Engine::judging); the others get -1.
 void choose_seeds(VsaState& s, const std::vector<int>& forced, const std::vector<char>& active = {});
 
 /// CSAD04 flooding from s.seeds with a single priority queue; fills s.label.

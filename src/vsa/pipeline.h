@@ -27,8 +27,8 @@ struct PhaseRun {
 
 /// Converges by the current phase's rules, then teleports (batches first
 /// when options.teleport_batch > 0) until three attempts in a row fail or
-/// `attempts` are made; `hybrid`: beyond the planar phase, where teleports
-/// are judged locally and the partition converges once more after them.
+/// `attempts` are made; `hybrid`: a phase beyond the planar one (its
+/// convergence rules).
 PhaseRun converge_and_teleport(HybridVsa& vsa, const Options& options, bool hybrid, int attempts,
                                PipelineProgress& progress);
 

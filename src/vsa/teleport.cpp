@@ -1,10 +1,11 @@
 // Teleportation (CSAD04 §3.5): proxies are taken from the cheapest merges of
 // two adjacent regions and re-seeded at the worst faces of the worst
 // regions; the moves are kept only when the energy falls after a
-// re-convergence of the regions around them that judges them together. Beyond the planar phase a freed
-// proxy starts from a split of the worst region (split_for_freed), the
-// classic plane start being the fallback, and the worst region may be
-// re-split with a neighbour (docs/algorithm.md, "Teleportation").
+// re-convergence that judges them together (beyond the planar phase, of the
+// regions around them). Beyond the planar phase a freed proxy starts from a
+// split of the worst region (split_for_freed), the classic plane start being
+// the fallback, and the worst region may be re-split with a neighbour
+// (docs/algorithm.md, "Teleportation").
 #include <algorithm>
 #include <cmath>
 
@@ -202,7 +203,7 @@ bool split_for_freed(VsaState& s, int freed, int worst_face) {
   return true;
 }
 
-/// The regions a teleport's judge re-converges (Engine::local): those of
+/// The regions a teleport's judge re-converges (Engine::judging): those of
 /// the moves (the pair merged, the region of the worst face) and every
 /// region next to one of them, in the partition before the moves.
 std::vector<char> neighbourhood(const VsaState& s, const std::vector<Move>& moves) {
@@ -253,10 +254,15 @@ bool apply_moves(VsaState& s, const std::vector<Move>& moves, bool split, const 
     forced[m.freed] = m.worst_face;
     s.proxies[m.freed] = {plane_through_face(s.faces, m.worst_face), false};
   }
-  choose_seeds(s, forced, local);
-  std::vector<int> faces;
-  faces_of_marked(s, local, faces);
-  flood_within(s, faces);
+  if (std::find(local.begin(), local.end(), 0) == local.end()) {  // the whole mesh
+    choose_seeds(s, forced);
+    flood(s);
+  } else {
+    choose_seeds(s, forced, local);
+    std::vector<int> faces;
+    faces_of_marked(s, local, faces);
+    flood_within(s, faces);
+  }
   fit_proxies(s);
   evaluate_energy(s);
   ++s.iterations;
