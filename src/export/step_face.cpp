@@ -50,10 +50,11 @@ class FaceBuilder {
     return v;
   }
 
-  // A degree-1 edge through the chain's points, its pcurve through their
-  // parameters, both parametrised by chord length; the region across adds
-  // its own pcurve to the same edge, used reversed.
-  TopoDS_Edge chain_edge(UvChain c) {
+  // Degree-1 edges through the chain's points, their pcurves through their
+  // parameters, parametrised by chord length along the chain; the region
+  // across adds its own pcurves to the same edges, used reversed. In the
+  // chain's order.
+  std::vector<TopoDS_Edge> chain_edges(UvChain c) {
     std::vector<int> reversed_ids(c.ids.rbegin(), c.ids.rend());
     const bool reversed = reversed_ids < c.ids;
     if (reversed) {
@@ -75,7 +76,7 @@ class FaceBuilder {
     }
     if (p.size() < 2) throw Standard_Failure("a boundary chain of zero length");
     auto it = shared_.edges.find(c.ids);
-    TopoDS_Edge e;
+    std::vector<TopoDS_Edge> out;
     if (it == shared_.edges.end()) {
       double tolerance = trim_tolerance_;
       if (adaptive_ && !shared_.trim_tolerance.empty()) {
@@ -85,19 +86,47 @@ class FaceBuilder {
       }
       const std::vector<int> kept = kept_points(p, c.ids.front() == c.ids.back(), tolerance);
       keep(kept, p, q, t);
-      e = edge(p, q, {}, t, vertex(c.ids.front()), vertex(c.ids.back()));
-      shared_.edges[c.ids] = {e, t, kept, BRep_Tool::Tolerance(e)};
+      SharedTopology::Edge se;
+      const std::vector<int> cuts = piece_cuts(static_cast<int>(p.size()));
+      TopoDS_Vertex v0 = vertex(c.ids.front());
+      for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
+        TopoDS_Vertex v1;
+        if (i + 2 == cuts.size()) {
+          v1 = vertex(c.ids.back());
+        } else {
+          builder_.MakeVertex(v1, p[cuts[i + 1]], floor_);
+        }
+        const int a = cuts[i], b = cuts[i + 1] + 1;
+        const TopoDS_Edge e = edge({p.begin() + a, p.begin() + b}, {q.begin() + a, q.begin() + b}, {},
+                                   {t.begin() + a, t.begin() + b}, v0, v1);
+        se.pieces.push_back(e);
+        se.tolerance.push_back(BRep_Tool::Tolerance(e));
+        v0 = v1;
+      }
+      se.knots = t;
+      se.kept = kept;
+      out = se.pieces;
+      shared_.edges[c.ids] = std::move(se);
       shared_.made.push_back(c.ids);
     } else {
       SharedTopology::Edge& se = it->second;
       if (se.kept.empty() || se.kept.back() + 1 != static_cast<int>(p.size()))
         throw Standard_Failure("a shared chain differs from its neighbour's");
       keep(se.kept, p, q, t);
-      e = se.edge;
-      add_pcurve(e, p, q, se.knots, se.tolerance);
-      shared_.touched.push_back(e);
+      const std::vector<int> cuts = piece_cuts(static_cast<int>(p.size()));
+      for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
+        const int a = cuts[i], b = cuts[i + 1] + 1;
+        add_pcurve(se.pieces[i], {p.begin() + a, p.begin() + b}, {q.begin() + a, q.begin() + b},
+                   {se.knots.begin() + a, se.knots.begin() + b}, se.tolerance[i]);
+        shared_.touched.push_back(se.pieces[i]);
+      }
+      out = se.pieces;
     }
-    return reversed ? TopoDS::Edge(e.Reversed()) : e;
+    if (reversed) {
+      std::reverse(out.begin(), out.end());
+      for (auto& e : out) e = TopoDS::Edge(e.Reversed());
+    }
+    return out;
   }
 
   // The seam edge from vertex a to b of a band: a straight pcurve (ua, va) ->
@@ -159,12 +188,6 @@ class FaceBuilder {
       for (const auto& e : edges) builder_.Add(w, e);
       w.Closed(Standard_True);
       builder_.Add(f, w);
-    }
-    // Vertices as tolerant as their edges.
-    for (auto& [id, v] : shared_.vertices) {
-      auto it = shared_.vertex_tolerance.find(id);
-      if (it != shared_.vertex_tolerance.end() && it->second > BRep_Tool::Tolerance(v))
-        builder_.UpdateVertex(v, it->second);
     }
     return f;
   }
@@ -245,14 +268,23 @@ class FaceBuilder {
     return dev;
   }
 
+  // Its vertices as tolerant as the edge.
   void note_tolerance(const TopoDS_Edge& e, double tol) {
-    for (TopExp_Explorer x(e, TopAbs_VERTEX); x.More(); x.Next())
-      for (auto& [id, v] : shared_.vertices)
-        if (v.IsSame(x.Current())) {
-          double& vt = shared_.vertex_tolerance[id];
-          vt = std::max(vt, tol * 1.01);
-        }
+    for (TopExp_Explorer x(e, TopAbs_VERTEX); x.More(); x.Next()) {
+      const TopoDS_Vertex& v = TopoDS::Vertex(x.Current());
+      if (tol * 1.01 > BRep_Tool::Tolerance(v)) builder_.UpdateVertex(v, tol * 1.01);
+    }
     max_tol_ = std::max(max_tol_, tol);
+  }
+
+  // Where a chain of n kept points is cut into edges: indices 0 .. n - 1,
+  // the pieces as even as they can be, each at most kSpansPerEdge spans.
+  static std::vector<int> piece_cuts(int n) {
+    const int spans = n - 1;
+    const int pieces = (spans + SharedTopology::kSpansPerEdge - 1) / SharedTopology::kSpansPerEdge;
+    std::vector<int> cuts;
+    for (int i = 0; i <= pieces; ++i) cuts.push_back(static_cast<int>(static_cast<long>(spans) * i / pieces));
+    return cuts;
   }
 
   const Mesh& mesh_;
@@ -287,7 +319,8 @@ RegionFace trimmed_face(const Mesh& mesh, const FramedSurface& s, const RegionBo
   }
   std::vector<std::vector<TopoDS_Edge>> wires;
   auto add_loop = [&](const UvLoop& l, std::vector<TopoDS_Edge>& edges) {
-    for (const auto& c : l.chains) edges.push_back(fb.chain_edge(c));
+    for (const auto& c : l.chains)
+      for (const TopoDS_Edge& e : fb.chain_edges(c)) edges.push_back(e);
   };
   if (plus.empty() && minus.empty()) {
     // Outer loop anticlockwise, holes clockwise.

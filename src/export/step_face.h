@@ -19,15 +19,19 @@ namespace hvsa::step_export {
 /// The edges and vertices of all faces: a chain two regions share is one
 /// edge with a pcurve on each face's surface, so the faces meet exactly.
 struct SharedTopology {
+  /// A chain's edges: its kept points cut into pieces of at most
+  /// kSpansPerEdge spans each (OpenCASCADE's wire check intersects a
+  /// polyline pcurve span by span with every span of itself and of each
+  /// overlapping edge: quadratic in a long edge's points).
   struct Edge {
-    TopoDS_Edge edge;
-    std::vector<double> knots;  ///< chord length at each point kept
-    std::vector<int> kept;      ///< the chain's points kept (indices after dropping repeats)
-    double tolerance = 0;
+    std::vector<TopoDS_Edge> pieces;
+    std::vector<double> tolerance;  ///< per piece
+    std::vector<double> knots;      ///< chord length at each point kept
+    std::vector<int> kept;          ///< the chain's points kept (indices after dropping repeats)
   };
+  static constexpr int kSpansPerEdge = 16;
   std::map<std::vector<int>, Edge> edges;  ///< by the chain's vertices, smaller direction first
   std::map<int, TopoDS_Vertex> vertices;   ///< by mesh vertex id
-  std::map<int, double> vertex_tolerance;
   /// Per mesh vertex, the trim tolerance of the chains through it
   /// (boundary_trim_tolerances); empty: the face's trim_tolerance everywhere.
   std::vector<double> trim_tolerance;
