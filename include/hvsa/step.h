@@ -60,7 +60,7 @@ struct StepReport {
   /// One per region, in the order the faces appear in the file.
   std::vector<StepFace> faces;
   std::size_t trimmed = 0;      ///< faces trimmed by their region's boundary
-  std::size_t free_edges = 0;   ///< edges of one face only, after sewing (a boundary chain is cut into edges of at most 16 segments)
+  std::size_t free_edges = 0;   ///< edges of one face only, after sewing (a boundary chain is cut into edges of at most 8 segments)
   std::size_t shells = 0;
   bool valid = false;           ///< BRepCheck_Analyzer accepts the shape
   double diagonal = 0;          ///< of the mesh's bounding box

@@ -29,7 +29,7 @@ struct SharedTopology {
     std::vector<double> knots;      ///< chord length at each point kept
     std::vector<int> kept;          ///< the chain's points kept (indices after dropping repeats)
   };
-  static constexpr int kSpansPerEdge = 16;
+  static constexpr int kSpansPerEdge = 8;
   std::map<std::vector<int>, Edge> edges;  ///< by the chain's vertices, smaller direction first
   std::map<int, TopoDS_Vertex> vertices;   ///< by mesh vertex id
   /// Per mesh vertex, the trim tolerance of the chains through it
