@@ -4,7 +4,6 @@
 
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
-#include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Simple_cartesian.h>
 
 #include <cmath>
@@ -17,11 +16,7 @@ namespace hvsa::detail {
 class ClosestPoint {
  public:
   explicit ClosestPoint(const Surface& s) {
-    triangles_.reserve(s.faces.size());
-    auto point = [](const Eigen::Vector3d& p) { return Kernel::Point_3(p.x(), p.y(), p.z()); };
-    for (int f : s.faces)
-      triangles_.emplace_back(point(s.corner(f, 0)), point(s.corner(f, 1)), point(s.corner(f, 2)));
-    tree_.insert(triangles_.cbegin(), triangles_.cend());
+    tree_.insert(s.faces.cbegin(), s.faces.cend(), &s);
     // Both built now: queries from several threads then only read the tree.
     tree_.build();
     tree_.accelerate_distance_queries();
@@ -35,11 +30,27 @@ class ClosestPoint {
 
  private:
   using Kernel = CGAL::Simple_cartesian<double>;
-  using Triangle = Kernel::Triangle_3;
-  using Primitive = CGAL::AABB_triangle_primitive<Kernel, std::vector<Triangle>::const_iterator>;
-  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
+  static Kernel::Point_3 point(const Eigen::Vector3d& p) { return Kernel::Point_3(p.x(), p.y(), p.z()); }
 
-  std::vector<Triangle> triangles_;
+  // A face by its index; its triangle made from the surface's positions when
+  // the tree asks (a stored copy of every triangle was 72 bytes a face).
+  struct FacePrimitive {
+    using Id = int;
+    using Datum = Kernel::Triangle_3;
+    using Point = Kernel::Point_3;
+    using Shared_data = const Surface*;
+    FacePrimitive() = default;
+    FacePrimitive(std::vector<int>::const_iterator it, const Surface*) : face(*it) {}
+    static Shared_data construct_shared_data(const Surface* s) { return s; }
+    Id id() const { return face; }
+    Datum datum(Shared_data s) const {
+      return Datum(point(s->corner(face, 0)), point(s->corner(face, 1)), point(s->corner(face, 2)));
+    }
+    Point reference_point(Shared_data s) const { return point(s->corner(face, 0)); }
+    int face = 0;
+  };
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, FacePrimitive>>;
+
   Tree tree_;
 };
 
