@@ -56,10 +56,22 @@ std::string read_file(const std::string& path) {
   errno = 0;
   std::ifstream in(path, std::ios::in | std::ios::binary);
   if (!in.is_open()) cannot_open(errno ? std::strerror(errno) : "unknown error");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
+  // In one read of the file's size (a stream buffer grown by doubling copied
+  // a 70 MB file several times), then whatever follows if it grew meanwhile.
+  std::string content;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!ec && size > 0) {
+    content.resize(static_cast<std::size_t>(size));
+    in.read(content.data(), static_cast<std::streamsize>(size));
+    content.resize(static_cast<std::size_t>(in.gcount()));
+  }
+  if (!in.bad() && in.good()) {
+    std::ostringstream rest;
+    rest << in.rdbuf();
+    content += std::move(rest).str();
+  }
   if (in.bad()) fail(path, std::string("cannot read file (") + std::strerror(errno) + ")");
-  return std::move(buffer).str();
+  return content;
 }
 
 }  // namespace hvsa::io

@@ -4,6 +4,7 @@
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
 
+#include <cstdint>
 #include <algorithm>
 #include <iterator>
 #include <tuple>
@@ -52,7 +53,38 @@ void weld(Soup& soup) {
   if (repeated) PMP::merge_duplicate_points_in_polygon_soup(soup.points, soup.polygons);
 }
 
+namespace {
+
+// A polygon that repeats a vertex: CGAL's orientation leaves it out.
+bool repeats_a_vertex(const Polygon& polygon) {
+  if (polygon.size() == 3) return polygon[0] == polygon[1] || polygon[1] == polygon[2] || polygon[0] == polygon[2];
+  Polygon sorted = polygon;
+  std::sort(sorted.begin(), sorted.end());
+  return std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
+}
+
+// Every edge used once, or twice in opposite directions: no directed edge
+// used twice (a third use would repeat a direction). Then CGAL's
+// orientation would reverse nothing, and its copies of non-manifold
+// vertices are undone below anyway. The common case; sorted 64-bit keys
+// (the indices are below 2^31) where the tuples below took a second on a
+// million triangles.
+bool already_oriented(const Soup& soup) {
+  std::vector<std::uint64_t> directed;
+  directed.reserve(3 * soup.polygons.size());
+  for (const Polygon& polygon : soup.polygons) {
+    if (repeats_a_vertex(polygon)) continue;
+    for (std::size_t k = 0; k < polygon.size(); ++k)
+      directed.push_back(std::uint64_t(polygon[k]) << 32 | std::uint64_t(polygon[(k + 1) % polygon.size()]));
+  }
+  std::sort(directed.begin(), directed.end());
+  return std::adjacent_find(directed.begin(), directed.end()) == directed.end();
+}
+
+}  // namespace
+
 void orient(Soup& soup) {
+  if (already_oriented(soup)) return;
   std::vector<std::size_t> original;  // position in soup.polygons of each oriented polygon
   std::vector<Polygon> polygons;
   for (std::size_t f = 0; f < soup.polygons.size(); ++f) {
@@ -78,25 +110,6 @@ void orient(Soup& soup) {
     }
     std::sort(edges.begin(), edges.end());
   };
-  collect_edges();
-  // Already oriented (every edge used once, or twice in opposite
-  // directions): CGAL's orientation would reverse nothing, and its copies of
-  // non-manifold vertices are undone below anyway. The common case, and on a
-  // million triangles a fifth of the reading time.
-  bool oriented = true;
-  for (std::size_t i = 0; i < edges.size() && oriented;) {
-    std::size_t j = i;
-    while (j < edges.size() && std::get<0>(edges[j]) == std::get<0>(edges[i]) &&
-           std::get<1>(edges[j]) == std::get<1>(edges[i]))
-      ++j;
-    oriented = j - i == 1 || (j - i == 2 && std::get<3>(edges[i]) != std::get<3>(edges[i + 1]));
-    i = j;
-  }
-  if (oriented) {
-    for (std::size_t p = 0; p < polygons.size(); ++p) soup.polygons[original[p]] = std::move(polygons[p]);
-    return;
-  }
-
   const std::size_t vertex_count = soup.points.size();
   OrientationLog log;
   log.reversed.assign(polygons.size(), 0);
