@@ -4,8 +4,8 @@
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
 
-#include <cstdint>
 #include <algorithm>
+#include <cstdint>
 #include <iterator>
 #include <tuple>
 #include <utility>
@@ -88,9 +88,7 @@ void orient(Soup& soup) {
   std::vector<std::size_t> original;  // position in soup.polygons of each oriented polygon
   std::vector<Polygon> polygons;
   for (std::size_t f = 0; f < soup.polygons.size(); ++f) {
-    Polygon sorted = soup.polygons[f];
-    std::sort(sorted.begin(), sorted.end());
-    if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) continue;
+    if (repeats_a_vertex(soup.polygons[f])) continue;
     original.push_back(f);
     polygons.push_back(soup.polygons[f]);
   }

@@ -5,9 +5,6 @@
 #include <cmath>
 #include <utility>
 
-#include <Eigen/Geometry>
-
-#include "detail/bounding_box.h"
 #include "detail/splitmix.h"
 #include "hvsa/errors.h"
 
@@ -19,18 +16,10 @@ std::uint64_t mix(std::uint64_t a, std::uint64_t b) { return SplitMix(a ^ SplitM
 }  // namespace
 
 Surface::Surface(const Mesh& mesh) {
-  // As compute_face_data does.
-  data.origin = bounding_box(mesh.positions).centre();
-  data.positions.reserve(mesh.positions.size());
-  for (const auto& p : mesh.positions) data.positions.push_back(p - data.origin);
+  static_cast<CentredGeometry&>(data) = centred_geometry(mesh);
   data.triangles = mesh.triangles;
-  data.area.resize(mesh.triangles.size());
-  for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
-    const auto& t = mesh.triangles[f];
-    const Eigen::Vector3d& a = data.positions[t[0]];
-    data.area[f] = 0.5 * (data.positions[t[1]] - a).cross(data.positions[t[2]] - a).norm();
+  for (std::size_t f = 0; f < data.area.size(); ++f)
     if (data.area[f] > 0) faces.push_back(static_cast<int>(f));
-  }
   if (faces.empty()) throw InputError("mesh has no face of positive area");
 }
 

@@ -8,19 +8,17 @@
 #include <vector>
 
 #include "hvsa/mesh.h"
+#include "mesh/face_data.h"
 
 namespace hvsa::detail {
 
-/// One surface in a frame centred on its bounding box (as FaceData's, so
-/// that the areas match the engine's bit for bit), and its faces of positive
-/// area. Only what sampling and closest-point queries read: at 10^6 faces
-/// the full FaceData of two surfaces was 300 MB of the error measurement.
+/// One surface in the frame FaceData would give it (the same areas bit for
+/// bit), and its faces of positive area: only what sampling and
+/// closest-point queries read (at 10^6 faces the full FaceData of two
+/// surfaces was 300 MB of the error measurement).
 struct Surface {
-  struct Geometry {
-    Eigen::Vector3d origin = Eigen::Vector3d::Zero();  ///< world position of the local origin
-    std::vector<Eigen::Vector3d> positions;            ///< #V local vertex positions
-    std::vector<std::array<int, 3>> triangles;         ///< #F vertex indices
-    std::vector<double> area;                          ///< #F areas
+  struct Geometry : CentredGeometry {
+    std::vector<std::array<int, 3>> triangles;  ///< #F vertex indices
   } data;
   std::vector<int> faces;  ///< indices of the faces of positive area
 

@@ -28,6 +28,18 @@ struct FaceData {
 
 FaceData compute_face_data(const Mesh& mesh);
 
+/// What FaceData holds of the mesh's geometry alone: the frame's origin, the
+/// positions in it and the face areas, computed as compute_face_data does
+/// (the same areas bit for bit), without the per-face normals, barycentres
+/// and moments (100 bytes a face more).
+struct CentredGeometry {
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+  std::vector<Eigen::Vector3d> positions;  ///< #V local vertex positions
+  std::vector<double> area;                ///< #F areas
+};
+
+CentredGeometry centred_geometry(const Mesh& mesh);
+
 /// Exact second moment ∫_T x xᵀ dA of the triangle (a, b, c) about the origin,
 /// upper triangle (xx, xy, xz, yy, yz, zz).
 std::array<double, 6> triangle_second_moment(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
