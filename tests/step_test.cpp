@@ -589,6 +589,40 @@ TEST(Step, NoisyFineBoundariesKeepFewPointsWithinTheTrimTolerance) {
   EXPECT_LE(worst, StepOptions{}.trim_tolerance * (1 + 1e-6));
 }
 
+TEST(Step, LongBoundaryChainsAreCutIntoShortEdgesThatBothFacesShare) {
+  // The fine rounded box at trim tolerance 0 keeps every boundary vertex:
+  // chains of dozens of segments. Each is cut into edges of at most 8
+  // segments (OpenCASCADE's wire check is quadratic in an edge's points),
+  // and the two faces along a chain share those edges: one closed shell, no
+  // free edge, a valid shape. Each 3D curve then has at most 9 poles.
+  test::LabelledMesh box = test::rounded_box(2.0, 1.5, 1.0, 0.2, 70);
+  std::vector<Region> regions;
+  ground_truth(box, regions);
+  const fs::path path = temp_file("cut.step");
+  StepOptions opt;
+  opt.trim_tolerance = 0.0;
+  const StepReport report = write_step(box.mesh, box.patch, regions, path.string(), opt);
+  EXPECT_EQ(report.trimmed, regions.size());
+  EXPECT_EQ(report.free_edges, 0u);
+  EXPECT_EQ(report.shells, 1u);
+  EXPECT_TRUE(report.valid);
+  STEPControl_Reader reader;
+  ASSERT_EQ(reader.ReadFile(path.string().c_str()), IFSelect_RetDone);
+  reader.TransferRoots();
+  fs::remove(path);
+  int most = 0;
+  std::size_t edges = 0;
+  for (TopExp_Explorer x(reader.OneShape(), TopAbs_EDGE); x.More(); x.Next()) {
+    double t0, t1;
+    const Handle(Geom_Curve) c = BRep_Tool::Curve(TopoDS::Edge(x.Current()), t0, t1);
+    if (const auto bs = Handle(Geom_BSplineCurve)::DownCast(c)) most = std::max(most, bs->NbPoles()), ++edges;
+  }
+  std::printf("[ figures  ] %zu polyline edges, at most %d poles each\n", edges, most);
+  EXPECT_GT(edges, 0u);
+  EXPECT_LE(most, 9);
+  EXPECT_TRUE(BRepCheck_Analyzer(reader.OneShape()).IsValid());
+}
+
 TEST(Step, FandiskApproximation) {
   const std::string path = test::find_mesh("fandisk.off");
   ASSERT_FALSE(path.empty()) << "fandisk.off not found in " << test::mesh_search_path();
