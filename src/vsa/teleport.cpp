@@ -234,9 +234,11 @@ double local_share(const VsaState& s, const std::vector<char>& local) {
 
 /// Merges, re-seeds each freed proxy (as the plane of its worst face, or
 /// with `split` from a split of the worst face's region), and runs one Lloyd
-/// iteration from there, over the regions `local` marks. Returns whether a
-/// split was used.
-bool apply_moves(VsaState& s, const std::vector<Move>& moves, bool split, const std::vector<char>& local) {
+/// iteration from there: over the regions `local` marks when
+/// `judge_locally`, else over the whole mesh. Returns whether a split was
+/// used.
+bool apply_moves(VsaState& s, const std::vector<Move>& moves, bool split, bool judge_locally,
+                 const std::vector<char>& local) {
   const int k = s.num_proxies();
   std::vector<int> into(k);
   for (int i = 0; i < k; ++i) into[i] = i;
@@ -254,7 +256,7 @@ bool apply_moves(VsaState& s, const std::vector<Move>& moves, bool split, const 
     forced[m.freed] = m.worst_face;
     s.proxies[m.freed] = {plane_through_face(s.faces, m.worst_face), false};
   }
-  if (std::find(local.begin(), local.end(), 0) == local.end()) {  // the whole mesh
+  if (!judge_locally) {
     choose_seeds(s, forced);
     flood(s);
   } else {
@@ -293,12 +295,16 @@ int teleport(Engine& e, int count) {
   // anchor_dense). Beyond the planar phase each start is judged by a local
   // re-convergence of the regions around the moves (Engine::judging;
   // docs/algorithm.md, "Teleportation").
-  std::vector<char> local = e.hybrid() ? neighbourhood(s, moves) : std::vector<char>(s.num_proxies(), 1);
-  const bool judge_locally = e.hybrid() && local_share(s, local) <= kLocalShare;
+  std::vector<char> local;
+  bool judge_locally = false;
+  if (e.hybrid()) {
+    local = neighbourhood(s, moves);
+    judge_locally = local_share(s, local) <= kLocalShare;
+  }
   if (!judge_locally) local.assign(s.num_proxies(), 1);
   for (bool split : {e.hybrid(), false}) {
     Engine::Snapshot before = e.snapshot();
-    const bool used_split = apply_moves(s, moves, split, local);
+    const bool used_split = apply_moves(s, moves, split, judge_locally, local);
     // A whole-mesh judge of a split start stops after half the iterations
     // (its cost); a local one is cheap.
     const int iterations = used_split && !judge_locally ? std::max(1, e.convergence().teleport_iterations / 2)
