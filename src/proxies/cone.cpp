@@ -11,6 +11,11 @@
 namespace hvsa {
 namespace {
 
+// A cone has 6 degrees of freedom, and a fit of about as many faces is exact
+// on anything (a nearly flat cone of 6 faces on fandisk at k = 200, its apex
+// inside them): three faces per parameter.
+constexpr std::size_t kMinFaces = 3 * 6;
+
 bool admissible(const Cone& c, const Eigen::Vector3d& centroid, double size, const FitOptions& o) {
   return c.apex.allFinite() && c.axis.allFinite() && std::isfinite(c.half_angle) &&
          c.half_angle >= kMinConeHalfAngle && c.half_angle <= kMaxConeHalfAngle &&
@@ -52,7 +57,7 @@ std::optional<Eigen::Vector3d> apex_from_planes(const detail::RegionSamples& s) 
 
 std::optional<Cone> fit_cone(const FaceData& d, std::span<const int> face_ids, const FitOptions& options) {
   const detail::RegionSamples s(d, face_ids);
-  if (s.size() < 6) return std::nullopt;
+  if (s.size() < kMinFaces) return std::nullopt;
   const double size = detail::rms_size(s.point, s.weight);
   if (!(size > 0)) return std::nullopt;
   const auto axis = axis_from_normals(s);

@@ -21,7 +21,7 @@ namespace hvsa {
 ///   oriented into the nappe that holds them;
 /// - then (options.refine) Levenberg–Marquardt on eq. (1), the exact
 ///   distance to the nappe (6 parameters: axis tilt, apex, angle).
-/// Empty when fewer than 6 faces have area; when the normals are nearly
+/// Empty when fewer than 18 faces have area (three per parameter); when the normals are nearly
 /// parallel (a plane) or nearly ⟂ one direction (mean (n·axis)² below half
 /// of sin² kMinConeHalfAngle: a cylinder); when the half-angle falls outside
 /// [kMinConeHalfAngle, kMaxConeHalfAngle]; when the apex is farther than

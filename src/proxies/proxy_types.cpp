@@ -76,7 +76,10 @@ constexpr ProxyTypeTraits torus{
     .refine = [](const FitInput& in, std::span<const int> faces, const Proxy& start,
                  const FitOptions& o) -> std::optional<Proxy> {
       return detail::refine_torus(in.faces, faces, std::get<Torus>(start), o);
-    }};
+    },
+    .grows_from = type_bit(ProxyType::Cylinder),
+    .grow = [](const FitInput& in, std::span<const int> faces, const Proxy& simpler,
+               const FitOptions& o) { return wrap(detail::torus_from_cylinder(in.faces, faces, std::get<Cylinder>(simpler), o)); }};
 
 // Levenberg–Marquardt steps of a blend refined from a blend already refined
 // to nearly the same faces (instead of FitOptions::blend_refine_iterations).

@@ -57,6 +57,16 @@ struct ProxyTypeTraits {
   /// fit_X(options with refine) == refine_X(fit_X(options without refine)).
   std::optional<Proxy> (*refine)(const FitInput& in, std::span<const int> faces, const Proxy& start,
                                  const FitOptions& options) = nullptr;
+  /// Bit t set: `grow` refines this type from a refined proxy of type t,
+  /// seen as this type's limit (a cylinder as a torus of infinite R).
+  std::uint32_t grows_from = 0;
+  /// The refinement of this type from `simpler` (of a type in grows_from);
+  /// empty when it stays the simpler type. fit_region tries it on a region
+  /// whose refined winner is of such a type: the unrefined fits are compared
+  /// first, and where this type's own unrefined fit is poor (a narrow band
+  /// of a big torus blurs its normal lines) it would never be refined.
+  std::optional<Proxy> (*grow)(const FitInput& in, std::span<const int> faces, const Proxy& simpler,
+                               const FitOptions& options) = nullptr;
 };
 
 constexpr int kProxyTypes = static_cast<int>(std::variant_size_v<Proxy>);

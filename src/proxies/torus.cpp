@@ -17,8 +17,10 @@ namespace {
 
 using Eigen::Vector3d;
 
-// A torus has 7 degrees of freedom.
-constexpr int kMinFaces = 7;
+// A torus has 7 degrees of freedom, and a fit of about as many faces is
+// exact on anything (a sliver of a dozen faces between two patches):
+// three faces per parameter.
+constexpr int kMinFaces = 3 * 7;
 
 using Samples = detail::RegionSamples;
 
@@ -99,51 +101,143 @@ std::optional<Torus> torus_about_axis(const Samples& s, const Line& axis, double
   return t;
 }
 
-// Levenberg–Marquardt on eq. (1) from a starting torus.
-Torus refine_torus(const Torus& t, const detail::L2Residuals& l2) {
-  const Vector3d a0 = t.axis, u = a0.unitOrthogonal(), v = a0.cross(u), c0 = t.center;
-  const double R0 = t.major_radius, r0 = t.minor_radius, L = R0 + r0;
+// A torus seen from its faces: a point p on the tube's centre circle near
+// them, the axis direction b, the unit n from p towards the centre (⟂ b),
+// the curvature κ = 1/R of the centre circle (the centre at p + n/κ; κ = 0: a
+// cylinder about the line through p along b × n) and the minor radius r.
+struct Band {
+  Vector3d p, b, n;
+  double kappa, r;
+};
+
+// The band of `t` nearest the points' weighted mean.
+Band band_of(const Torus& t, const Vector3d& mean) {
+  Vector3d radial = mean - t.center;
+  radial -= radial.dot(t.axis) * t.axis;
+  if (!(radial.norm() > 0)) radial = t.axis.unitOrthogonal();
+  const Vector3d n = -radial.normalized();
+  return {t.center - t.major_radius * n, t.axis, n, 1.0 / t.major_radius, t.minor_radius};
+}
+
+// A cylinder as the band of curvature 0 bending towards the points' mean.
+Band band_of(const Cylinder& c, const Vector3d& mean) {
+  Vector3d y = mean - c.point;
+  const Vector3d foot = c.point + y.dot(c.axis) * c.axis;
+  Vector3d radial = mean - foot;
+  if (!(radial.norm() > 0)) radial = c.axis.unitOrthogonal();
+  const Vector3d n = radial.normalized();
+  return {foot, c.axis.cross(n).normalized(), n, 0.0, c.radius};
+}
+
+Vector3d weighted_mean(const detail::L2Residuals& l2) {
+  Vector3d mean = Vector3d::Zero();
+  double wsum = 0;
+  for (std::size_t i = 0; i < l2.points.size(); ++i)
+    mean += l2.vertex_weight[i] * l2.points[i], wsum += l2.vertex_weight[i];
+  return wsum > 0 ? Vector3d(mean / wsum) : Vector3d::Zero();
+}
+
+// Levenberg–Marquardt on eq. (1) from a starting band; returns the refined
+// band, empty when no step is taken. About the band rather than the
+// centre and R: moving p moves the band, tilting b turns the torus about p,
+// and κ bends it. About the centre (far away on a narrow fillet of a big
+// torus) a tilt swings the band by R times the angle, R, the centre and the
+// tilt are nearly dependent, and the steps crawl along the valley: on
+// fandisk's top face (R = 2.6, r = 0.19, a twentieth of the turn), 30 steps
+// about the centre lowered the energy 1.6 times, about the band 14,000 times.
+std::optional<Band> refine_band(const Band& start, const detail::L2Residuals& l2) {
+  const Vector3d a0 = start.b, u = a0.unitOrthogonal(), v = a0.cross(u), n0 = start.n, p0 = start.p;
+  const double r0 = start.r, kappa0 = start.kappa, L = r0;
   using Vec = Eigen::Matrix<double, 7, 1>;
-  // x = (axis tilt along u, v; centre shift along u, v, a0 in units of L; log R/R0; log r/r0).
-  auto unpack = [&](const Vec& x) {
-    return Torus{c0 + L * (x(2) * u + x(3) * v + x(4) * a0), (a0 + x(0) * u + x(1) * v).normalized(),
-                 R0 * std::exp(x(5)), r0 * std::exp(x(6))};
+  struct Frame {
+    Vector3d b, n, p;
+    double blen, mlen, kappa, r;
+  };
+  // x = (axis tilt along u, v; spine point shift along u, v, a0 in units of L; κ change in units of 1/L; log r/r0).
+  auto frame = [&](const Vec& x) {
+    Frame f;
+    const Vector3d bb = a0 + x(0) * u + x(1) * v;
+    f.blen = bb.norm();
+    f.b = bb / f.blen;
+    const Vector3d m = n0 - n0.dot(f.b) * f.b;
+    f.mlen = m.norm();
+    f.n = m / f.mlen;
+    f.p = p0 + L * (x(2) * u + x(3) * v + x(4) * a0);
+    f.kappa = kappa0 + x(5) / L;
+    f.r = r0 * std::exp(x(6));
+    return f;
   };
   auto problem = [&](const Vec& x, Eigen::Matrix<double, 7, 7>* JtJ, Vec* Jtr) {
-    const Vector3d b = a0 + x(0) * u + x(1) * v;
-    const double blen = b.norm();
-    const Vector3d a = b / blen, c = c0 + L * (x(2) * u + x(3) * v + x(4) * a0);
-    const double R = R0 * std::exp(x(5)), r = r0 * std::exp(x(6));
-    const double au = a.dot(u), av = a.dot(v), aa0 = a.dot(a0);
+    const Frame f = frame(x);
+    if (!(f.mlen > 1e-6)) return std::numeric_limits<double>::infinity();
+    const double k = f.kappa;
+    // Tilt derivatives of b and n.
+    Vector3d db[2], dn[2];
+    for (int j = 0; j < 2; ++j) {
+      const Vector3d dir = j == 0 ? u : v;
+      db[j] = (dir - f.b.dot(dir) * f.b) / f.blen;
+      const Vector3d dm = -n0.dot(db[j]) * f.b - n0.dot(f.b) * db[j];
+      dn[j] = (dm - f.n.dot(dm) * f.n) / f.mlen;
+    }
     return l2.evaluate<7>(
-        [&](const Vector3d& p, Eigen::Matrix<double, 1, 7>* grad) {
-          const Vector3d y = p - c;
-          const double h = a.dot(y);
-          const Vector3d w = y - h * a;
-          const double rho = w.norm(), dr = rho - R, q = std::hypot(dr, h);
+        [&](const Vector3d& y, Eigen::Matrix<double, 1, 7>* grad) {
+          const Vector3d e = y - f.p;
+          const double beta = e.dot(f.b), nu = e.dot(f.n);
+          const double q2 = std::max(e.squaredNorm() - beta * beta, 0.0);
+          // ρ − R = (κq² − 2ν) / (1 + κρ), κρ = sqrt(κ²q² − 2κν + 1): no
+          // cancellation as κ → 0 (a cylinder about the line through p along b × n).
+          const double D2 = std::max(k * k * q2 - 2 * k * nu + 1, 0.0), D = std::sqrt(D2);
+          const double N = k * q2 - 2 * nu, den = 1 + D;
+          const double fm = N / den, Q = std::hypot(fm, beta);
           if (grad) {
-            if (q > 0) {
-              // d = q − r, q = |(ρ − R, h)|: ∂d/∂ρ = (ρ−R)/q, ∂d/∂h = h/q.
-              // Tilt: ∂a/∂x₀ = (I − aaᵀ)u/|b|, ∂h/∂a = y, ∂ρ/∂a = −h ŵ (ŵ ⟂ a).
-              // Shift: ∂h/∂c = −a, ∂ρ/∂c = −ŵ.
-              const double dq_rho = dr / q, dq_h = h / q;
-              const Vector3d wh = rho > 0 ? Vector3d(w / rho) : Vector3d::Zero();
-              const double wu = wh.dot(u), wv = wh.dot(v);
-              *grad << (dq_h * w.dot(u) - dq_rho * h * wu) / blen,
-                  (dq_h * w.dot(v) - dq_rho * h * wv) / blen, -L * (dq_rho * wu + dq_h * au),
-                  -L * (dq_rho * wv + dq_h * av), -L * (dq_rho * wh.dot(a0) + dq_h * aa0), -dq_rho * R, -r;
+            if (Q > 0 && D > 0) {
+              const double den2 = den * den;
+              const double df_dk = (q2 * den - N * (k * q2 - nu) / D) / den2;
+              const double df_dq2 = (k * den - N * k * k / (2 * D)) / den2;
+              const double df_dnu = (-2 * den + N * k / D) / den2;
+              const double dd_df = fm / Q, dd_dbeta = beta / Q;
+              // q² = |e|² − β²: ∂q² = 2e·∂e − 2β∂β.
+              auto total = [&](const Vector3d& de, double dbeta, double dnu) {
+                const double dq2 = 2 * e.dot(de) - 2 * beta * dbeta;
+                return dd_df * (df_dq2 * dq2 + df_dnu * dnu) + dd_dbeta * dbeta;
+              };
+              Eigen::Matrix<double, 1, 7>& g = *grad;
+              for (int j = 0; j < 2; ++j) g(j) = total(Vector3d::Zero(), e.dot(db[j]), e.dot(dn[j]));
+              const Vector3d dirs[3] = {u, v, a0};
+              for (int j = 0; j < 3; ++j) {
+                const Vector3d de = -L * dirs[j];
+                g(2 + j) = total(de, de.dot(f.b), de.dot(f.n));
+              }
+              g(5) = dd_df * df_dk / L;
+              g(6) = -f.r;
             } else {
-              *grad << 0, 0, 0, 0, 0, 0, -r;
+              grad->setZero();
+              (*grad)(6) = -f.r;
             }
           }
-          return q - r;
+          return Q - f.r;
         },
         JtJ, Jtr);
   };
   const Vec x = detail::levenberg_marquardt<7>(problem, Vec::Zero());
-  if (x.isZero(0)) return t;  // no step taken: the very start, bit for bit
-  const Torus refined = unpack(x);
-  return is_valid(refined) ? refined : t;
+  if (x.isZero(0)) return std::nullopt;
+  const Frame f = frame(x);
+  return Band{f.p, f.b, f.n, f.kappa, f.r};
+}
+
+// The torus of a band; empty when it is (numerically) a cylinder.
+std::optional<Torus> torus_of(const Band& band) {
+  if (!(std::abs(band.kappa) > 0)) return std::nullopt;
+  const Torus t{band.p + band.n / band.kappa, band.b, 1.0 / std::abs(band.kappa), band.r};
+  if (!is_valid(t)) return std::nullopt;
+  return t;
+}
+
+Torus refine_torus(const Torus& t, const detail::L2Residuals& l2) {
+  const auto refined = refine_band(band_of(t, weighted_mean(l2)), l2);
+  if (!refined) return t;  // no step taken: the very start, bit for bit
+  const auto out = torus_of(*refined);
+  return out ? *out : t;
 }
 
 }  // namespace
@@ -191,6 +285,22 @@ std::optional<Torus> refine_torus(const FaceData& d, std::span<const int> face_i
   const Torus refined = hvsa::refine_torus(start, l2);
   if (refined.major_radius > bound || refined.minor_radius > bound) return start;
   return refined;
+}
+
+std::optional<Torus> torus_from_cylinder(const FaceData& d, std::span<const int> face_ids, const Cylinder& start,
+                                         const FitOptions& options) {
+  const Samples s(d, face_ids);
+  if (s.size() < static_cast<std::size_t>(kMinFaces)) return std::nullopt;
+  Vector3d centroid;
+  const double bound = options.max_radius_ratio * region_size(s, centroid);
+  const L2Residuals l2(d, face_ids);
+  const auto refined = refine_band(band_of(start, weighted_mean(l2)), l2);
+  if (!refined) return std::nullopt;
+  const auto t = torus_of(*refined);
+  // A ring torus (R > r): a cylinder bent about an axis outside it.
+  if (!t || t->major_radius > bound || t->minor_radius > bound || !(t->major_radius > t->minor_radius))
+    return std::nullopt;
+  return t;
 }
 
 }  // namespace detail

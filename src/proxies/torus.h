@@ -23,7 +23,7 @@ namespace hvsa {
 ///    tube, any part of the turn) since the circle needs only an arc.
 /// 3. The candidate of least L2 energy; then (options.refine)
 ///    detail::refine_torus.
-/// Empty when fewer than 7 faces have area; when the normals are (nearly)
+/// Empty when fewer than 21 faces have area (three per parameter); when the normals are (nearly)
 /// parallel (a plane: second eigenvalue of Σ|T| nnᵀ ≤ 1e-8 × its trace);
 /// when the line fit is degenerate (non-finite); or when no candidate's
 /// meridian circle is admissible: unbounded (a cylinder: its (ρ, h) are on a
@@ -46,6 +46,16 @@ namespace detail {
 /// R or r exceeds options.max_radius_ratio × the region's RMS size.
 std::optional<Torus> refine_torus(const FaceData& d, std::span<const int> face_ids, const Torus& start,
                                   const FitOptions& options);
+
+/// Levenberg–Marquardt as refine_torus, from `start` seen as the torus of
+/// curvature 0 (R = ∞) whose centre lies towards the faces: a cylinder that
+/// is truly a narrow band of a big torus (fandisk's top face) bends into it,
+/// which a fit from the normal lines, blurred on such a band, misses. Empty
+/// when fewer than 21 faces have area, when no step is taken, or when the
+/// refined torus has no finite R (κ = 0) or R or r beyond
+/// options.max_radius_ratio × the region's RMS size (it is the cylinder).
+std::optional<Torus> torus_from_cylinder(const FaceData& d, std::span<const int> face_ids, const Cylinder& start,
+                                         const FitOptions& options);
 
 }  // namespace detail
 

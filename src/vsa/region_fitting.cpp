@@ -158,6 +158,15 @@ RegionFit fit_region(const VsaState& s, std::span<const int> faces, const PlaneM
         if (beats(s, c, best, moments.area)) best = std::move(c), costly_lost = false;
       }
     }
+    // A type that generalises the refined winner, grown from it.
+    const ProxyType simpler = type_of(best.proxy.shape);
+    for (const ProxyTypeTraits& t : proxy_types()) {
+      if (!t.grow || !s.allowed[t.type] || !(t.grows_from & type_bit(simpler))) continue;
+      if (auto shape = t.grow(in, faces, best.proxy.shape, s.options.fit)) {
+        RegionFit c = candidate(s, faces, std::move(*shape));
+        if (beats(s, c, best, moments.area)) best = std::move(c);
+      }
+    }
   }
   if (!std::isfinite(best.energy)) best.energy = energy_of(s, faces, best.proxy);
   best.proxy.costly_lost = costly_lost;
