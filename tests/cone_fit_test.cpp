@@ -166,8 +166,11 @@ TEST(ConeFit, PlanesAndCylindersAreNotCones) {
 }
 
 TEST(ConeFit, DegenerateInputGivesNothingOrAValidCone) {
-  // Fewer than six faces with area.
-  EXPECT_FALSE(cone_of(cone_patch({Vector3d::Zero(), Vector3d::UnitZ(), 0.5}, 1, 2, 1.0, 2, 1)));
+  // Fewer than 18 faces with area (three per parameter): an exact cone patch
+  // of 16 faces gives none, of 18 the cone.
+  const Cone exact{Vector3d::Zero(), Vector3d::UnitZ(), 0.5};
+  EXPECT_FALSE(cone_of(cone_patch(exact, 1, 2, 1.0, 8, 1)));
+  EXPECT_TRUE(cone_of(cone_patch(exact, 1, 2, 1.0, 9, 1)));
   // A sphere cap: any answer must be a valid cone, never NaN.
   if (const auto c = cone_of(test::sphere_cap(Vector3d(1, 2, 3), 2.0, 1.0, 8, 16))) {
     EXPECT_TRUE(is_valid(*c));

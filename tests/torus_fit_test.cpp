@@ -10,6 +10,7 @@
 
 #include "mesh/face_data.h"
 #include "proxies/metric.h"
+#include "proxies/cylinder.h"
 #include "proxies/torus.h"
 #include "support/shapes.h"
 
@@ -263,10 +264,53 @@ TEST(TorusFit, SphereCapGivesNoneOrAValidTorus) {
   }
 }
 
-TEST(TorusFit, FewerThanSevenFacesWithAreaGiveNone) {
-  Mesh m = torus_mesh(kTruth, 0, 0.6, 3, kFilletV0, kFilletV0 + 0.6, 1);  // 6 faces
-  ASSERT_EQ(m.num_faces(), 6u);
+TEST(TorusFit, FewerThan21FacesWithAreaGiveNone) {
+  // Three faces per parameter: 20 exact faces give none, 22 the torus.
+  Mesh m = torus_mesh(kTruth, 0, 0.6, 10, kFilletV0, kFilletV0 + 0.6, 1);
+  ASSERT_EQ(m.num_faces(), 20u);
   EXPECT_FALSE(torus_of(m));
-  m.triangles.push_back({0, 0, 1});  // a seventh face without area
+  m.triangles.push_back({0, 0, 1});  // a 21st face without area
   EXPECT_FALSE(torus_of(m));
+  EXPECT_TRUE(torus_of(torus_mesh(kTruth, 0, 0.6, 11, kFilletV0, kFilletV0 + 0.6, 1)));
+}
+
+// fandisk's top face: a twentieth of the turn of a torus with R/r = 13.7,
+// from the top of the tube to its outer equator, which a cylinder fits to
+// 1 % of r. About the centre and R the refinement crawled (R 2.42 -> 2.97
+// in 30 steps, the energy 1.6 times lower); about the band it converges.
+const Torus kBigTorus{Vector3d(0.4, -2.9, 0.3), kRotation * Vector3d::UnitX(), 2.6, 0.19};
+
+TEST(TorusFit, NarrowBandOfABigTorusExactRecoversTorus) {
+  const Mesh m = torus_mesh(kBigTorus, -0.05 * kPi, 0.05 * kPi, 40, 0, 0.5 * kPi, 20);
+  const auto t = torus_of(m);
+  ASSERT_TRUE(t);
+  expect_exact(*t, kBigTorus, bounding_box_diagonal(m), "big torus, narrow band");
+}
+
+TEST(TorusFit, NarrowBandOfABigTorusGrowsFromItsCylinder) {
+  const Mesh m = torus_mesh(kBigTorus, -0.05 * kPi, 0.05 * kPi, 40, 0, 0.5 * kPi, 20);
+  const FaceData d = compute_face_data(m);
+  const auto cylinder = fit_cylinder(d, all(m), {}, {});
+  ASSERT_TRUE(cylinder);
+  const double cylinder_energy = l2_energy(d, all(m), *cylinder);
+  auto t = detail::torus_from_cylinder(d, all(m), *cylinder, {});
+  ASSERT_TRUE(t);
+  const double torus_energy = l2_energy(d, all(m), *t);
+  std::printf("[big torus from its cylinder] L2 energy cylinder %.3e, torus %.3e\n", cylinder_energy, torus_energy);
+  t->center += d.origin;
+  expect_exact(*t, kBigTorus, bounding_box_diagonal(m), "big torus grown from its cylinder");
+}
+
+TEST(TorusFit, ACylinderDoesNotGrowIntoATorus) {
+  // An exact cylinder's best torus is the cylinder (curvature 0): none.
+  const Mesh m = test::transformed(test::cylinder_strip(1.5, 2.0, 4.0, 24, 10), kRotation, 1.0, Vector3d(1, 2, 3));
+  const FaceData d = compute_face_data(m);
+  const auto cylinder = fit_cylinder(d, all(m), {}, {});
+  ASSERT_TRUE(cylinder);
+  const auto t = detail::torus_from_cylinder(d, all(m), *cylinder, {});
+  if (t) {  // a torus of R beyond the bound is refused, so only a near-exact one may come back
+    const double diag = bounding_box_diagonal(m);
+    EXPECT_LE(l2_energy(d, all(m), *t), l2_energy(d, all(m), *cylinder) + 1e-20 * diag * diag);
+    EXPECT_GT(t->major_radius, 10 * t->minor_radius);
+  }
 }

@@ -146,23 +146,30 @@ Vector3d weighted_mean(const detail::L2Residuals& l2) {
 // fandisk's top face (R = 2.6, r = 0.19, a twentieth of the turn), 30 steps
 // about the centre lowered the energy 1.6 times, about the band 14,000 times.
 std::optional<Band> refine_band(const Band& start, const detail::L2Residuals& l2) {
-  const Vector3d a0 = start.b, u = a0.unitOrthogonal(), v = a0.cross(u), n0 = start.n, p0 = start.p;
+  // The start's frame: b0 (the axis), n0 (towards the centre), t0 = n0 × b0
+  // (the tube's tangent at p0).
+  const Vector3d b0 = start.b, n0 = start.n, t0 = n0.cross(b0), p0 = start.p;
   const double r0 = start.r, kappa0 = start.kappa, L = r0;
   using Vec = Eigen::Matrix<double, 7, 1>;
   struct Frame {
-    Vector3d b, n, p;
+    Vector3d b, n, p, ref;
     double blen, mlen, kappa, r;
   };
-  // x = (axis tilt along u, v; spine point shift along u, v, a0 in units of L; κ change in units of 1/L; log r/r0).
+  // x = (axis tilt along t0, n0; turn of n about the axis; shift of p along
+  // n0, b0 in units of L; κ change in units of 1/L; log r/r0). p does not
+  // slide along the tube: that would move the torus along t, which on a
+  // narrow band is nearly its turn about its own axis (a symmetry), and the
+  // steps would crawl along that valley.
   auto frame = [&](const Vec& x) {
     Frame f;
-    const Vector3d bb = a0 + x(0) * u + x(1) * v;
+    const Vector3d bb = b0 + x(0) * t0 + x(1) * n0;
     f.blen = bb.norm();
     f.b = bb / f.blen;
-    const Vector3d m = n0 - n0.dot(f.b) * f.b;
+    f.ref = n0 + x(2) * t0;
+    const Vector3d m = f.ref - f.ref.dot(f.b) * f.b;
     f.mlen = m.norm();
     f.n = m / f.mlen;
-    f.p = p0 + L * (x(2) * u + x(3) * v + x(4) * a0);
+    f.p = p0 + L * (x(3) * n0 + x(4) * b0);
     f.kappa = kappa0 + x(5) / L;
     f.r = r0 * std::exp(x(6));
     return f;
@@ -171,14 +178,16 @@ std::optional<Band> refine_band(const Band& start, const detail::L2Residuals& l2
     const Frame f = frame(x);
     if (!(f.mlen > 1e-6)) return std::numeric_limits<double>::infinity();
     const double k = f.kappa;
-    // Tilt derivatives of b and n.
-    Vector3d db[2], dn[2];
+    // Derivatives of b and n by the three frame parameters.
+    Vector3d db[3], dn[3];
+    auto dn_of = [&](const Vector3d& dm) { return Vector3d((dm - f.n.dot(dm) * f.n) / f.mlen); };
     for (int j = 0; j < 2; ++j) {
-      const Vector3d dir = j == 0 ? u : v;
+      const Vector3d dir = j == 0 ? t0 : n0;
       db[j] = (dir - f.b.dot(dir) * f.b) / f.blen;
-      const Vector3d dm = -n0.dot(db[j]) * f.b - n0.dot(f.b) * db[j];
-      dn[j] = (dm - f.n.dot(dm) * f.n) / f.mlen;
+      dn[j] = dn_of(-f.ref.dot(db[j]) * f.b - f.ref.dot(f.b) * db[j]);
     }
+    db[2] = Vector3d::Zero();
+    dn[2] = dn_of(t0 - t0.dot(f.b) * f.b);
     return l2.evaluate<7>(
         [&](const Vector3d& y, Eigen::Matrix<double, 1, 7>* grad) {
           const Vector3d e = y - f.p;
@@ -202,11 +211,11 @@ std::optional<Band> refine_band(const Band& start, const detail::L2Residuals& l2
                 return dd_df * (df_dq2 * dq2 + df_dnu * dnu) + dd_dbeta * dbeta;
               };
               Eigen::Matrix<double, 1, 7>& g = *grad;
-              for (int j = 0; j < 2; ++j) g(j) = total(Vector3d::Zero(), e.dot(db[j]), e.dot(dn[j]));
-              const Vector3d dirs[3] = {u, v, a0};
-              for (int j = 0; j < 3; ++j) {
-                const Vector3d de = -L * dirs[j];
-                g(2 + j) = total(de, de.dot(f.b), de.dot(f.n));
+              for (int j = 0; j < 3; ++j) g(j) = total(Vector3d::Zero(), e.dot(db[j]), e.dot(dn[j]));
+              const Vector3d shifts[2] = {n0, b0};
+              for (int j = 0; j < 2; ++j) {
+                const Vector3d de = -L * shifts[j];
+                g(3 + j) = total(de, de.dot(f.b), de.dot(f.n));
               }
               g(5) = dd_df * df_dk / L;
               g(6) = -f.r;
@@ -233,11 +242,31 @@ std::optional<Torus> torus_of(const Band& band) {
   return t;
 }
 
+// Two starts: the torus itself, and its band straightened (a cylinder along
+// the tube's tangent at p, bending towards the faces). From a torus fitted to
+// the normal lines of a narrow band the steps can crawl along the valley the
+// band leaves (a twentieth of the turn of R/r = 13.7: R still 7e-4 of the
+// diagonal off after 30 steps, 8e-5 after 300), where from the straightened
+// band they reach the exact torus; elsewhere the first start is usually the
+// better. The lower energy wins.
 Torus refine_torus(const Torus& t, const detail::L2Residuals& l2) {
-  const auto refined = refine_band(band_of(t, weighted_mean(l2)), l2);
-  if (!refined) return t;  // no step taken: the very start, bit for bit
-  const auto out = torus_of(*refined);
-  return out ? *out : t;
+  const Vector3d mean = weighted_mean(l2);
+  const Band start = band_of(t, mean);
+  std::optional<Torus> best;
+  double best_cost = std::numeric_limits<double>::infinity();
+  auto cost = [&](const Torus& x) {
+    return l2.evaluate<1>([&](const Vector3d& p, Eigen::Matrix<double, 1, 1>*) { return signed_distance(x, p); },
+                          nullptr, nullptr);
+  };
+  const Band straightened = band_of(Cylinder{start.p, start.n.cross(start.b), start.r}, mean);
+  for (const Band& from : {start, straightened})
+    if (const auto refined = refine_band(from, l2))
+      if (const auto candidate = torus_of(*refined)) {
+        const double c = cost(*candidate);
+        if (c < best_cost) best_cost = c, best = candidate;
+      }
+  // No step taken from either: the very start, bit for bit.
+  return best && best_cost <= cost(t) ? *best : t;
 }
 
 }  // namespace
