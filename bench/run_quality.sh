@@ -21,7 +21,7 @@ find_mesh() {
 run() {
   local mesh=$1 k=$2 prims=$3 out=$tmp/out
   rm -rf "$out"
-  "$hvsa" approximate "$mesh" -k "$k" --primitives "$prims" --faces 100 -q -o "$out"
+  "$hvsa" approximate "$mesh" -k "$k" --primitives "$prims" --faces 100 -q -o "$out" "${@:4}"
   /usr/bin/python3 - "$out/report.json" <<'PY'
 import json, sys
 r = json.load(open(sys.argv[1]))
@@ -47,6 +47,34 @@ body=$tmp/body.md
     p=$(run "$mesh" $((5 * $2)) plane)
     ratio=$(/usr/bin/python3 -c "import sys; d, a, p = (float(x.split('/')[0]) for x in sys.argv[1:]); print(f'{d / p:.2f}; {a / p:.2f}' if p > 1e-9 else 'planar 5k is exact')" "$d" "$a" "$p")
     echo "| $1 | $2 | $d | $a | $p | $ratio |"
+  done
+  echo
+  echo 'One partition is one sample of a local search: below, the same with `--seeding random --seed S` for S = 0 to 4, geometric mean of the RMS (and its range), against planar 5k at the default seeding.'
+  echo
+  echo "| mesh | k | hybrid k, default types | hybrid k, every type | planar 5k RMS | hybrid RMS / planar 5k RMS (default; every) |"
+  echo "|---|---:|---|---|---:|---|"
+  for spec in "fandisk.off 24" "rocker-arm.off 30" "mech-holes-shark.off 30"; do
+    set -- $spec
+    mesh=$(find_mesh "$1")
+    if [ -z "$mesh" ]; then echo "| $1 | $2 | missing | | | |"; continue; fi
+    echo "run_quality.sh: $1, 5 random seedings" >&2
+    d=""; a=""
+    for seed in 0 1 2 3 4; do
+      d="$d $(run "$mesh" "$2" plane,sphere,cylinder,blend --seeding random --seed $seed | cut -d/ -f1)"
+      a="$a $(run "$mesh" "$2" plane,sphere,cylinder,cone,torus,blend --seeding random --seed $seed | cut -d/ -f1)"
+    done
+    p=$(run "$mesh" $((5 * $2)) plane | cut -d/ -f1)
+    /usr/bin/python3 - "$1" "$2" "$p" "$d" "$a" <<'PY'
+import math, sys
+name, k, p = sys.argv[1], sys.argv[2], float(sys.argv[3])
+cols = []
+for xs in (sys.argv[4], sys.argv[5]):
+    v = [float(x) for x in xs.split()]
+    g = math.exp(sum(map(math.log, v)) / len(v))
+    cols.append((g, min(v), max(v)))
+cell = lambda c: f"{c[0]:.3g} ({c[1]:.3g}-{c[2]:.3g})"
+print(f"| {name} | {k} | {cell(cols[0])} | {cell(cols[1])} | {p:.3g} | {cols[0][0] / p:.2f}; {cols[1][0] / p:.2f} |")
+PY
   done
 } >"$body"
 . bench/replace_section.sh
