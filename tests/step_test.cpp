@@ -410,6 +410,41 @@ TEST(Step, ASeamPathRunsInsideTheRegionAroundWhatItMustAvoid) {
   EXPECT_TRUE(hvsa::step_export::inner_path(m, triangles, 0, 4, avoid).empty());
 }
 
+TEST(Step, ASeamThroughTheTrianglesCrossesAStripOneTriangleHigh) {
+  // A strip of 6 cells, one triangle high (bottom row ids 0..6, top 7..13):
+  // every vertex is on the boundary, so no path over inner vertices runs
+  // from 0 (bottom left) to 12 (top, fifth); one through the triangles does,
+  // meeting the boundary only at its ends.
+  hvsa::Mesh m;
+  for (int y = 0; y < 2; ++y)
+    for (int x = 0; x < 7; ++x) m.positions.emplace_back(x, y, 0);
+  std::vector<int> triangles;
+  for (int x = 0; x < 6; ++x) {
+    m.triangles.push_back({x, x + 1, x + 8});
+    m.triangles.push_back({x, x + 8, x + 7});
+  }
+  for (int t = 0; t < static_cast<int>(m.triangles.size()); ++t) triangles.push_back(t);
+  std::vector<char> avoid(m.positions.size(), 1);
+  EXPECT_TRUE(hvsa::step_export::inner_path(m, triangles, 0, 12, avoid).empty());
+  const std::vector<Eigen::Vector3d> path = hvsa::step_export::through_triangles(m, triangles, 0, 12);
+  ASSERT_GE(path.size(), 3u);
+  EXPECT_EQ(path.front(), m.positions[0]);
+  EXPECT_EQ(path.back(), m.positions[12]);
+  // Inside: every point between the ends strictly between the strip's rows
+  // (centroids at y = 1/3 or 2/3, midpoints of the diagonals at y = 1/2),
+  // and each segment inside one triangle: x moves by at most one cell.
+  for (std::size_t i = 1; i + 1 < path.size(); ++i) {
+    EXPECT_GT(path[i].y(), 0.2) << i;
+    EXPECT_LT(path[i].y(), 0.8) << i;
+  }
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) EXPECT_LE(std::abs(path[i + 1].x() - path[i].x()), 1.0) << i;
+  // Shortest by centroids: it runs along the strip, x never going back.
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) EXPECT_GE(path[i + 1].x(), path[i].x() - 1e-12) << i;
+  // Two cells apart, with no edge between them: no path.
+  std::vector<int> apart = {0, 1, 10, 11};  // cells 0 and 5
+  EXPECT_TRUE(hvsa::step_export::through_triangles(m, apart, 0, 13).empty());
+}
+
 TEST(Step, ALoopEnclosesWhatLiesInsideIt) {
   // An L-shaped loop in two chains: (0,0) (2,0) (2,1) | (1,1) (1,2) (0,2) (0,0).
   using hvsa::step_export::UvChain;

@@ -5,6 +5,7 @@
 #include <functional>
 #include <limits>
 #include <queue>
+#include <cstdint>
 #include <utility>
 
 #include "uv_loops.h"
@@ -55,16 +56,91 @@ std::vector<int> inner_path(const Mesh& mesh, std::span<const int> triangles, in
   return path;
 }
 
+std::vector<Eigen::Vector3d> through_triangles(const Mesh& mesh, std::span<const int> triangles, int a, int b) {
+  // Triangles that share an edge, by the region's sorted edge keys.
+  struct Side {
+    std::uint64_t key;
+    int triangle;
+  };
+  std::vector<Side> sides;
+  sides.reserve(3 * triangles.size());
+  for (std::size_t i = 0; i < triangles.size(); ++i)
+    for (int j = 0; j < 3; ++j) {
+      const auto& t = mesh.triangles[triangles[i]];
+      const auto [u, w] = std::minmax(t[j], t[(j + 1) % 3]);
+      sides.push_back({(static_cast<std::uint64_t>(u) << 32) | static_cast<std::uint32_t>(w), static_cast<int>(i)});
+    }
+  std::sort(sides.begin(), sides.end(), [](const Side& x, const Side& y) {
+    return x.key != y.key ? x.key < y.key : x.triangle < y.triangle;
+  });
+  const std::size_t n = triangles.size();
+  std::vector<std::vector<std::pair<int, std::uint64_t>>> next(n);
+  for (std::size_t i = 0; i + 1 < sides.size(); ++i)
+    if (sides[i].key == sides[i + 1].key && (i + 2 >= sides.size() || sides[i + 2].key != sides[i].key)) {
+      next[sides[i].triangle].push_back({sides[i + 1].triangle, sides[i].key});
+      next[sides[i + 1].triangle].push_back({sides[i].triangle, sides[i].key});
+    }
+  auto centroid = [&](int i) {
+    const auto& t = mesh.triangles[triangles[i]];
+    return Eigen::Vector3d((mesh.positions[t[0]] + mesh.positions[t[1]] + mesh.positions[t[2]]) / 3.0);
+  };
+  auto has = [&](int i, int v) {
+    const auto& t = mesh.triangles[triangles[i]];
+    return t[0] == v || t[1] == v || t[2] == v;
+  };
+  // Dijkstra over the triangles from those around a to one around b.
+  std::vector<double> dist(n, std::numeric_limits<double>::infinity());
+  std::vector<int> back(n, -1);
+  std::vector<std::uint64_t> via(n, 0);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  for (std::size_t i = 0; i < n; ++i)
+    if (has(static_cast<int>(i), a)) {
+      dist[i] = (centroid(static_cast<int>(i)) - mesh.positions[a]).norm();
+      queue.push({dist[i], static_cast<int>(i)});
+    }
+  int end = -1;
+  while (!queue.empty()) {
+    const auto [d, i] = queue.top();
+    queue.pop();
+    if (d > dist[i]) continue;
+    if (has(i, b)) {
+      end = i;
+      break;
+    }
+    for (const auto& [j, key] : next[i]) {
+      const double e = d + (centroid(j) - centroid(i)).norm();
+      if (e < dist[j]) dist[j] = e, back[j] = i, via[j] = key, queue.push({e, j});
+    }
+  }
+  if (end < 0) return {};
+  std::vector<Eigen::Vector3d> points = {mesh.positions[b]};
+  for (int i = end; i >= 0; i = back[i]) {
+    points.push_back(centroid(i));
+    if (back[i] >= 0) {
+      const int u = static_cast<int>(via[i] >> 32), w = static_cast<int>(via[i] & 0xffffffffu);
+      points.push_back(0.5 * (mesh.positions[u] + mesh.positions[w]));
+    }
+  }
+  points.push_back(mesh.positions[a]);
+  std::reverse(points.begin(), points.end());
+  return points;
+}
+
 std::vector<gp_Pnt2d> inner_seam(const Mesh& mesh, const FramedSurface& surface, const RegionBoundary& boundary,
                                  std::span<const int> triangles, int ia, int ib, gp_Pnt2d from, gp_Pnt2d to) {
   std::vector<char> avoid(mesh.num_vertices(), 0);
   for (const Loop& l : boundary.loops)
     for (const Chain& c : l.chains)
       for (int v : c.vertices) avoid[v] = 1;
-  const std::vector<int> inner = inner_path(mesh, triangles, ia, ib, avoid);
+  std::vector<Eigen::Vector3d> inner;
+  for (int v : inner_path(mesh, triangles, ia, ib, avoid)) inner.push_back(mesh.positions[v]);
+  // No inner vertices between the loops (a strip one triangle high): through
+  // the triangles instead.
+  if (inner.size() < 2) inner = through_triangles(mesh, triangles, ia, ib);
   std::vector<gp_Pnt2d> uv = {from};
   for (std::size_t i = 1; i < inner.size(); ++i) {
-    const gp_Pnt2d raw = surface.parameters(mesh.positions[inner[i]]);
+    const gp_Pnt2d raw = surface.parameters(inner[i]);
     uv.emplace_back(unwrap(raw.X(), uv.back().X(), surface.u_period), unwrap(raw.Y(), uv.back().Y(), surface.v_period));
   }
   if (inner.size() < 2 || uv.back().Distance(to) > 1e-9 * (1 + std::abs(to.X()) + std::abs(to.Y()))) return {from, to};
