@@ -297,6 +297,17 @@ class FaceBuilder {
   double max_tol_ = 0;
 };
 
+// The u where the polyline `path` first passes height v (interpolated on
+// its first segment that spans v); `fallback` when none does.
+double seam_u_at(const std::vector<gp_Pnt2d>& path, double v, double fallback) {
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    const double v0 = path[i].Y(), v1 = path[i + 1].Y();
+    if ((v - v0) * (v - v1) > 0 || v0 == v1) continue;
+    return path[i].X() + (path[i + 1].X() - path[i].X()) * (v - v0) / (v1 - v0);
+  }
+  return fallback;
+}
+
 // Trims by the loops; throws Standard_Failure (with the reason) when it cannot.
 RegionFace trimmed_face(const Mesh& mesh, const FramedSurface& s, const RegionBoundary& boundary,
                         std::span<const int> triangles, double u_ref, double v_ref, int outward, double diagonal,
@@ -393,9 +404,11 @@ RegionFace trimmed_face(const Mesh& mesh, const FramedSurface& s, const RegionBo
     w.push_back(TopoDS::Edge(seam.Reversed()));
     for (int i : flat) {
       if (loops[i].area > 0) continue;  // an island the region folds over (see above)
-      // Inside the band's period [ua, ua + period], between the seam's two uses.
-      const double shift = unwrap(loops[i].chains.front().uv.front().X(), a.X() + 0.5 * s.u_period, s.u_period) -
-                           loops[i].chains.front().uv.front().X();
+      // Between the seam's two uses: within a period to the right of the
+      // seam where it passes the hole's height (a seam along the inner edges
+      // can lean or wander by much of a period).
+      const gp_Pnt2d h = loops[i].chains.front().uv.front();
+      const double shift = unwrap(h.X(), seam_u_at(path, h.Y(), a.X()) + 0.5 * s.u_period, s.u_period) - h.X();
       for (auto& c : loops[i].chains)
         for (auto& uv : c.uv) uv.SetX(uv.X() + shift);
       wires.emplace_back();
