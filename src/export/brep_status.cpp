@@ -12,14 +12,20 @@ std::string first_status(const BRepCheck_Analyzer& analyzer, const TopoDS_Face& 
     for (TopExp_Explorer x(face, kind); x.More(); x.Next()) {
       const Handle(BRepCheck_Result)& r = analyzer.Result(x.Current());
       if (r.IsNull()) continue;
-      for (BRepCheck_Status status : r->Status())
-        if (status != BRepCheck_NoError) {
-          std::ostringstream name;
-          BRepCheck::Print(status, name);
-          std::string text = name.str();
-          while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
-          return text;
-        }
+      // Its own status, then (wires and edges) its status on the face.
+      const bool in_context = kind != TopAbs_FACE && r->IsStatusOnShape(face);
+      for (const BRepCheck_ListOfStatus* list : {&r->Status(), in_context ? &r->StatusOnShape(face) : nullptr})
+        if (list)
+          for (BRepCheck_Status status : *list)
+            if (status != BRepCheck_NoError) {
+              std::ostringstream name;
+              BRepCheck::Print(status, name);
+              std::string text = name.str();
+              while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+              if (kind == TopAbs_WIRE) text += " of a wire";
+              if (kind == TopAbs_EDGE) text += " of an edge";
+              return text;
+            }
     }
   return "in context";
 }
