@@ -520,6 +520,44 @@ TEST(Step, ConeTipIsTrimmedAtItsApex) {
   check_export(m, std::vector<int>(m.num_faces(), 0), {r}, "cone_tip", want);
 }
 
+TEST(Step, ABandTouchingItselfAcrossIsTrimmedWithoutASeam) {
+  // A tube of 4 rings on the cylinder r = 1 (z = 0, 1, 2, 3; 24 around),
+  // three bands: lower (row 0), middle (row 1), upper (row 2). The lower
+  // band also takes one row-1 triangle, (1, 5) (1, 6) (2, 6), so that it
+  // reaches ring 2 at one vertex, where the upper band's loop passes: the middle
+  // band touches itself across there. With a seam, OpenCASCADE walking its
+  // wire took the wrong way at that vertex and found it open (the nut of
+  // ../shared at k = 60 and couplingdown at k = 20 had such bands); cut open
+  // at the vertex, it needs no seam.
+  constexpr int around = 24;
+  hvsa::Mesh m;
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < around; ++i) {
+      const double t = 2 * M_PI * i / around;
+      m.positions.emplace_back(std::cos(t), std::sin(t), j);
+    }
+  auto id = [&](int j, int i) { return j * around + (i % around); };
+  std::vector<int> labels;
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < around; ++i) {
+      m.triangles.push_back({id(j, i), id(j, i + 1), id(j + 1, i + 1)});
+      m.triangles.push_back({id(j, i), id(j + 1, i + 1), id(j + 1, i)});
+      labels.push_back(j == 1 && i == 5 ? 0 : j);
+      labels.push_back(j);
+    }
+  std::vector<Region> regions(3);
+  for (int k = 0; k < 3; ++k) regions[k].id = k, regions[k].proxy = Cylinder{Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 1.0};
+  // The middle band's boundary passes the vertex (2, 6) twice: one loop,
+  // which the export splits there into the band's lower and upper loops.
+  const auto boundaries = hvsa::step_export::region_boundaries(m, labels, 3);
+  ASSERT_EQ(boundaries[1].loops.size(), 1u);
+  Expectations want;
+  want.closed = false;  // the tube's two ends are open
+  check_export(m, labels, regions, "band_touching_itself", want);
+  const ReadBack rb = export_and_read(m, labels, regions, "band_touching_itself");
+  EXPECT_EQ(rb.report.trimmed, 3u);
+}
+
 TEST(Step, WrongRadiusOrFlipIsCaught) {
   // The checks above fail on a plausible wrong export: a flipped normal, a
   // wrong radius, a missing face.

@@ -377,10 +377,17 @@ RegionFace trimmed_face(const Mesh& mesh, const FramedSurface& s, const RegionBo
       const gp_Pnt2d q = up0.chains[nearest_upper(p)].uv.front();
       return gp_Pnt2d(unwrap(q.X(), p.X(), s.u_period), unwrap(q.Y(), p.Y(), s.v_period));
     }, holes, {&lower, &up0}, s.u_period);
-    rotate(lower, free.value_or(0));
+    // Where both loops have a chain start at one vertex (the region touches
+    // itself across the band there), the band is cut open at it and needs no
+    // seam: the lower loop from it, then the upper from it one period on.
+    std::optional<std::pair<std::size_t, std::size_t>> pinch;
+    for (std::size_t m = 0; m < lower.chains.size() && !pinch; ++m)
+      for (std::size_t j = 0; j < up0.chains.size() && !pinch; ++j)
+        if (lower.chains[m].ids.front() == up0.chains[j].ids.front()) pinch = {m, j};
+    rotate(lower, pinch ? pinch->first : free.value_or(0));
     const gp_Pnt2d a = lower.chains.front().uv.front();
     const int ia = lower.chains.front().ids.front();
-    const std::size_t best = nearest_upper(a);
+    const std::size_t best = pinch ? pinch->second : nearest_upper(a);
     Loop rotated;
     for (std::size_t j = 0; j < up0.chains.size(); ++j) {
       Chain c{up0.chains[(best + j) % up0.chains.size()].ids};
@@ -396,12 +403,16 @@ RegionFace trimmed_face(const Mesh& mesh, const FramedSurface& s, const RegionBo
     add_loop(lower, w);
     const gp_Pnt2d to(b.X() - du, b.Y());
     // No straight seam is clear: one along the region's inner edges.
-    const std::vector<gp_Pnt2d> path =
-        free ? std::vector<gp_Pnt2d>{a, to} : inner_seam(mesh, s, boundary, triangles, ia, ib, a, to);
-    const TopoDS_Edge seam = fb.seam_edge(ia, ib, path, du, 0);
-    w.push_back(seam);
-    add_loop(upper, w);
-    w.push_back(TopoDS::Edge(seam.Reversed()));
+    const std::vector<gp_Pnt2d> path = free || pinch ? std::vector<gp_Pnt2d>{a, to}
+                                                     : inner_seam(mesh, s, boundary, triangles, ia, ib, a, to);
+    if (pinch) {
+      add_loop(upper, w);
+    } else {
+      const TopoDS_Edge seam = fb.seam_edge(ia, ib, path, du, 0);
+      w.push_back(seam);
+      add_loop(upper, w);
+      w.push_back(TopoDS::Edge(seam.Reversed()));
+    }
     for (int i : flat) {
       if (loops[i].area > 0) continue;  // an island the region folds over (see above)
       // Between the seam's two uses: within a period to the right of the
