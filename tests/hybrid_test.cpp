@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "hvsa/approximate.h"
 #include "hvsa/io.h"
@@ -117,6 +118,32 @@ TEST(Hybrid, SphereMeshBecomesOneSphere) {
   const Result r = approximate(m, o);
   ASSERT_EQ(r.regions.size(), 1u);
   EXPECT_EQ(type_of(r.regions[0].proxy), ProxyType::Sphere);
+}
+
+TEST(Hybrid, FandiskTopFaceIsATorusWithEveryType) {
+  // fandisk's broad top face is a narrow band of a torus (R = 2.607,
+  // r = 0.1907 in the file's units, a twentieth of the turn; fitted to its
+  // vertices alone, RMS 2.6e-5). A cylinder fits it to 2.4e-3, and so well
+  // in normals that the torus fitted from the normal lines lost to it
+  // unrefined and was never refined: the torus is grown from the refined
+  // cylinder (ProxyTypeTraits::grow). With every type at k = 24 one region
+  // is that torus, within 1 % in both radii.
+  const std::string path = test::find_mesh("fandisk.off");
+  ASSERT_FALSE(path.empty()) << "fandisk.off not found in " << test::mesh_search_path();
+  const Mesh m = read_mesh(path);
+  Options o;
+  o.proxies = 24;
+  o.primitives = hvsa::Primitives::all();
+  const Result r = approximate(m, o);
+  int found = 0;
+  for (const auto& region : r.regions)
+    if (const auto* t = std::get_if<Torus>(&region.proxy))
+      if (std::abs(t->major_radius - 2.607) < 0.01 * 2.607 && std::abs(t->minor_radius - 0.1907) < 0.01 * 0.1907) {
+        ++found;
+        std::printf("[ figures  ] region %d: torus R %.4f r %.4f, %zu faces\n", region.id, t->major_radius,
+                    t->minor_radius, region.faces.size());
+      }
+  EXPECT_GE(found, 1);
 }
 
 TEST(Hybrid, CylinderStripWithPlanesOff) {

@@ -265,13 +265,16 @@ TEST(TorusFit, SphereCapGivesNoneOrAValidTorus) {
 }
 
 TEST(TorusFit, FewerThan21FacesWithAreaGiveNone) {
-  // Three faces per parameter: 20 exact faces give none, 22 the torus.
+  // Three faces per parameter: 20 exact faces give none, 21 the torus.
   Mesh m = torus_mesh(kTruth, 0, 0.6, 10, kFilletV0, kFilletV0 + 0.6, 1);
   ASSERT_EQ(m.num_faces(), 20u);
   EXPECT_FALSE(torus_of(m));
   m.triangles.push_back({0, 0, 1});  // a 21st face without area
   EXPECT_FALSE(torus_of(m));
-  EXPECT_TRUE(torus_of(torus_mesh(kTruth, 0, 0.6, 11, kFilletV0, kFilletV0 + 0.6, 1)));
+  Mesh m21 = torus_mesh(kTruth, 0, 0.6, 11, kFilletV0, kFilletV0 + 0.6, 1);
+  m21.triangles.pop_back();
+  ASSERT_EQ(m21.num_faces(), 21u);
+  EXPECT_TRUE(torus_of(m21));
 }
 
 // fandisk's top face: a twentieth of the turn of a torus with R/r = 13.7,
@@ -307,10 +310,6 @@ TEST(TorusFit, ACylinderDoesNotGrowIntoATorus) {
   const FaceData d = compute_face_data(m);
   const auto cylinder = fit_cylinder(d, all(m), {}, {});
   ASSERT_TRUE(cylinder);
-  const auto t = detail::torus_from_cylinder(d, all(m), *cylinder, {});
-  if (t) {  // a torus of R beyond the bound is refused, so only a near-exact one may come back
-    const double diag = bounding_box_diagonal(m);
-    EXPECT_LE(l2_energy(d, all(m), *t), l2_energy(d, all(m), *cylinder) + 1e-20 * diag * diag);
-    EXPECT_GT(t->major_radius, 10 * t->minor_radius);
-  }
+  // The cylinder fits exactly: no step bends it, and nothing comes back.
+  EXPECT_FALSE(detail::torus_from_cylinder(d, all(m), *cylinder, {}));
 }

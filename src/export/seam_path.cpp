@@ -76,7 +76,9 @@ std::vector<Eigen::Vector3d> through_triangles(const Mesh& mesh, std::span<const
   const std::size_t n = triangles.size();
   std::vector<std::vector<std::pair<int, std::uint64_t>>> next(n);
   for (std::size_t i = 0; i + 1 < sides.size(); ++i)
-    if (sides[i].key == sides[i + 1].key && (i + 2 >= sides.size() || sides[i + 2].key != sides[i].key)) {
+    // An edge of exactly two triangles (not a non-manifold one).
+    if (sides[i].key == sides[i + 1].key && (i + 2 >= sides.size() || sides[i + 2].key != sides[i].key) &&
+        (i == 0 || sides[i - 1].key != sides[i].key)) {
       next[sides[i].triangle].push_back({sides[i + 1].triangle, sides[i].key});
       next[sides[i + 1].triangle].push_back({sides[i].triangle, sides[i].key});
     }

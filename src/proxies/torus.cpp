@@ -248,8 +248,8 @@ std::optional<Torus> torus_of(const Band& band) {
 // band leaves (a twentieth of the turn of R/r = 13.7: R still 7e-4 of the
 // diagonal off after 30 steps, 8e-5 after 300), where from the straightened
 // band they reach the exact torus; elsewhere the first start is usually the
-// better. The lower energy wins.
-Torus refine_torus(const Torus& t, const detail::L2Residuals& l2) {
+// better. The lower energy of those with R and r within `bound` wins.
+Torus refine_torus(const Torus& t, const detail::L2Residuals& l2, double bound) {
   const Vector3d mean = weighted_mean(l2);
   const Band start = band_of(t, mean);
   std::optional<Torus> best;
@@ -261,7 +261,8 @@ Torus refine_torus(const Torus& t, const detail::L2Residuals& l2) {
   const Band straightened = band_of(Cylinder{start.p, start.n.cross(start.b), start.r}, mean);
   for (const Band& from : {start, straightened})
     if (const auto refined = refine_band(from, l2))
-      if (const auto candidate = torus_of(*refined)) {
+      if (const auto candidate = torus_of(*refined);
+          candidate && candidate->major_radius <= bound && candidate->minor_radius <= bound) {
         const double c = cost(*candidate);
         if (c < best_cost) best_cost = c, best = candidate;
       }
@@ -311,9 +312,7 @@ std::optional<Torus> refine_torus(const FaceData& d, std::span<const int> face_i
   Vector3d centroid;
   const double bound = options.max_radius_ratio * region_size(s, centroid);
   const L2Residuals l2(d, face_ids);
-  const Torus refined = hvsa::refine_torus(start, l2);
-  if (refined.major_radius > bound || refined.minor_radius > bound) return start;
-  return refined;
+  return hvsa::refine_torus(start, l2, bound);
 }
 
 std::optional<Torus> torus_from_cylinder(const FaceData& d, std::span<const int> face_ids, const Cylinder& start,

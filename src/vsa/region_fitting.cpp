@@ -159,10 +159,10 @@ RegionFit fit_region(const VsaState& s, std::span<const int> faces, const PlaneM
       }
     }
     // A type that generalises the refined winner, grown from it.
-    const ProxyType simpler = type_of(best.proxy.shape);
+    const Proxy simpler = best.proxy.shape;
     for (const ProxyTypeTraits& t : proxy_types()) {
-      if (!t.grow || !s.allowed[t.type] || !(t.grows_from & type_bit(simpler))) continue;
-      if (auto shape = t.grow(in, faces, best.proxy.shape, s.options.fit)) {
+      if (!t.grow || !s.allowed[t.type] || !(t.grows_from & type_bit(type_of(simpler)))) continue;
+      if (auto shape = t.grow(in, faces, simpler, s.options.fit)) {
         RegionFit c = candidate(s, faces, std::move(*shape));
         if (beats(s, c, best, moments.area)) best = std::move(c);
       }
