@@ -158,11 +158,14 @@ RegionFit fit_region(const VsaState& s, std::span<const int> faces, const PlaneM
         if (beats(s, c, best, moments.area)) best = std::move(c), costly_lost = false;
       }
     }
-    // A type that generalises the refined winner, grown from it.
-    const Proxy simpler = best.proxy.shape;
+    // A type that generalises the refined winner, grown from it (a copy:
+    // an earlier grower may replace the winner).
+    const ProxyType winner_type = type_of(best.proxy.shape);
+    std::optional<Proxy> simpler;
     for (const ProxyTypeTraits& t : proxy_types()) {
-      if (!t.grow || !s.allowed[t.type] || !(t.grows_from & type_bit(type_of(simpler)))) continue;
-      if (auto shape = t.grow(in, faces, simpler, s.options.fit)) {
+      if (!t.grow || !s.allowed[t.type] || !(t.grows_from & type_bit(winner_type))) continue;
+      if (!simpler) simpler = best.proxy.shape;
+      if (auto shape = t.grow(in, faces, *simpler, s.options.fit)) {
         RegionFit c = candidate(s, faces, std::move(*shape));
         if (beats(s, c, best, moments.area)) best = std::move(c);
       }
