@@ -1,13 +1,14 @@
 #include "seam_path.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <limits>
 #include <queue>
-#include <cstdint>
 #include <utility>
 
+#include "mesh/face_adjacency.h"
 #include "uv_loops.h"
 
 namespace hvsa::step_export {
@@ -57,31 +58,11 @@ std::vector<int> inner_path(const Mesh& mesh, std::span<const int> triangles, in
 }
 
 std::vector<Eigen::Vector3d> through_triangles(const Mesh& mesh, std::span<const int> triangles, int a, int b) {
-  // Triangles that share an edge, by the region's sorted edge keys.
-  struct Side {
-    std::uint64_t key;
-    int triangle;
-  };
-  std::vector<Side> sides;
-  sides.reserve(3 * triangles.size());
-  for (std::size_t i = 0; i < triangles.size(); ++i)
-    for (int j = 0; j < 3; ++j) {
-      const auto& t = mesh.triangles[triangles[i]];
-      const auto [u, w] = std::minmax(t[j], t[(j + 1) % 3]);
-      sides.push_back({(static_cast<std::uint64_t>(u) << 32) | static_cast<std::uint32_t>(w), static_cast<int>(i)});
-    }
-  std::sort(sides.begin(), sides.end(), [](const Side& x, const Side& y) {
-    return x.key != y.key ? x.key < y.key : x.triangle < y.triangle;
-  });
+  std::vector<std::array<int, 3>> local;
+  local.reserve(triangles.size());
+  for (int t : triangles) local.push_back(mesh.triangles[t]);
+  const detail::FaceAdjacency adjacency = detail::build_face_adjacency(local);
   const std::size_t n = triangles.size();
-  std::vector<std::vector<std::pair<int, std::uint64_t>>> next(n);
-  for (std::size_t i = 0; i + 1 < sides.size(); ++i)
-    // An edge of exactly two triangles (not a non-manifold one).
-    if (sides[i].key == sides[i + 1].key && (i + 2 >= sides.size() || sides[i + 2].key != sides[i].key) &&
-        (i == 0 || sides[i - 1].key != sides[i].key)) {
-      next[sides[i].triangle].push_back({sides[i + 1].triangle, sides[i].key});
-      next[sides[i + 1].triangle].push_back({sides[i].triangle, sides[i].key});
-    }
   auto centroid = [&](int i) {
     const auto& t = mesh.triangles[triangles[i]];
     return Eigen::Vector3d((mesh.positions[t[0]] + mesh.positions[t[1]] + mesh.positions[t[2]]) / 3.0);
@@ -93,7 +74,6 @@ std::vector<Eigen::Vector3d> through_triangles(const Mesh& mesh, std::span<const
   // Dijkstra over the triangles from those around a to one around b.
   std::vector<double> dist(n, std::numeric_limits<double>::infinity());
   std::vector<int> back(n, -1);
-  std::vector<std::uint64_t> via(n, 0);
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
   for (std::size_t i = 0; i < n; ++i)
@@ -110,18 +90,20 @@ std::vector<Eigen::Vector3d> through_triangles(const Mesh& mesh, std::span<const
       end = i;
       break;
     }
-    for (const auto& [j, key] : next[i]) {
+    for (int j : adjacency.of(i)) {
       const double e = d + (centroid(j) - centroid(i)).norm();
-      if (e < dist[j]) dist[j] = e, back[j] = i, via[j] = key, queue.push({e, j});
+      if (e < dist[j]) dist[j] = e, back[j] = i, queue.push({e, j});
     }
   }
   if (end < 0) return {};
   std::vector<Eigen::Vector3d> points = {mesh.positions[b]};
   for (int i = end; i >= 0; i = back[i]) {
     points.push_back(centroid(i));
-    if (back[i] >= 0) {
-      const int u = static_cast<int>(via[i] >> 32), w = static_cast<int>(via[i] & 0xffffffffu);
-      points.push_back(0.5 * (mesh.positions[u] + mesh.positions[w]));
+    if (back[i] >= 0) {  // the midpoint of the edge the two triangles share
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      for (int v : local[i])
+        if (has(back[i], v)) sum += mesh.positions[v];
+      points.push_back(0.5 * sum);
     }
   }
   points.push_back(mesh.positions[a]);
