@@ -142,6 +142,7 @@ if(HVSA_BUILD_STEP)
   find_package(OpenCASCADE REQUIRED NO_MODULE)
   add_library(hvsa_step STATIC
     src/export/region_boundary.cpp
+    src/export/triangles_outline.cpp
     src/export/step_surface.cpp
     src/export/step_face.cpp
     src/export/brep_status.cpp
@@ -152,7 +153,7 @@ if(HVSA_BUILD_STEP)
   )
   target_include_directories(hvsa_step PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_include_directories(hvsa_step SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
-  target_link_libraries(hvsa_step PUBLIC hvsa PRIVATE
+  target_link_libraries(hvsa_step PUBLIC hvsa PRIVATE CGAL::CGAL
     TKernel TKMath TKG2d TKG3d TKGeomBase TKGeomAlgo TKBRep TKTopAlgo TKPrim TKShHealing
     TKXSBase TKSTEPBase TKSTEP)
   target_compile_options(hvsa_step PRIVATE ${HVSA_WARNINGS})

@@ -40,6 +40,7 @@
 #include "hvsa/errors.h"
 #include "hvsa/io.h"
 #include "export/seam_path.h"
+#include "export/triangles_outline.h"
 #include "export/uv_loops.h"
 #include "hvsa/step.h"
 #include "support/cad_generator.h"
@@ -462,6 +463,144 @@ TEST(Step, ALoopEnclosesWhatLiesInsideIt) {
   const gp_Pnt2d c = hvsa::step_export::centroid(l);
   EXPECT_NEAR(c.X(), 8.0 / 8, 1e-12);
   EXPECT_NEAR(c.Y(), 7.0 / 8, 1e-12);
+}
+
+// Outline loops: closed, no point used twice, no two segments (but a loop's
+// neighbours) nearer than `gap`.
+void expect_separate(const std::vector<std::vector<Eigen::Vector2d>>& loops, double gap) {
+  struct Segment {
+    std::size_t loop, index;
+    Eigen::Vector2d a, b;
+  };
+  std::vector<Segment> segs;
+  for (std::size_t l = 0; l < loops.size(); ++l)
+    for (std::size_t i = 0; i < loops[l].size(); ++i)
+      segs.push_back({l, i, loops[l][i], loops[l][(i + 1) % loops[l].size()]});
+  auto point_segment = [](const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    const Eigen::Vector2d d = b - a;
+    const double t = std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
+    return (p - a - t * d).norm();
+  };
+  for (std::size_t x = 0; x < segs.size(); ++x)
+    for (std::size_t y = x + 1; y < segs.size(); ++y) {
+      const Segment &s = segs[x], &t = segs[y];
+      const std::size_t n = loops[s.loop].size();
+      if (s.loop == t.loop && (t.index == s.index + 1 || (s.index == 0 && t.index + 1 == n))) continue;
+      const double d = std::min({point_segment(s.a, t.a, t.b), point_segment(s.b, t.a, t.b),
+                                 point_segment(t.a, s.a, s.b), point_segment(t.b, s.a, s.b)});
+      EXPECT_GT(d, gap) << "loop " << s.loop << " segment " << s.index << ", loop " << t.loop << " segment " << t.index;
+    }
+}
+
+double loop_area(const std::vector<Eigen::Vector2d>& l) {
+  double a = 0;
+  for (std::size_t i = 0; i < l.size(); ++i) a += l[i].x() * l[(i + 1) % l.size()].y() - l[i].y() * l[(i + 1) % l.size()].x();
+  return 0.5 * a;
+}
+
+// Two triangles of each unit cell (x, y) listed.
+std::vector<Eigen::Vector2d> cells(const std::vector<std::pair<int, int>>& list) {
+  std::vector<Eigen::Vector2d> c;
+  for (auto [x, y] : list) {
+    const Eigen::Vector2d p(x, y);
+    for (const Eigen::Vector2d& q : {p, Eigen::Vector2d(p + Eigen::Vector2d(1, 0)), Eigen::Vector2d(p + Eigen::Vector2d(1, 1)),
+                                     p, Eigen::Vector2d(p + Eigen::Vector2d(1, 1)), Eigen::Vector2d(p + Eigen::Vector2d(0, 1))})
+      c.push_back(q);
+  }
+  return c;
+}
+
+TEST(StepOutline, FoldedTrianglesCountOnce) {
+  // A triangle, a second one folded back over it (clockwise, inside it), and
+  // one seen edge-on (no area).
+  const std::vector<Eigen::Vector2d> c = {{0, 0}, {1, 0}, {0, 1}, {1, 0}, {0, 1}, {0.2, 0.2},
+                                          {0, 0}, {0.5, 0.5}, {1, 1}};
+  const auto o = hvsa::step_export::triangles_outline(c);
+  ASSERT_TRUE(o.problem.empty()) << o.problem;
+  ASSERT_EQ(o.loops.size(), 1u);
+  EXPECT_NEAR(loop_area(o.loops[0]), 0.5, 1e-15);  // anticlockwise
+  EXPECT_EQ(o.kept_share, 1.0);
+  // Nothing with area: no outline.
+  const std::vector<Eigen::Vector2d> flat = {{0, 0}, {0.5, 0.5}, {1, 1}};
+  EXPECT_FALSE(hvsa::step_export::triangles_outline(flat).problem.empty());
+}
+
+TEST(StepOutline, AHoleTouchingTheOuterLoopBecomesABay) {
+  // A 3 x 3 grid less its centre cell (a hole) and its corner cell (0, 0),
+  // whose notch the hole touches at (1, 1): a B-rep face's wires may not
+  // meet, so the point opens by a sliver and the hole joins the outside.
+  std::vector<std::pair<int, int>> list;
+  for (int x = 0; x < 3; ++x)
+    for (int y = 0; y < 3; ++y)
+      if (!(x == 1 && y == 1) && !(x == 0 && y == 0)) list.emplace_back(x, y);
+  const auto o = hvsa::step_export::triangles_outline(cells(list));
+  ASSERT_TRUE(o.problem.empty()) << o.problem;
+  ASSERT_EQ(o.loops.size(), 1u);
+  // The sliver: 1 % of the unit edges each side of (1, 1).
+  EXPECT_NEAR(loop_area(o.loops[0]), 7.0, 0.02);
+  EXPECT_LT(loop_area(o.loops[0]), 7.0);
+  EXPECT_NEAR(o.kept_share, 1.0, 0.01);
+  expect_separate(o.loops, 1e-4);
+  // Not touching: the ring keeps its hole, exactly.
+  list.emplace_back(0, 0);
+  const auto ring = hvsa::step_export::triangles_outline(cells(list));
+  ASSERT_EQ(ring.loops.size(), 2u);
+  EXPECT_DOUBLE_EQ(loop_area(ring.loops[0]), 9.0);
+  EXPECT_DOUBLE_EQ(loop_area(ring.loops[1]), -1.0);
+  expect_separate(ring.loops, 0.5);
+}
+
+TEST(StepOutline, APinchedOutlineKeepsItsLargerPart) {
+  // Cells (0, 0), (1, 1) and (2, 1) touch at (1, 1): one face holds one part,
+  // the larger, with its share of the area.
+  const auto o = hvsa::step_export::triangles_outline(cells({{0, 0}, {1, 1}, {2, 1}}));
+  ASSERT_TRUE(o.problem.empty()) << o.problem;
+  ASSERT_EQ(o.loops.size(), 1u);
+  EXPECT_NEAR(loop_area(o.loops[0]), 2.0, 0.02);
+  EXPECT_NEAR(o.kept_share, 2.0 / 3.0, 0.01);
+  expect_separate(o.loops, 1e-4);
+}
+
+TEST(Step, AFoldedRegionIsBoundedByItsOutline) {
+  // A unit square at z = 0 whose edge x = 1 turns up a wall 0.1 high and
+  // back over it as a flap to x = 0.5: one region, the plane z = 0. Its
+  // boundary, projected on the plane, runs over itself along y = 0 and
+  // y = 1 (no face can be trimmed by it); the outline of its triangles is
+  // the unit square, the flap over it counted once.
+  constexpr int n = 8;
+  hvsa::Mesh m;
+  // Columns across the sheet: x from 0 to 1 at z = 0, up the wall, back to 0.5 at z = 0.1.
+  std::vector<Eigen::Vector2d> xz;
+  for (int i = 0; i <= n; ++i) xz.emplace_back(double(i) / n, 0.0);
+  xz.emplace_back(1.0, 0.1);
+  for (int i = 1; i <= n / 2; ++i) xz.emplace_back(1.0 - 0.5 * i / (n / 2), 0.1);
+  for (int j = 0; j <= n; ++j)
+    for (const Eigen::Vector2d& p : xz) m.positions.emplace_back(p.x(), double(j) / n, p.y());
+  const int cols = static_cast<int>(xz.size());
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i + 1 < cols; ++i) {
+      const int a = j * cols + i, b = a + 1, c = a + cols + 1, d = a + cols;
+      m.triangles.push_back({a, b, c});
+      m.triangles.push_back({a, c, d});
+    }
+  const std::vector<int> labels(m.triangles.size(), 0);
+  std::vector<Region> regions(1);
+  regions[0].proxy = Plane{Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ()};
+  const ReadBack rb = export_and_read(m, labels, regions, "folded");
+  ASSERT_EQ(rb.faces.size(), 1u);
+  const StepFace& f = rb.report.faces[0];
+  EXPECT_FALSE(f.trimmed);
+  EXPECT_TRUE(f.outlined) << f.problem;
+  EXPECT_FALSE(f.problem.empty()) << "why the boundary could not trim it";
+  EXPECT_EQ(rb.report.outlined, 1u);
+  EXPECT_TRUE(f.valid);
+  EXPECT_TRUE(BRepCheck_Analyzer(rb.shape).IsValid());
+  EXPECT_NEAR(f.projected_area, 1.5, 1e-12);  // the flap over the square
+  EXPECT_NEAR(f.area, 1.0, 1e-6);             // counted once
+  EXPECT_DOUBLE_EQ(f.outline_share, 1.0);
+  const FaceCheck d = check_distances(rb.faces[0], regions[0], bounding_box_diagonal(m), 5);
+  EXPECT_GE(d.samples, 990);
+  EXPECT_LE(d.max_error, 1e-9);
 }
 
 TEST(Step, GeneratedPartGroundTruth) {

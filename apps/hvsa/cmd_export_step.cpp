@@ -110,9 +110,9 @@ int run_export_step(const ExportStepArgs& a) {
     }
   }
   if (!a.quiet)
-    std::fprintf(stderr, "hvsa: %s: %zu faces, %zu trimmed, %zu free edges\n", out.string().c_str(),
-                 section["faces"].get<std::size_t>(), section["trimmed"].get<std::size_t>(),
-                 section["free_edges"].get<std::size_t>());
+    std::fprintf(stderr, "hvsa: %s: %zu faces, %zu trimmed, %zu bounded by their outline, %zu free edges\n",
+                 out.string().c_str(), section["faces"].get<std::size_t>(), section["trimmed"].get<std::size_t>(),
+                 section["outlined"].get<std::size_t>(), section["free_edges"].get<std::size_t>());
   return 0;
 }
 

@@ -41,10 +41,11 @@ nlohmann::json write_primitives_step(const std::string& path, const StepExport& 
   double worst_tolerance = 0;
   for (const StepFace& f : report.faces) {
     if (!f.trimmed) {
-      untrimmed.push_back({{"region", f.region}, {"type", f.type}, {"problem", f.problem}});
+      untrimmed.push_back({{"region", f.region}, {"type", f.type}, {"problem", f.problem},
+                           {"bounded_by", f.outlined ? "outline" : "parameter box"}});
       if (!quiet)
-        std::fprintf(stderr, "hvsa: %s: face of region %d (%s) bounded by its parameter box: %s\n",
-                     path.c_str(), f.region, f.type.c_str(), f.problem.c_str());
+        std::fprintf(stderr, "hvsa: %s: face of region %d (%s) bounded by its %s: %s\n", path.c_str(), f.region,
+                     f.type.c_str(), f.outlined ? "outline" : "parameter box", f.problem.c_str());
     } else if (f.region_area > 0) {
       worst_area = std::max(worst_area, std::abs(f.area - f.region_area) / f.region_area);
     }
@@ -52,6 +53,7 @@ nlohmann::json write_primitives_step(const std::string& path, const StepExport& 
     faces.push_back({{"region", f.region},
                      {"type", f.type},
                      {"trimmed", f.trimmed},
+                     {"outlined", f.outlined},
                      {"valid", f.valid},
                      {"area", f.area},
                      {"region_area", f.region_area},
@@ -63,6 +65,7 @@ nlohmann::json write_primitives_step(const std::string& path, const StepExport& 
   return {{"file", std::filesystem::path(path).filename().string()},
           {"faces", report.faces.size()},
           {"trimmed", report.trimmed},
+          {"outlined", report.outlined},
           {"untrimmed", untrimmed},
           {"shells", report.shells},
           {"free_edges", report.free_edges},

@@ -41,7 +41,16 @@ struct StepOptions {
 struct StepFace {
   int region = 0;
   std::string type;          ///< "plane", ..., "blend"
-  bool trimmed = false;      ///< false: bounded by its parameter box
+  bool trimmed = false;      ///< false: bounded by its outline or its parameter box
+  /// Not trimmed by its boundary, whose loops cross on the surface where
+  /// the region's triangles fold over each other (a plane region spread
+  /// over the walls of a bore), but by the outline of its triangles on the
+  /// surface, folds counted once: a valid face with its own edges, which
+  /// its neighbours do not share.
+  bool outlined = false;
+  /// Of an outlined face: the share of the outline's area in the face (a
+  /// face has one outer loop; the outline's other parts are left out).
+  double outline_share = 0;
   std::string problem;       ///< why it is not trimmed (empty when trimmed)
   double area = 0;           ///< of the B-rep face, on its surface
   double region_area = 0;    ///< of the region's triangles
@@ -60,6 +69,7 @@ struct StepReport {
   /// One per region, in the order the faces appear in the file.
   std::vector<StepFace> faces;
   std::size_t trimmed = 0;      ///< faces trimmed by their region's boundary
+  std::size_t outlined = 0;     ///< faces bounded by their region's outline (StepFace::outlined)
   std::size_t free_edges = 0;   ///< edges of one face only, after sewing (a boundary chain is cut into edges of at most 8 segments)
   std::size_t shells = 0;
   bool valid = false;           ///< BRepCheck_Analyzer accepts the shape

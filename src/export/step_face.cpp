@@ -1,12 +1,15 @@
 #include "step_face.h"
 
 #include "brep_status.h"
+#include "triangles_outline.h"
 #include "seam_path.h"
 #include "trim_points.h"
 #include "uv_loops.h"
 
 #include <BRepBuilderAPI_MakeFace.hxx>
 #include <BRepCheck_Analyzer.hxx>
+#include <BRepGProp.hxx>
+#include <GProp_GProps.hxx>
 #include <BRep_Builder.hxx>
 #include <BRep_Tool.hxx>
 #include <Geom2d_BSplineCurve.hxx>
@@ -24,6 +27,7 @@
 #include <TopoDS_Wire.hxx>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <optional>
 
@@ -192,6 +196,36 @@ class FaceBuilder {
     return f;
   }
 
+  // The edges of a closed (u, v) polyline of this face alone (an outline:
+  // no neighbour shares them), its points on the surface, simplified by the
+  // trim tolerance and cut as a chain's are.
+  std::vector<TopoDS_Edge> loop_edges(const std::vector<gp_Pnt2d>& loop) {
+    std::vector<gp_Pnt> p;
+    std::vector<gp_Pnt2d> q;
+    for (const gp_Pnt2d& uv : loop) p.push_back(s_.surface->Value(uv.X(), uv.Y())), q.push_back(uv);
+    p.push_back(p.front()), q.push_back(q.front());
+    std::vector<double> t{0.0};
+    for (std::size_t i = 1; i < p.size(); ++i) t.push_back(t.back() + p[i].Distance(p[i - 1]));
+    const std::vector<int> kept = kept_points(p, true, trim_tolerance_);
+    keep(kept, p, q, t);
+    for (std::size_t i = 1; i < t.size(); ++i)
+      if (!(t[i] > t[i - 1])) throw Standard_Failure("an outline with a repeated point");
+    const std::vector<int> cuts = piece_cuts(static_cast<int>(p.size()));
+    TopoDS_Vertex first;
+    builder_.MakeVertex(first, p.front(), floor_);
+    TopoDS_Vertex v0 = first;
+    std::vector<TopoDS_Edge> out;
+    for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
+      TopoDS_Vertex v1 = first;
+      if (i + 2 != cuts.size()) builder_.MakeVertex(v1, p[cuts[i + 1]], floor_);
+      const int a = cuts[i], b = cuts[i + 1] + 1;
+      out.push_back(edge({p.begin() + a, p.begin() + b}, {q.begin() + a, q.begin() + b}, {},
+                         {t.begin() + a, t.begin() + b}, v0, v1));
+      v0 = v1;
+    }
+    return out;
+  }
+
   double max_edge_tolerance() const { return max_tol_; }
 
  private:
@@ -306,6 +340,112 @@ double seam_u_at(const std::vector<gp_Pnt2d>& path, double v, double fallback) {
     return path[i].X() + (path[i + 1].X() - path[i].X()) * (v - v0) / (v1 - v0);
   }
   return fallback;
+}
+
+// The region's triangles in (u, v), three corners each, unwrapped about
+// (u_ref, v_ref); empty, with `problem` set, when a triangle spans half a
+// period (the region wraps around the surface) or beyond
+// kMaxOutlineTriangles (the exact union's cost).
+constexpr std::size_t kMaxOutlineTriangles = 200000;
+// Beyond this share of its (u, v) area turned over, a trimmed region's face
+// is checked against its outline, and replaced by it when their areas
+// differ by more than kFoldedAreaGap (a noisy region's few tiny folds are
+// below both).
+constexpr double kFoldedShare = 0.01;
+constexpr double kFoldedAreaGap = 0.02;
+std::vector<Eigen::Vector2d> region_corners(const Mesh& mesh, const FramedSurface& s, std::span<const int> triangles,
+                                            double u_ref, double v_ref, std::string& problem) {
+  if (triangles.size() > kMaxOutlineTriangles) {
+    problem = "too many triangles for an outline";
+    return {};
+  }
+  std::map<int, Eigen::Vector2d> uv;  // each vertex's parameters once
+  std::vector<Eigen::Vector2d> corners;
+  corners.reserve(3 * triangles.size());
+  for (int t : triangles) {
+    for (int j = 0; j < 3; ++j) {
+      const int v = mesh.triangles[t][j];
+      auto it = uv.find(v);
+      if (it == uv.end()) {
+        const gp_Pnt2d raw = s.parameters(mesh.positions[v]);
+        it = uv.emplace(v, Eigen::Vector2d(unwrap(raw.X(), u_ref, s.u_period), unwrap(raw.Y(), v_ref, s.v_period)))
+                 .first;
+      }
+      corners.push_back(it->second);
+    }
+    for (int j = 0; j < 3; ++j) {
+      const Eigen::Vector2d d = (corners[corners.size() - 3 + j] - corners[corners.size() - 3 + (j + 1) % 3]).cwiseAbs();
+      if ((s.u_period > 0 && d.x() > 0.5 * s.u_period) || (s.v_period > 0 && d.y() > 0.5 * s.v_period)) {
+        problem = "the region wraps around the surface";
+        return {};
+      }
+    }
+  }
+  return corners;
+}
+
+// The face bounded by the outline of the region's triangles (see
+// triangles_outline.h); none, with `problem` extended, when there is no
+// outline or its face fails the B-rep check.
+std::optional<RegionFace> outline_face(const Mesh& mesh, const FramedSurface& s, std::span<const int> triangles,
+                                       double u_ref, double v_ref, double diagonal, double trim_tolerance,
+                                       SharedTopology& shared, std::string& problem) {
+  try {
+    std::string why;
+    const std::vector<Eigen::Vector2d> corners = region_corners(mesh, s, triangles, u_ref, v_ref, why);
+    const TrianglesOutline outline = corners.empty() ? TrianglesOutline{} : triangles_outline(corners);
+    if (!why.empty() || !outline.problem.empty()) {
+      problem += "; " + (why.empty() ? outline.problem : why);
+      return std::nullopt;
+    }
+    // Simplified by the trim tolerance, then (when loops simplified apart
+    // cut across each other) with every point.
+    std::string status;
+    for (const double tolerance : {trim_tolerance, 0.0}) {
+      FaceBuilder fb(mesh, s, diagonal, tolerance, shared, false);
+      std::vector<std::vector<TopoDS_Edge>> wires;
+      for (const auto& loop : outline.loops) {
+        std::vector<gp_Pnt2d> q;
+        for (const Eigen::Vector2d& x : loop) q.emplace_back(x.x(), x.y());
+        wires.push_back(fb.loop_edges(q));
+      }
+      RegionFace out;
+      out.face = fb.face(wires);
+      const BRepCheck_Analyzer analyzer(out.face);
+      if (analyzer.IsValid()) {
+        out.outlined = true;
+        out.outline_share = outline.kept_share;
+        out.edge_tolerance = fb.max_edge_tolerance();
+        return out;
+      }
+      status = first_status(analyzer, out.face);
+    }
+    problem += "; its outline fails BRepCheck (" + status + ")";
+  } catch (const Standard_Failure& e) {
+    problem += std::string("; outline: ") + (e.GetMessageString() ? e.GetMessageString() : "OpenCASCADE failure");
+  }
+  return std::nullopt;
+}
+
+// The share of the region's (u, v) area in triangles turned over against
+// the rest: where the triangles fold over each other on the surface.
+double folded_share(const Mesh& mesh, const FramedSurface& s, std::span<const int> triangles, double u_ref,
+                    double v_ref) {
+  std::string problem;
+  const std::vector<Eigen::Vector2d> c = region_corners(mesh, s, triangles, u_ref, v_ref, problem);
+  double plus = 0, minus = 0;
+  for (std::size_t t = 0; t + 2 < c.size(); t += 3) {
+    const Eigen::Vector2d a = c[t + 1] - c[t], b = c[t + 2] - c[t];
+    const double area = 0.5 * (a.x() * b.y() - a.y() * b.x());
+    (area > 0 ? plus : minus) += std::abs(area);
+  }
+  return plus + minus > 0 ? std::min(plus, minus) / (plus + minus) : 0.0;
+}
+
+double face_area(const TopoDS_Face& f) {
+  GProp_GProps props;
+  BRepGProp::SurfaceProperties(f, props, 1e-6);
+  return props.Mass();
 }
 
 // Trims by the loops; throws Standard_Failure (with the reason) when it cannot.
@@ -486,6 +626,7 @@ RegionFace region_face(const Mesh& mesh, const FramedSurface& s, const RegionBou
   }
   const double u_ref = central(us, s.u_period), v_ref = central(vs, s.v_period);
   std::string problem = boundary.problem;
+  std::optional<RegionFace> outlined;  // made to check a trim, when it was
   if (problem.empty()) {
     // Plain first; when a loop then crosses itself on the surface (a loose
     // fit folds it, or a simplified chain cuts across another), again with
@@ -497,6 +638,26 @@ RegionFace region_face(const Mesh& mesh, const FramedSurface& s, const RegionBou
       try {
         RegionFace f = trimmed_face(mesh, s, boundary, triangles, u_ref, v_ref, outward, diagonal, trim_tolerance, shared,
                                     untangle);
+        // Where the triangles fold over each other, a valid face trimmed by
+        // the boundary may still cover other than they do (a flap folded
+        // back over a sheet: the loop runs over itself, and the face is the
+        // part beside the flap): the outline then bounds it.
+        if (folded_share(mesh, s, triangles, u_ref, v_ref) > kFoldedShare) {
+          std::string why;
+          outlined = outline_face(mesh, s, triangles, u_ref, v_ref, diagonal, trim_tolerance, shared, why);
+          if (outlined) {
+            const double trimmed_area = face_area(f.face), outline_area = face_area(outlined->face);
+            if (std::abs(trimmed_area - outline_area) > kFoldedAreaGap * outline_area) {
+              char text[200];
+              std::snprintf(text, sizeof text,
+                            "the triangles fold over each other: the face their boundary trims covers %.1f %% of "
+                            "the area they cover",
+                            100 * trimmed_area / outline_area);
+              throw Standard_Failure(text);
+            }
+            outlined.reset();
+          }
+        }
         if (outward < 0) f.face.Reverse();
         return f;
       } catch (const Standard_Failure& e) {
@@ -514,6 +675,15 @@ RegionFace region_face(const Mesh& mesh, const FramedSurface& s, const RegionBou
         builder.UpdateEdge(e, Handle(Geom2d_Curve)(), s.surface, TopLoc_Location(), BRep_Tool::Tolerance(e));
       if (problem.find("SelfIntersectingWire") == std::string::npos) break;
     }
+  }
+  // Next best: the outline of the region's triangles on the surface, where
+  // they fold over each other (its edges are its own, not its neighbours').
+  if (!outlined && !triangles.empty())
+    outlined = outline_face(mesh, s, triangles, u_ref, v_ref, diagonal, trim_tolerance, shared, problem);
+  if (outlined) {
+    outlined->problem = problem;
+    if (outward < 0) outlined->face.Reverse();
+    return *outlined;
   }
   // The parameter box of the region's vertices: those sampled and its
   // boundary's, which hold the rest between them.

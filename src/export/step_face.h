@@ -44,7 +44,11 @@ struct SharedTopology {
 struct RegionFace {
   TopoDS_Face face;
   bool trimmed = false;
-  std::string problem;  ///< why it is bounded by its parameter box
+  /// Not trimmed, but bounded by the outline of its triangles on the
+  /// surface (triangles_outline): `problem` says why the boundary failed.
+  bool outlined = false;
+  double outline_share = 0;  ///< of the outline's area, in the face (TrianglesOutline::kept_share)
+  std::string problem;  ///< why it is bounded by its parameter box or outline
   double edge_tolerance = 0;
 };
 

@@ -266,6 +266,8 @@ std::string step_text(const Mesh& mesh, const std::vector<int>& triangle_labels,
       }
       faces[r] = rf.face;
       f.trimmed = rf.trimmed;
+      f.outlined = rf.outlined;
+      f.outline_share = rf.outline_share;
       f.problem = rf.problem;
       f.edge_tolerance = rf.edge_tolerance;
       if (faces[r].IsNull() && f.problem.empty()) f.problem = "no face could be made";
@@ -311,6 +313,7 @@ std::string step_text(const Mesh& mesh, const std::vector<int>& triangle_labels,
       f.valid = false;
     }
     if (f.trimmed) ++report.trimmed;
+    if (f.outlined) ++report.outlined;
     if (!sewn_face[f.region].IsNull()) {
       GProp_GProps props;
       // The adaptive integration: the fixed Gauss rule is off by percents on pipes.
