@@ -28,18 +28,21 @@ types = {}
 for f in faces: types[f["type"]] = types.get(f["type"], 0) + 1
 blend_err = max([f["approximation_error"] / s["diagonal"] for f in faces if f["type"] == "blend"] or [0])
 print(f"| {sys.argv[2]} -k {sys.argv[3]} {sys.argv[4]} | {s['faces']} | {s['trimmed']} ({100*s['trimmed']/s['faces']:.0f} %) "
+      f"| {s.get('outlined', 0)} | {s['faces'] - s['trimmed'] - s.get('outlined', 0)} "
       f"| {within}/{len(errs)} | {100*(errs[len(errs)//2] if errs else 0):.2f} % | {100*(errs[-1] if errs else 0):.2f} % "
       f"| {pwithin}/{len(perrs)} | {100*(perrs[-1] if perrs else 0):.2f} % "
       f"| {s['free_edges']} | {s['shells']} | {s['valid']} | {s['max_edge_tolerance']/s['diagonal']:.1e} | {blend_err:.1e} "
       f"| {', '.join(f'{v} {k}' for k, v in sorted(types.items()))} |")
-for f in s["untrimmed"]: print(f"|   untrimmed: region {f['region']} {f['type']}: {f['problem']} |", file=sys.stderr)
+for f in s["untrimmed"]: print(f"|   untrimmed: region {f['region']} {f['type']} ({f.get('bounded_by', 'parameter box')}): {f['problem']} |", file=sys.stderr)
 PY
 }
-echo "| mesh | faces | trimmed | area within 2 % | median area error | max area error | within 2 % of the projected region | max error against it | free edges | shells | BRepCheck | max edge tol / diag | blend pipe error / diag | types |"
-echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+echo "| mesh | faces | trimmed | bounded by their outline | by their parameter box | area within 2 % | median area error | max area error | within 2 % of the projected region | max error against it | free edges | shells | BRepCheck | max edge tol / diag | blend pipe error / diag | types |"
+echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
 run fandisk data/cgal/data/meshes/fandisk.off 24
 run fandisk-all data/cgal/data/meshes/fandisk.off 24 --primitives plane,sphere,cylinder,cone,torus,blend
 run shark data/cgal/data/meshes/mech-holes-shark.off 30
 run shark-all data/cgal/data/meshes/mech-holes-shark.off 30 --primitives plane,sphere,cylinder,cone,torus,blend
 run rocker-arm ../shared/data/meshes/rocker-arm.off 30
 run fandisk-200 data/cgal/data/meshes/fandisk.off 200 --primitives plane,sphere,cylinder,cone,torus,blend
+run cheese data/cgal/data/meshes/cheese.off 20
+run cheese data/cgal/data/meshes/cheese.off 60

@@ -642,7 +642,9 @@ RegionFace region_face(const Mesh& mesh, const FramedSurface& s, const RegionBou
         // the boundary may still cover other than they do (a flap folded
         // back over a sheet: the loop runs over itself, and the face is the
         // part beside the flap): the outline then bounds it.
-        if (folded_share(mesh, s, triangles, u_ref, v_ref) > kFoldedShare) {
+        // (Not on a blend's pipe, whose parameters are a costly projection
+        // per vertex: 3/4 of the export of a 1.3M-face mesh.)
+        if (s.exact && folded_share(mesh, s, triangles, u_ref, v_ref) > kFoldedShare) {
           std::string why;
           outlined = outline_face(mesh, s, triangles, u_ref, v_ref, diagonal, trim_tolerance, shared, why);
           if (outlined) {
