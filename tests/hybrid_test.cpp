@@ -157,4 +157,22 @@ TEST(Hybrid, CylinderStripWithPlanesOff) {
   EXPECT_NEAR(std::get<Cylinder>(r.regions[0].proxy).radius, 1.0, 1e-6);
 }
 
+TEST(Hybrid, ExactSphereCapTakesTheRadiusOfItsDistanceFit) {
+  // A cap's vertices on the sphere: the L2,1 energy of a sphere does not
+  // depend on its radius (its normals point away from the centre whatever
+  // the radius), so the radius is the refinement by distance's, exact;
+  // the fit from the face barycentres alone, inside the sphere, is off by
+  // about 1e-3 of it.
+  const Eigen::Vector3d centre(0.5, -1.0, 2.0);
+  const Mesh m = test::sphere_cap(centre, 1.5, 1.2, 12, 36);
+  Options o;
+  o.proxies = 1;
+  o.primitives = hvsa::Primitives::only({hvsa::ProxyType::Sphere});
+  const Result r = approximate(m, o);
+  ASSERT_EQ(type_of(r.regions[0].proxy), ProxyType::Sphere);
+  const Sphere& s = std::get<Sphere>(r.regions[0].proxy);
+  EXPECT_NEAR(s.radius, 1.5, 1.5e-9);
+  EXPECT_LT((s.center - centre).norm(), 1.5e-9);
+}
+
 }  // namespace

@@ -152,6 +152,9 @@ FaceCheck check_distances(const TopoDS_Face& face, const Region& region, double 
     const gp_Pnt q = p.Translated(n * delta);
     projector.Init(q, s, std::max(su0, u0 - (u1 - u0)), std::min(su1, u1 + (u1 - u0)),
                    std::max(sv0, v0 - (v1 - v0)), std::min(sv1, v1 + (v1 - v0)));
+    // OpenCASCADE's search in the bounds near the face may find no extremum
+    // (seen on a torus of fandisk at k = 200): then over the whole surface.
+    if (!projector.IsDone() || projector.NbPoints() == 0) projector.Init(q, s);
     if (!projector.IsDone() || projector.NbPoints() == 0) {
       out.max_error = std::max(out.max_error, 1.0);
       continue;

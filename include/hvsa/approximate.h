@@ -279,6 +279,13 @@ class HybridVsa {
   int iterations() const;
   /// Everything, in input coordinates, with ids renumbered 0..k-1.
   Result result() const;
+  /// result() with each curved proxy refined by distance to its region's
+  /// faces, its type and the labels kept, where that costs at most 1 % of
+  /// the region's energy under the metric (under L2,1 the metric alone
+  /// leaves a sphere 0.6 % small on exact data and does not see a
+  /// cylinder's radius), and the energies of those proxies: what
+  /// approximate() returns.
+  Result polished_result() const;
 
  private:
   struct Impl;

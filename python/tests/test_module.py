@@ -359,13 +359,17 @@ def test_project_planar_mesh_is_exact():
 
 def test_project_onto_sphere():
     V, F = sphere()
+    # Every other vertex 1 % off the sphere, in and out: the fitted sphere
+    # passes through none of them, and projection must move them.
+    c = np.array([0.5, -1.0, 2.0])
+    V = c + (V - c) * (1 + 0.01 * np.where(np.arange(len(V)) % 2 == 0, 1.0, -1.0))[:, None]
     r = hvsa.approximate(V, F, k=1, primitives=["plane", "sphere"])
     (proxy,) = r.proxies
     assert proxy["type"] == "sphere" and proxy["face_count"] == len(F) and proxy["faces"] == list(range(len(F)))
     center, radius = np.array(proxy["parameters"]["center"]), proxy["parameters"]["radius"]
     assert np.allclose(center, [0.5, -1.0, 2.0], atol=0.02) and radius == pytest.approx(1.5, abs=0.02)
     P, _ = hvsa.project(V, F, r)
-    # Every vertex on the sphere of proxies.json, and moved (the input is inscribed).
+    # Every vertex on the sphere of proxies.json, and moved.
     assert np.abs(np.linalg.norm(P - center, axis=1) - radius).max() < 1e-9
     assert np.abs(P - V).max() > 1e-4
 

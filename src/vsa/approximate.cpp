@@ -122,7 +122,7 @@ Result run_pipeline(HybridVsa& vsa, const Options& options, PipelineProgress& pr
   }
   const auto t3 = Clock::now();
   std::vector<PhaseReport> phases = std::move(r.phases);
-  r = vsa.result();
+  r = vsa.polished_result();
   r.phases = std::move(phases);
   r.converged = converged;
   r.timings = {setup_seconds, seconds(t1, t2), lloyd, teleport};

@@ -85,7 +85,9 @@ struct Engine {
 int teleport(Engine& e, int count);
 
 /// The partition as a Result: regions renumbered in order of their smallest
-/// face, proxies in input coordinates.
-Result make_result(const Engine& e);
+/// face, proxies in input coordinates; with `polish`, each proxy refined by
+/// distance to its faces (polish_region, region_fitting.h) and the
+/// energies its.
+Result make_result(const Engine& e, bool polish = false);
 
 }  // namespace hvsa::detail

@@ -1,6 +1,8 @@
 // The stepwise engine behind approximate(): the public face of detail::Engine.
 #include <stdexcept>
 
+#include <tbb/parallel_for.h>
+
 #include "hvsa/approximate.h"
 #include "hvsa/errors.h"
 #include "mesh/curvature.h"
@@ -28,7 +30,7 @@ struct HybridVsa::Impl : detail::Engine {
 
 namespace detail {
 
-Result make_result(const Engine& e) {
+Result make_result(const Engine& e, bool polish) {
   const VsaState& s = e.s;
   const int k = s.num_proxies(), nf = s.num_faces();
   // Ids renumbered in order of each region's smallest face: stable, readable.
@@ -36,16 +38,32 @@ Result make_result(const Engine& e) {
   int next = 0;
   for (int f = 0; f < nf; ++f)
     if (new_id[s.label[f]] < 0) new_id[s.label[f]] = next++;
+  // Each proxy polished by distance to its faces (polish_region); the
+  // regions are independent, so any thread count gives the same.
+  std::vector<int> offsets, region_faces;
+  if (polish) faces_by_region(s, offsets, region_faces);
+  std::vector<RegionFit> polished(k);
+  tbb::parallel_for(0, k, [&](int i) {
+    if (new_id[i] < 0) return;
+    if (!polish) {
+      polished[i] = {s.proxies[i], s.region_energy[i]};
+      return;
+    }
+    const std::span<const int> faces(region_faces.data() + offsets[i], offsets[i + 1] - offsets[i]);
+    polished[i] = polish_region(s, faces, s.proxies[i]);
+  });
   Result r;
   r.labels.resize(nf);
   r.regions.resize(next);
+  r.energy = 0;
   for (int i = 0; i < k; ++i) {
     if (new_id[i] < 0) continue;
     Region& g = r.regions[new_id[i]];
     g.id = new_id[i];
-    g.proxy = translated(s.proxies[i].shape, s.faces.origin);
-    g.normal_flipped = s.proxies[i].flip;
-    g.energy = s.region_energy[i];
+    g.proxy = translated(polished[i].proxy.shape, s.faces.origin);
+    g.normal_flipped = polished[i].proxy.flip;
+    g.energy = polished[i].energy;
+    r.energy += g.energy;
   }
   for (int f = 0; f < nf; ++f) {
     Region& g = r.regions[new_id[s.label[f]]];
@@ -53,7 +71,6 @@ Result make_result(const Engine& e) {
     g.faces.push_back(f);
     g.area += s.faces.area[f];
   }
-  r.energy = s.energy;
   r.energy_history = s.history;
   r.iterations = s.iterations;
   r.teleports = e.teleports;
@@ -147,6 +164,11 @@ int HybridVsa::iterations() const { return impl_->s.iterations; }
 Result HybridVsa::result() const {
   impl_->check_seeded("result()");
   return detail::make_result(*impl_);
+}
+
+Result HybridVsa::polished_result() const {
+  impl_->check_seeded("polished_result()");
+  return detail::make_result(*impl_, true);
 }
 
 }  // namespace hvsa

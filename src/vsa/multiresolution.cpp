@@ -147,7 +147,7 @@ std::optional<Result> approximate_coarse_to_fine(const Mesh& mesh, const Options
   const bool converged = e.converge(mr.fine.max_iterations, true);
   const double fine_seconds = seconds_since(t1);
 
-  Result r = make_result(e);
+  Result r = make_result(e, true);
   for (PhaseReport p : coarse_result.phases) {
     p.name = "coarse " + p.name;
     r.phases.push_back(std::move(p));

@@ -89,7 +89,7 @@ class Search {
   // Fast (or, with `full`, the full) measurement of c's projection, and the
   // per-region ranks.
   DistanceReport measure(Candidate& c, bool full) {
-    c.result = c.vsa.result();
+    c.result = c.vsa.polished_result();
     const Mesh projected = project_vertices(mesh_, c.result);
     DistanceReport report;
     if (!full && t_.measure == ToleranceMeasure::Hausdorff) {
