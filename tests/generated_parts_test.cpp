@@ -6,20 +6,28 @@
 //    accuracy >= 98 % and >= 95 % of the patches recovered, under each metric;
 //  - the parts with chamfers, countersinks and a torus fillet
 //    (support/cad_parts.h) from six random seedings (seeds 0 to 5): every
-//    patch recovered, cone half-angles within 0.5°, torus radii within 2 %.
+//    patch recovered with its parameters (every type's: planes, spheres,
+//    cylinders, cones, tori) within 1e-9 of the diagonal and 1e-9 rad, and
+//    with Gaussian noise along the normals of σ = 1 % of the smallest
+//    radius, within 2 % for radii and 1° for angles. (Before the final
+//    proxies were polished by distance, the L2,1 cones were off by ~1e-3.)
 // Definitions in support/ground_truth.h. bench/generated_parts prints the
 // same figures per part, beside CGAL's Efficient RANSAC.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
+
+#include <Eigen/Geometry>
 
 #include "hvsa/approximate.h"
 #include "support/cad_generator.h"
 #include "support/cad_parts.h"
 #include "support/ground_truth.h"
+#include "support/shapes.h"
 
 using namespace hvsa;
 
@@ -44,21 +52,40 @@ Outcome run(const test::LabelledMesh& part, Metric metric, Seeding seeding, std:
   return out;
 }
 
-// Parameters of every recovered cone and torus against the truth.
-void expect_parameters(const test::LabelledMesh& part, const Outcome& o, const std::string& what) {
+double diagonal(const Mesh& m) {
+  Eigen::AlignedBox3d box;
+  for (const auto& p : m.positions) box.extend(p);
+  return box.diagonal().norm();
+}
+
+// The tolerances on the parameters of a recovered patch.
+struct Tolerance {
+  double length;  ///< positions and radii, times the diagonal
+  double angle;   ///< radians
+  double radius;  ///< relative, of every radius
+};
+// Exact data (vertices on the true surfaces): 1e-9 of the diagonal, 1e-9 rad.
+constexpr Tolerance kExact{1e-9, 1e-9, std::numeric_limits<double>::infinity()};
+// 1 % noise: radii within 2 %, angles within 1°.
+constexpr Tolerance kNoisy{std::numeric_limits<double>::infinity(), M_PI / 180, 0.02};
+// The ten generated parts (tessellated exactly, but at k = the number of
+// patches a region may hold a stray row of faces): half-angles within 0.5°
+// (the ABC chamfer goal), radii within 2 %.
+constexpr Tolerance kGenerated{std::numeric_limits<double>::infinity(), 0.5 * M_PI / 180, 0.02};
+
+// Parameters of every recovered patch (every type but blends) against the
+// truth.
+void expect_parameters(const test::LabelledMesh& part, const Outcome& o, const std::string& what,
+                       const Tolerance& tol) {
+  const double diag = diagonal(part.mesh);
   for (int p = 0; p < part.num_patches(); ++p) {
     if (!o.score.patch_recovered[p]) continue;
     const Proxy& got = o.result.regions[o.score.match[p]].proxy;
-    if (const auto* cone = std::get_if<Cone>(&got)) {
-      const Cone& truth = std::get<Cone>(part.patch_proxy[p]);
-      EXPECT_NEAR(cone->half_angle, truth.half_angle, 0.5 * M_PI / 180) << what << " patch " << p;
-      EXPECT_GT(std::abs(cone->axis.dot(truth.axis)), std::cos(M_PI / 180)) << what << " patch " << p;
-    }
-    if (const auto* torus = std::get_if<Torus>(&got)) {
-      const Torus& truth = std::get<Torus>(part.patch_proxy[p]);
-      EXPECT_NEAR(torus->major_radius, truth.major_radius, 0.02 * truth.major_radius) << what << " patch " << p;
-      EXPECT_NEAR(torus->minor_radius, truth.minor_radius, 0.02 * truth.minor_radius) << what << " patch " << p;
-    }
+    const test::ParameterError e = test::parameter_error(got, part.patch_proxy[p]);
+    const std::string where = what + " patch " + std::to_string(p) + " (" + std::string(type_name(got)) + ")";
+    EXPECT_LE(e.length, tol.length * diag) << where << ": position or length";
+    EXPECT_LE(e.angle, tol.angle) << where << ": angle";
+    EXPECT_LE(e.radius, tol.radius) << where << ": relative radius";
   }
 }
 
@@ -74,7 +101,7 @@ TEST_P(GeneratedParts, TenPartsTypedAndRecovered) {
     accuracy += o.score.type_accuracy / 10;
     recovered += o.score.recovered;
     patches += o.score.patches;
-    expect_parameters(part, o, part.name);
+    expect_parameters(part, o, part.name, kGenerated);
     std::printf("[ generated ] %s %s: %d patches, type accuracy %.1f %%, %d recovered\n", part.name.c_str(),
                 metric == Metric::L21 ? "L2,1" : "L2", part.num_patches(), 100 * o.score.type_accuracy,
                 o.score.recovered);
@@ -118,7 +145,27 @@ TEST_P(SeededCadPart, EveryPatchRecoveredFromSixRandomSeedings) {
     const std::string what = c.name + " seed " + std::to_string(seed);
     EXPECT_EQ(o.score.recovered, o.score.patches)
         << what << ": type accuracy " << 100 * o.score.type_accuracy << " %";
-    expect_parameters(part, o, what);
+    expect_parameters(part, o, what, kExact);
+  }
+}
+
+// The same parts with Gaussian noise along the vertex normals, of σ = 1 % of
+// their smallest radius: every patch recovered, radii within 2 %, angles
+// within 1°, from the same six seedings.
+TEST_P(SeededCadPart, EveryPatchRecoveredWithOnePercentNoise) {
+  const SeededCase& c = GetParam();
+  test::LabelledMesh part = c.make();
+  double smallest = std::numeric_limits<double>::infinity();
+  for (double r : part.patch_radius)
+    if (r > 0) smallest = std::min(smallest, r);
+  ASSERT_TRUE(std::isfinite(smallest)) << c.name << " has no radius";
+  part.mesh = test::with_normal_noise(part.mesh, 0.01 * smallest, 7);
+  for (std::uint64_t seed = 0; seed <= 5; ++seed) {
+    const Outcome o = run(part, c.metric, Seeding::Random, seed);
+    const std::string what = c.name + " with noise, seed " + std::to_string(seed);
+    EXPECT_EQ(o.score.recovered, o.score.patches)
+        << what << ": type accuracy " << 100 * o.score.type_accuracy << " %";
+    expect_parameters(part, o, what, kNoisy);
   }
 }
 

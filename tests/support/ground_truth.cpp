@@ -1,6 +1,7 @@
 #include "support/ground_truth.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
@@ -86,6 +87,58 @@ TruthScore score_against_truth(const std::vector<double>& face_area, const std::
   }
   s.patch_recovery = np > 0 ? double(s.recovered) / np : 0.0;
   return s;
+}
+
+namespace {
+
+// Angle between unit directions, up to sign where `either_sign`.
+double angle_between(const Eigen::Vector3d& a, const Eigen::Vector3d& b, bool either_sign) {
+  const double c = a.normalized().dot(b.normalized());
+  const double s = a.normalized().cross(b.normalized()).norm();
+  const double angle = std::atan2(s, c);
+  return either_sign ? std::min(angle, M_PI - angle) : angle;
+}
+
+ParameterError radii(ParameterError e, double got, double truth) {
+  e.length = std::max(e.length, std::abs(got - truth));
+  e.radius = std::max(e.radius, std::abs(got - truth) / truth);
+  return e;
+}
+
+}  // namespace
+
+ParameterError parameter_error(const Proxy& fitted, const Proxy& truth) {
+  ParameterError e;
+  if (fitted.index() != truth.index()) {
+    const double inf = std::numeric_limits<double>::infinity();
+    return {inf, inf, inf};
+  }
+  if (const auto* t = std::get_if<Plane>(&truth)) {
+    const Plane& g = std::get<Plane>(fitted);
+    e.length = std::abs(t->normal.normalized().dot(g.point - t->point));
+    e.angle = angle_between(g.normal, t->normal, true);
+  } else if (const auto* t = std::get_if<Sphere>(&truth)) {
+    const Sphere& g = std::get<Sphere>(fitted);
+    e.length = (g.center - t->center).norm();
+    e = radii(e, g.radius, t->radius);
+  } else if (const auto* t = std::get_if<Cylinder>(&truth)) {
+    const Cylinder& g = std::get<Cylinder>(fitted);
+    const Eigen::Vector3d d = t->point - g.point, a = g.axis.normalized();
+    e.length = (d - d.dot(a) * a).norm();
+    e.angle = angle_between(g.axis, t->axis, true);
+    e = radii(e, g.radius, t->radius);
+  } else if (const auto* t = std::get_if<Cone>(&truth)) {
+    const Cone& g = std::get<Cone>(fitted);
+    e.length = (g.apex - t->apex).norm();
+    e.angle = std::max(angle_between(g.axis, t->axis, false), std::abs(g.half_angle - t->half_angle));
+  } else if (const auto* t = std::get_if<Torus>(&truth)) {
+    const Torus& g = std::get<Torus>(fitted);
+    e.length = (g.center - t->center).norm();
+    e.angle = angle_between(g.axis, t->axis, true);
+    e = radii(e, g.major_radius, t->major_radius);
+    e = radii(e, g.minor_radius, t->minor_radius);
+  }
+  return e;
 }
 
 }  // namespace hvsa::test

@@ -36,4 +36,23 @@ TruthScore score_against_truth(const std::vector<double>& face_area, const std::
                                const std::vector<ProxyType>& patch_type, const std::vector<int>& region,
                                const std::vector<std::optional<ProxyType>>& region_type);
 
+/// How far a fitted proxy's parameters are from the true surface's, of the
+/// same type (the tolerances are on these):
+///  - `length`: the largest error of a position or a length: a plane's offset
+///    along the true normal, a sphere's or torus's centre, the distance from
+///    the true axis point to the fitted cylinder axis, a cone's apex, and
+///    every radius (absolute);
+///  - `angle`: the largest angle between directions (radians): normals and
+///    axes up to sign, except a cone's axis, which picks its nappe, and a
+///    cone's half-angle;
+///  - `radius`: the largest relative error of a radius (0 for planes and
+///    cones).
+/// Blends are not compared (all zero). Different types: all infinite.
+struct ParameterError {
+  double length = 0;
+  double angle = 0;
+  double radius = 0;
+};
+ParameterError parameter_error(const Proxy& fitted, const Proxy& truth);
+
 }  // namespace hvsa::test

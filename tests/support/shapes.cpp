@@ -177,6 +177,23 @@ Mesh with_noise(Mesh m, double sigma, unsigned seed) {
   return m;
 }
 
+Mesh with_normal_noise(Mesh m, double sigma, unsigned seed) {
+  std::vector<Eigen::Vector3d> normal(m.positions.size(), Eigen::Vector3d::Zero());
+  for (const auto& t : m.triangles) {
+    const Eigen::Vector3d n =
+        (m.positions[t[1]] - m.positions[t[0]]).cross(m.positions[t[2]] - m.positions[t[0]]);
+    for (int i = 0; i < 3; ++i) normal[t[i]] += n;
+  }
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> d(0, sigma);
+  for (std::size_t v = 0; v < m.positions.size(); ++v) {
+    const double length = normal[v].norm();
+    const double offset = d(rng);
+    if (length > 0) m.positions[v] += offset / length * normal[v];
+  }
+  return m;
+}
+
 void write_off(const std::string& path, const Mesh& m) {
   std::ofstream out(path);
   out << "OFF\n" << m.positions.size() << ' ' << m.triangles.size() << " 0\n";

@@ -55,6 +55,11 @@ Mesh transformed(Mesh m, const Eigen::Matrix3d& R, double scale, const Eigen::Ve
 /// Every vertex moved by N(0, sigma²) in each coordinate, from `seed`.
 Mesh with_noise(Mesh m, double sigma, unsigned seed);
 
+/// Every vertex moved along its normal (the area-weighted mean of its
+/// triangles' normals) by N(0, sigma²), from `seed`: the issue's "noise
+/// along the normal".
+Mesh with_normal_noise(Mesh m, double sigma, unsigned seed);
+
 /// Concatenation of two meshes (indices of b shifted).
 Mesh concatenate(const Mesh& a, const Mesh& b);
 
