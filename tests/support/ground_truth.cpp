@@ -113,25 +113,30 @@ ParameterError parameter_error(const Proxy& fitted, const Proxy& truth) {
     const double inf = std::numeric_limits<double>::infinity();
     return {inf, inf, inf};
   }
-  if (const auto* t = std::get_if<Plane>(&truth)) {
+  if (const auto* plane = std::get_if<Plane>(&truth)) {
+    const Plane* t = plane;
     const Plane& g = std::get<Plane>(fitted);
     e.length = std::abs(t->normal.normalized().dot(g.point - t->point));
     e.angle = angle_between(g.normal, t->normal, true);
-  } else if (const auto* t = std::get_if<Sphere>(&truth)) {
+  } else if (const auto* sphere = std::get_if<Sphere>(&truth)) {
+    const Sphere* t = sphere;
     const Sphere& g = std::get<Sphere>(fitted);
     e.length = (g.center - t->center).norm();
     e = radii(e, g.radius, t->radius);
-  } else if (const auto* t = std::get_if<Cylinder>(&truth)) {
+  } else if (const auto* cylinder = std::get_if<Cylinder>(&truth)) {
+    const Cylinder* t = cylinder;
     const Cylinder& g = std::get<Cylinder>(fitted);
     const Eigen::Vector3d d = t->point - g.point, a = g.axis.normalized();
     e.length = (d - d.dot(a) * a).norm();
     e.angle = angle_between(g.axis, t->axis, true);
     e = radii(e, g.radius, t->radius);
-  } else if (const auto* t = std::get_if<Cone>(&truth)) {
+  } else if (const auto* cone = std::get_if<Cone>(&truth)) {
+    const Cone* t = cone;
     const Cone& g = std::get<Cone>(fitted);
     e.length = (g.apex - t->apex).norm();
     e.angle = std::max(angle_between(g.axis, t->axis, false), std::abs(g.half_angle - t->half_angle));
-  } else if (const auto* t = std::get_if<Torus>(&truth)) {
+  } else if (const auto* torus = std::get_if<Torus>(&truth)) {
+    const Torus* t = torus;
     const Torus& g = std::get<Torus>(fitted);
     e.length = (g.center - t->center).norm();
     e.angle = angle_between(g.axis, t->axis, true);
