@@ -97,14 +97,14 @@ int main(int argc, char** argv) {
       char batched[64] = " | |";
       if (batch > 0) {
         const Run b = run(mesh, row.k, metric, true, repeat, batch);
-        std::snprintf(batched, sizeof batched, " %.3f | %.2f |", b.result.energy / h.result.energy,
+        std::snprintf(batched, sizeof batched, " %.3f | %.2f |", b.result.partition_energy / h.result.partition_energy,
                       b.seconds / h.seconds);
       }
       char line[512];
       std::snprintf(line, sizeof line,
                     "| %s | %zu | %d | %s | %.6g | %.6g | %.3f | %.3f | %.3f | %.2f | %s |%s\n",
                     row.file.c_str(), mesh.num_faces(), row.k, metric == hvsa::Metric::L2 ? "L2" : "L2,1",
-                    p.result.energy, h.result.energy, h.result.energy / p.result.energy, p.seconds,
+                    p.result.partition_energy, h.result.partition_energy, h.result.partition_energy / p.result.partition_energy, p.seconds,
                     h.seconds, h.seconds / p.seconds, types(h.result).c_str(), batched);
       md << line;
       std::fputs(line, stdout);

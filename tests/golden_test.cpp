@@ -71,9 +71,11 @@ TEST_P(GoldenSummary, TypesAndEnergy) {
             << (g.metric == Metric::L21 ? "L21" : "L2") << " types {" << by_type[0] << ", "
             << by_type[1] << ", " << by_type[2] << ", " << by_type[3] << ", " << by_type[4] << ", "
             << by_type[5] << "} energy "
-            << std::setprecision(10) << r.energy << std::endl;
+            << std::setprecision(10) << r.partition_energy << std::endl;
   EXPECT_EQ(by_type, g.by_type) << "regions by type: plane, sphere, cylinder, cone, torus, blend";
-  EXPECT_LE(r.energy, 1.01 * g.energy) << "energy above 1.01x the golden value";
+  // The engine's own energy (Result::partition_energy), before the final
+  // polish by distance: what the golden values measured.
+  EXPECT_LE(r.partition_energy, 1.01 * g.energy) << "energy above 1.01x the golden value";
 }
 
 INSTANTIATE_TEST_SUITE_P(

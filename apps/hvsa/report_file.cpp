@@ -73,6 +73,7 @@ nlohmann::json partition_report(const Options& opt, const std::string& primitive
       {"phases", phases},
       {"regions_by_type", types},
       {"energy", result.energy},
+      {"partition_energy", result.partition_energy},
       {"energy_per_iteration", result.energy_history},
       {"iterations", result.iterations},
       {"converged", result.converged},

@@ -9,7 +9,9 @@ namespace hvsa::cli {
 
 /// What report.json says of the partition alone: "mesh" (sizes),
 /// "options", "coarse_faces", "regions", "phases", "regions_by_type",
-/// "energy", "energy_per_iteration", "iterations", "converged", "teleports"
+/// "energy" (of the proxies delivered), "partition_energy" (the engine's,
+/// before the polish by distance), "energy_per_iteration", "iterations",
+/// "converged", "teleports"
 /// and "seconds" (setup, seeding, lloyd, teleport, threads). `primitives` is
 /// the list as given (--primitives).
 nlohmann::json partition_report(const Options& opt, const std::string& primitives, const Mesh& mesh,

@@ -186,7 +186,13 @@ struct Timings {
 struct Result {
   std::vector<int> labels;          ///< #F region id per mesh triangle, ids 0..k-1
   std::vector<Region> regions;      ///< k regions, regions[i].id == i
-  double energy = 0;                ///< total energy under Options::metric
+  /// Total energy under Options::metric of the proxies delivered (regions'
+  /// proxies, each polished by distance: HybridVsa::polished_result()).
+  double energy = 0;
+  /// The energy the engine reached, with its own fits under the metric
+  /// (before the polish): what Lloyd iteration minimised, and what the
+  /// benchmarks compare with other engines. Equal to `energy` for planes.
+  double partition_energy = 0;
   std::vector<double> energy_history;  ///< energy after each Lloyd iteration after seeding
   int iterations = 0;               ///< Lloyd iterations after seeding (including teleport runs)
   bool converged = false;           ///< stopped by the tolerance rather than max_iterations
@@ -280,11 +286,10 @@ class HybridVsa {
   /// Everything, in input coordinates, with ids renumbered 0..k-1.
   Result result() const;
   /// result() with each curved proxy refined by distance to its region's
-  /// faces, its type and the labels kept, where that costs at most 1 % of
-  /// the region's energy under the metric (under L2,1 the metric alone
-  /// leaves a sphere 0.6 % small on exact data and does not see a
-  /// cylinder's radius), and the energies of those proxies: what
-  /// approximate() returns.
+  /// faces, its type and the labels kept, where that brings it closer to
+  /// them (under L2,1 the metric's own fit leaves a sphere 0.6 % small on
+  /// exact data and does not see a cylinder's radius), and the energies of
+  /// those proxies under the metric: what approximate() returns.
   Result polished_result() const;
 
  private:

@@ -64,7 +64,11 @@ void bind_approximate(py::module_& m) {
       .def_readonly("proxies", &PyResult::proxies,
                     "one dict per region, as the entries of proxies.json: id, type, parameters, "
                     "normal_flipped, face_count, area, energy, faces")
-      .def_readonly("energy", &PyResult::energy, "total energy under the metric")
+      .def_readonly("energy", &PyResult::energy,
+                    "total energy under the metric of the proxies delivered (each curved one "
+                    "refined by distance to its faces)")
+      .def_property_readonly("partition_energy", [](const PyResult& r) { return r.result.partition_energy; },
+                             "the energy the engine reached with its own fits, before that refinement")
       .def_readonly("report", &PyResult::report,
                     "report.json's parts that apply: mesh, options, phases, energy_per_iteration, "
                     "iterations, converged, teleports, regions_by_type, seconds, ...")

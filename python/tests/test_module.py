@@ -150,6 +150,7 @@ def test_round_trip_with_cli(name, fandisk, tmp_path):
 
     report = json.loads((tmp_path / "report.json").read_text())
     assert r.report["energy"] == report["energy"] == r.energy
+    assert r.report["partition_energy"] == report["partition_energy"] == r.partition_energy
     for key, value in r.report.items():
         if key == "seconds":
             assert set(value) < set(report["seconds"]) and value["threads"] == report["seconds"]["threads"]

@@ -88,6 +88,7 @@ constexpr int kWarmBlendIterations = 5;
 constexpr ProxyTypeTraits blend{
     .type = ProxyType::Blend, .name = "blend", .plural = "blends", .phase = 3, .colour = {50, 80, 220},
     .costly = true,
+    .polished = false,
     // A straight path: a cylinder; a circle: a torus (and so a cone); a
     // point: a sphere; infinite radius: a plane.
     .generalises = type_bit(ProxyType::Plane) | type_bit(ProxyType::Sphere) | type_bit(ProxyType::Cylinder) |

@@ -37,6 +37,11 @@ struct ProxyTypeTraits {
   /// when it lost unrefined by less than a factor, refined and compared
   /// refined against refined.
   bool costly = false;
+  /// Its final proxy is refined by distance once the partition is final
+  /// (detail::polish_region). Not blends: on fandisk at k = 24 the pipe
+  /// surface of the blends so refined was up to 2.4e-4 of the diagonal from
+  /// the blend's own distance (Step.FandiskApproximation; 2e-11 unrefined).
+  bool polished = true;
   /// Bit t set: every proxy of type t is a limit of this type (a plane is a
   /// sphere of infinite radius, a cylinder a cone of angle 0 or a blend on a
   /// straight path, ...). Against such a simpler type this one must win by

@@ -71,6 +71,7 @@ Result make_result(const Engine& e, bool polish) {
     g.faces.push_back(f);
     g.area += s.faces.area[f];
   }
+  r.partition_energy = s.energy;
   r.energy_history = s.history;
   r.iterations = s.iterations;
   r.teleports = e.teleports;

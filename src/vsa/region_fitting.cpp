@@ -199,12 +199,12 @@ RegionFit refit_keeping_type(const VsaState& s, std::span<const int> faces, cons
 }
 
 RegionFit polish_region(const VsaState& s, std::span<const int> faces, const RegionProxy& proxy) {
-  RegionFit best = candidate(s, faces, proxy.shape);
-  best.proxy.flip = proxy.flip;
-  best.energy = energy_of(s, faces, best.proxy);
-  if (proxy.shape.index() == 0 || !s.options.fit.refine) return best;
-  refine_in_place(s, faces, traits(type_of(proxy.shape)), s.options.fit, best, kPolishTie);
-  return best;
+  RegionFit best{proxy, energy_of(s, faces, proxy)};
+  const ProxyTypeTraits& type = traits(type_of(proxy.shape));
+  if (!type.polished || !type.refine || !s.options.fit.refine) return best;
+  auto shape = type.refine({s.faces, s.least_curvature}, faces, proxy.shape, s.options.fit);
+  if (!shape || !(l2_energy(s.faces, faces, *shape) < l2_energy(s.faces, faces, proxy.shape))) return best;
+  return candidate(s, faces, std::move(*shape));
 }
 
 void fit_proxies(VsaState& s) {

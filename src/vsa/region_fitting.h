@@ -28,17 +28,15 @@ RegionFit fit_region(const VsaState& s, std::span<const int> faces, const PlaneM
 RegionFit refit_keeping_type(const VsaState& s, std::span<const int> faces, const PlaneMoments& moments,
                              const RegionProxy& previous);
 
-/// Beyond the metric's own optimum, the share of its region's energy a
-/// proxy may give up in polish_region for the fit by distance.
-inline constexpr double kPolishTie = 0.01;
-
 /// The region's final proxy refined by distance to its faces (its type
-/// kept), where that costs at most kPolishTie of its energy under the
-/// metric: L2,1 compares face normals with the proxy's at the barycentres,
-/// which lie inside a curved surface (the chords), so its optimum is a
-/// sphere slightly too small and off centre (0.6 % of the radius on an exact
-/// cap), and it does not see a cylinder's radius at all; the distance fit
-/// of exact data is exact. Planes stay as they are.
+/// kept), where that lowers its L2 energy (eq. 1, the squared distance
+/// integrated over the faces), with its energy under the metric: L2,1
+/// compares face normals with the proxy's at the barycentres, which lie
+/// inside a curved surface (the chords), so its optimum is a sphere
+/// slightly too small and off centre (0.6 % of the radius on an exact cap),
+/// and it does not see a cylinder's radius at all; the distance fit of exact
+/// data is exact, and what the vertex projection and the errors measure.
+/// Planes stay as they are (the metric's own fit).
 RegionFit polish_region(const VsaState& s, std::span<const int> faces, const RegionProxy& proxy);
 
 }  // namespace hvsa::detail
