@@ -102,8 +102,12 @@ for c in "${cases[@]}"; do
     /usr/bin/python3 - "$work/out/base/$name" "$work/out/head/$name" <<'PY'
 import json, os, sys
 b, h = sys.argv[1], sys.argv[2]
-eb = json.load(open(os.path.join(b, "proxies.json")))["energy"]
-eh = json.load(open(os.path.join(h, "proxies.json")))["energy"]
+def energy(d):
+    # The engine's own energy where report.json has it (partition_energy:
+    # before the final polish by distance), else proxies.json's (older builds).
+    report = json.load(open(os.path.join(d, "report.json"))) if os.path.exists(os.path.join(d, "report.json")) else {}
+    return report.get("partition_energy", json.load(open(os.path.join(d, "proxies.json")))["energy"])
+eb, eh = energy(b), energy(h)
 lb = open(os.path.join(b, "labels.txt")).read().split()
 lh = open(os.path.join(h, "labels.txt")).read().split()
 same = sum(x == y for x, y in zip(lb, lh)) / max(1, len(lb)) if len(lb) == len(lh) else 0.0

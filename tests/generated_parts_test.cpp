@@ -83,9 +83,10 @@ void expect_parameters(const test::LabelledMesh& part, const Outcome& o, const s
     const Proxy& got = o.result.regions[o.score.match[p]].proxy;
     const test::ParameterError e = test::parameter_error(got, part.patch_proxy[p]);
     const std::string where = what + " patch " + std::to_string(p) + " (" + std::string(type_name(got)) + ")";
-    EXPECT_LE(e.length, tol.length * diag) << where << ": position or length";
-    EXPECT_LE(e.angle, tol.angle) << where << ": angle";
-    EXPECT_LE(e.radius, tol.radius) << where << ": relative radius";
+    // A tolerance the case does not set (infinite) is not checked.
+    if (std::isfinite(tol.length)) EXPECT_LE(e.length, tol.length * diag) << where << ": position or length";
+    if (std::isfinite(tol.angle)) EXPECT_LE(e.angle, tol.angle) << where << ": angle";
+    if (std::isfinite(tol.radius)) EXPECT_LE(e.radius, tol.radius) << where << ": relative radius";
   }
 }
 

@@ -67,7 +67,7 @@ TEST_P(RealMeshHybrid, L2EnergyBelowPlanarAtSameK) {
   const Result p = approximate(m, planar), h = approximate(m, hybrid);
   expect_valid(h);
   test::expect_partition_invariants(m, h, hybrid);
-  EXPECT_LT(h.energy, p.energy) << c.mesh << ": hybrid " << h.energy << " planar " << p.energy;
+  EXPECT_LT(h.partition_energy, p.partition_energy) << c.mesh << ": hybrid " << h.energy << " planar " << p.energy;
   // The progressive phases ran in order. The first allows planes only, so it
   // is exactly the planar engine's run (same seeding, deterministic); the
   // spheres and cylinders of the second lower the energy by a stated margin,
@@ -78,7 +78,7 @@ TEST_P(RealMeshHybrid, L2EnergyBelowPlanarAtSameK) {
   EXPECT_EQ(h.phases[2].name, "blends");
   for (std::size_t i = 1; i < h.phases.size(); ++i)
     EXPECT_LE(h.phases[i].energy, h.phases[i - 1].energy) << "phase " << h.phases[i].name << " raised the energy";
-  EXPECT_EQ(h.phases[0].energy, p.energy) << "the planar phase is not the planar engine's run";
+  EXPECT_EQ(h.phases[0].energy, p.partition_energy) << "the planar phase is not the planar engine's run";
   EXPECT_LT(h.phases[1].energy, c.phase1_ratio * h.phases[0].energy)
       << c.mesh << ": spheres+cylinders " << h.phases[1].energy << " planes " << h.phases[0].energy
       << " (ratio " << h.phases[1].energy / h.phases[0].energy << ")";

@@ -82,7 +82,8 @@ PhaseRun converge_and_teleport(HybridVsa& vsa, const Options& options, bool hybr
   return run;
 }
 
-Result run_pipeline(HybridVsa& vsa, const Options& options, PipelineProgress& progress, double setup_seconds) {
+Result run_pipeline(HybridVsa& vsa, const Options& options, PipelineProgress& progress, double setup_seconds,
+                    bool polish) {
   using Clock = std::chrono::steady_clock;
   const auto t1 = Clock::now();
   vsa.initialize_seeds();
@@ -122,7 +123,7 @@ Result run_pipeline(HybridVsa& vsa, const Options& options, PipelineProgress& pr
   }
   const auto t3 = Clock::now();
   std::vector<PhaseReport> phases = std::move(r.phases);
-  r = vsa.polished_result();
+  r = polish ? vsa.polished_result() : vsa.result();
   r.phases = std::move(phases);
   r.converged = converged;
   r.timings = {setup_seconds, seconds(t1, t2), lloyd, teleport};
@@ -131,13 +132,13 @@ Result run_pipeline(HybridVsa& vsa, const Options& options, PipelineProgress& pr
 }
 
 
-Result approximate_directly(const Mesh& mesh, const Options& options) {
+Result approximate_directly(const Mesh& mesh, const Options& options, bool polish) {
   const auto t0 = std::chrono::steady_clock::now();
   // Progress names the stage of progressive partitioning and, during
   // teleports, how many attempts of the most allowed have been made.
   PipelineProgress progress;
   HybridVsa vsa(mesh, with_stage_progress(options, progress));
-  return run_pipeline(vsa, options, progress, seconds(t0, std::chrono::steady_clock::now()));
+  return run_pipeline(vsa, options, progress, seconds(t0, std::chrono::steady_clock::now()), polish);
 }
 
 }  // namespace detail

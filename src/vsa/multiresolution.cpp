@@ -115,7 +115,9 @@ std::optional<Result> approximate_coarse_to_fine(const Mesh& mesh, const Options
   const double setup = seconds_since(t0);
   Result coarse_result;
   try {
-    coarse_result = approximate_directly(coarse, coarse_options);
+    // The engine's own proxies seed the fine run, which refines them under
+    // the metric; only the fine result is polished by distance.
+    coarse_result = approximate_directly(coarse, coarse_options, /*polish=*/false);
   } catch (const InputError&) {
     return std::nullopt;  // k does not fit the coarse copy
   }

@@ -9,8 +9,8 @@
 namespace hvsa::detail {
 
 /// Progressive partitioning on the mesh itself (approximate() without
-/// multi-resolution).
-Result approximate_directly(const Mesh& mesh, const Options& options);
+/// multi-resolution); `polish` as run_pipeline's.
+Result approximate_directly(const Mesh& mesh, const Options& options, bool polish = true);
 
 /// The coarse-to-fine run, or nothing when the mesh is too small for it or
 /// the coarse copy cannot stand for it (a part vanished or split, or k does

@@ -33,7 +33,10 @@ PhaseRun converge_and_teleport(HybridVsa& vsa, const Options& options, bool hybr
                                PipelineProgress& progress);
 
 /// Seeds `vsa` (built from with_stage_progress(options, progress)) and runs
-/// every allowed phase; the result with its phases and timings.
-Result run_pipeline(HybridVsa& vsa, const Options& options, PipelineProgress& progress, double setup_seconds);
+/// every allowed phase; the result with its phases and timings, its proxies
+/// polished by distance (HybridVsa::polished_result) when `polish`, else the
+/// engine's own (a coarse run whose proxies seed a finer one).
+Result run_pipeline(HybridVsa& vsa, const Options& options, PipelineProgress& progress, double setup_seconds,
+                    bool polish = true);
 
 }  // namespace hvsa::detail

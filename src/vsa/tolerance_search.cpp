@@ -209,7 +209,8 @@ ToleranceResult Search::run() {
   const auto t0 = Clock::now();
   Candidate cur{HybridVsa(mesh_, detail::with_stage_progress(o, progress_)), {}, 0, false, {}, {}};
   const double setup = std::chrono::duration<double>(Clock::now() - t0).count();
-  const Result first = detail::run_pipeline(cur.vsa, o, progress_, setup);
+  // Unpolished: measure() polishes the partition it measures.
+  const Result first = detail::run_pipeline(cur.vsa, o, progress_, setup, /*polish=*/false);
   const int iterations0 = cur.vsa.iterations();
   measure(cur, false);
   log(out, "start", cur);
@@ -306,7 +307,7 @@ ToleranceResult Search::run() {
   out.result.timings = first.timings;
   const Result& r = out.result;
   out.result.phases.push_back({"tolerance search", r.iterations - iterations0, r.teleports - first.teleports,
-                               r.energy, since_start() - first.timings.setup - first.timings.seeding -
+                               r.partition_energy, since_start() - first.timings.setup - first.timings.seeding -
                                              first.timings.lloyd - first.timings.teleport});
   return out;
 }
