@@ -29,9 +29,9 @@ double VsaState::cached_error(int f, int i) {
   const RegionProxy& proxy = proxies[i];
   const std::uint64_t key = proxy.id;
   if (key == 0) return error(f, proxy);
-  if (error_key.size() != std::size_t(kErrorSlots) * faces.size()) clear_error_cache();
-  std::uint64_t* k = error_key.data() + std::size_t(kErrorSlots) * f;
-  double* v = error_value.data() + std::size_t(kErrorSlots) * f;
+  if (error_cache.size() != faces.size()) clear_error_cache();
+  std::uint64_t* k = error_cache[f].key;
+  double* v = error_cache[f].value;
   for (int j = 0; j < kErrorSlots; ++j)
     if (k[j] == key) return v[j];
   const double e = error(f, proxy);
@@ -70,7 +70,7 @@ void evaluate_energy(VsaState& s) {
   s.region_energy.assign(s.num_proxies(), 0.0);
   // Errors in parallel (each face writes only its own cache slots), sums in
   // face order: the same energies for any number of threads.
-  if (s.error_key.size() != std::size_t(VsaState::kErrorSlots) * s.faces.size()) s.clear_error_cache();
+  if (s.error_cache.size() != s.faces.size()) s.clear_error_cache();
   tbb::parallel_for(tbb::blocked_range<int>(0, nf, 4096), [&](const tbb::blocked_range<int>& r) {
     for (int f = r.begin(); f != r.end(); ++f) s.face_error[f] = s.cached_error(f, s.label[f]);
   });

@@ -93,11 +93,15 @@ struct VsaState {
 
   /// Errors of faces against fitted proxies, kept across Lloyd iterations
   /// (a region that was not refitted gives the same errors), by the proxy's
-  /// id: kErrorSlots (id, error) pairs per face, most recent first.
+  /// id: kErrorSlots (id, error) pairs per face, most recent first, in one
+  /// cache line per face (a lookup reads one line).
   static constexpr int kErrorSlots = 4;
+  struct alignas(64) FaceErrors {
+    std::uint64_t key[kErrorSlots] = {};
+    double value[kErrorSlots] = {};
+  };
   std::uint64_t next_proxy_id = 1;
-  std::vector<std::uint64_t> error_key;
-  std::vector<double> error_value;
+  std::vector<FaceErrors> error_cache;
 
   int num_faces() const { return static_cast<int>(faces.size()); }
   std::span<const int> siblings(int f) const {
@@ -109,10 +113,7 @@ struct VsaState {
   double error(int f, const RegionProxy& proxy) const;
   /// error(f, proxies[i]) through the cache above.
   double cached_error(int f, int i);
-  void clear_error_cache() {
-    error_key.assign(std::size_t(kErrorSlots) * faces.size(), 0);
-    error_value.assign(error_key.size(), 0.0);
-  }
+  void clear_error_cache() { error_cache.assign(faces.size(), FaceErrors{}); }
 };
 
 /// Error of face f against a proxy under the metric (VsaState::error
