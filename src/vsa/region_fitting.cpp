@@ -76,18 +76,13 @@ RegionFit candidate(const VsaState& s, std::span<const int> faces, Proxy shape) 
   return {p, energy_of(s, faces, p)};
 }
 
-// Levenberg–Marquardt of `best`'s type from `best`, kept when its energy is
-// at most (1 + tie) times best's. The L2,1 energy does not see some
-// parameters at all (a sphere's or a cylinder's radius, a torus's minor
-// one: their normal fields do not depend on them), which the refinement by
-// distance sets; so two fits within a relative 1e-9 tie, and the refined one
-// is kept.
+// Levenberg–Marquardt of `best`'s type from `best`, kept when no worse.
 void refine_in_place(const VsaState& s, std::span<const int> faces, const ProxyTypeTraits& type,
-                     const FitOptions& fit, RegionFit& best, double tie = 1e-9) {
+                     const FitOptions& fit, RegionFit& best) {
   if (!type.refine) return;
   if (auto shape = type.refine({s.faces, s.least_curvature}, faces, best.proxy.shape, fit)) {
     RegionFit refined = candidate(s, faces, std::move(*shape));
-    if (refined.energy <= best.energy * (1 + tie)) best = std::move(refined);
+    if (refined.energy <= best.energy) best = std::move(refined);
   }
 }
 
