@@ -46,3 +46,5 @@ run rocker-arm ../shared/data/meshes/rocker-arm.off 30
 run fandisk-200 data/cgal/data/meshes/fandisk.off 200 --primitives plane,sphere,cylinder,cone,torus,blend
 run cheese data/cgal/data/meshes/cheese.off 20
 run cheese data/cgal/data/meshes/cheese.off 60
+run cheese data/cgal/data/meshes/cheese.off 300
+run rocker-arm ../shared/data/meshes/rocker-arm.off 200
