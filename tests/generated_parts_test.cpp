@@ -138,16 +138,22 @@ std::vector<SeededCase> seeded_cases() {
 
 class SeededCadPart : public ::testing::TestWithParam<SeededCase> {};
 
-TEST_P(SeededCadPart, EveryPatchRecoveredFromSixRandomSeedings) {
-  const SeededCase& c = GetParam();
-  const test::LabelledMesh part = c.make();
+// Every patch of `part` recovered, with its parameters within `tol`, from
+// random seedings 0 to 5.
+void expect_recovered_from_six_seedings(const test::LabelledMesh& part, const SeededCase& c,
+                                        const std::string& label, const Tolerance& tol) {
   for (std::uint64_t seed = 0; seed <= 5; ++seed) {
     const Outcome o = run(part, c.metric, Seeding::Random, seed);
-    const std::string what = c.name + " seed " + std::to_string(seed);
+    const std::string what = label + " seed " + std::to_string(seed);
     EXPECT_EQ(o.score.recovered, o.score.patches)
         << what << ": type accuracy " << 100 * o.score.type_accuracy << " %";
-    expect_parameters(part, o, what, kExact);
+    expect_parameters(part, o, what, tol);
   }
+}
+
+TEST_P(SeededCadPart, EveryPatchRecoveredFromSixRandomSeedings) {
+  const SeededCase& c = GetParam();
+  expect_recovered_from_six_seedings(c.make(), c, c.name, kExact);
 }
 
 // The same parts with Gaussian noise along the vertex normals, of σ = 1 % of
@@ -161,13 +167,7 @@ TEST_P(SeededCadPart, EveryPatchRecoveredWithOnePercentNoise) {
     if (r > 0) smallest = std::min(smallest, r);
   ASSERT_TRUE(std::isfinite(smallest)) << c.name << " has no radius";
   part.mesh = test::with_normal_noise(part.mesh, 0.01 * smallest, 7);
-  for (std::uint64_t seed = 0; seed <= 5; ++seed) {
-    const Outcome o = run(part, c.metric, Seeding::Random, seed);
-    const std::string what = c.name + " with noise, seed " + std::to_string(seed);
-    EXPECT_EQ(o.score.recovered, o.score.patches)
-        << what << ": type accuracy " << 100 * o.score.type_accuracy << " %";
-    expect_parameters(part, o, what, kNoisy);
-  }
+  expect_recovered_from_six_seedings(part, c, c.name + " with noise,", kNoisy);
 }
 
 INSTANTIATE_TEST_SUITE_P(Cad, SeededCadPart, ::testing::ValuesIn(seeded_cases()), [](const auto& p) {
