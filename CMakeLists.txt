@@ -157,6 +157,12 @@ if(HVSA_BUILD_STEP)
     TKernel TKMath TKG2d TKG3d TKGeomBase TKGeomAlgo TKBRep TKTopAlgo TKPrim TKShHealing
     TKXSBase TKSTEPBase TKSTEP)
   target_compile_options(hvsa_step PRIVATE ${HVSA_WARNINGS})
+  if(HVSA_SANITIZE)
+    # CGAL 5.5's arrangement iterators (Polygon_set_2) cast a face to its
+    # derived type in a way UBSan's vptr check cannot see is valid: a known
+    # false positive (CGAL issues #5241, #9140, #9525).
+    set_source_files_properties(src/export/triangles_outline.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
+  endif()
 endif()
 # ---- end of STEP export ------------------------------------------------------
 

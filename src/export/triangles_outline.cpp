@@ -128,7 +128,9 @@ TrianglesOutline triangles_outline(std::span<const Eigen::Vector2d> corners) {
       }
       p.push_back(Point(x.x(), x.y()));
     }
-    const CGAL::Orientation o = p.orientation();
+    // The triangle's own orientation: Polygon_2::orientation() requires a
+    // simple polygon, which a triangle seen edge-on is not.
+    const CGAL::Orientation o = CGAL::orientation(p[0], p[1], p[2]);
     if (o == CGAL::COLLINEAR) continue;  // no area: a wall seen edge-on
     if (o == CGAL::CLOCKWISE) p.reverse_orientation();
     pieces.push_back(std::move(p));
