@@ -86,8 +86,8 @@ int teleport(Engine& e, int count);
 
 /// The partition as a Result: regions renumbered in order of their smallest
 /// face, proxies in input coordinates; with `polish`, each proxy refined by
-/// distance to its faces (polish_region, region_fitting.h) and the
-/// energies its.
+/// distance to its faces (polish_region, region_fitting.h), with the
+/// energies of the proxies so polished.
 Result make_result(const Engine& e, bool polish = false);
 
 }  // namespace hvsa::detail

@@ -40,18 +40,17 @@ Result make_result(const Engine& e, bool polish) {
     if (new_id[s.label[f]] < 0) new_id[s.label[f]] = next++;
   // Each proxy polished by distance to its faces (polish_region); the
   // regions are independent, so any thread count gives the same.
-  std::vector<int> offsets, region_faces;
-  if (polish) faces_by_region(s, offsets, region_faces);
   std::vector<RegionFit> polished(k);
-  tbb::parallel_for(0, k, [&](int i) {
-    if (new_id[i] < 0) return;
-    if (!polish) {
-      polished[i] = {s.proxies[i], s.region_energy[i]};
-      return;
-    }
-    const std::span<const int> faces(region_faces.data() + offsets[i], offsets[i + 1] - offsets[i]);
-    polished[i] = polish_region(s, faces, s.proxies[i]);
-  });
+  for (int i = 0; i < k; ++i) polished[i] = {s.proxies[i], s.region_energy[i]};
+  if (polish) {
+    std::vector<int> offsets, region_faces;
+    faces_by_region(s, offsets, region_faces);
+    tbb::parallel_for(0, k, [&](int i) {
+      if (new_id[i] < 0) return;
+      const std::span<const int> faces(region_faces.data() + offsets[i], offsets[i + 1] - offsets[i]);
+      polished[i] = polish_region(s, faces, s.proxies[i]);
+    });
+  }
   Result r;
   r.labels.resize(nf);
   r.regions.resize(next);

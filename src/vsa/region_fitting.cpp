@@ -194,12 +194,12 @@ RegionFit refit_keeping_type(const VsaState& s, std::span<const int> faces, cons
 }
 
 RegionFit polish_region(const VsaState& s, std::span<const int> faces, const RegionProxy& proxy) {
-  RegionFit best{proxy, energy_of(s, faces, proxy)};
   const ProxyTypeTraits& type = traits(type_of(proxy.shape));
-  if (!type.polished || !type.refine || !s.options.fit.refine) return best;
-  auto shape = type.refine({s.faces, s.least_curvature}, faces, proxy.shape, s.options.fit);
-  if (!shape || !(l2_energy(s.faces, faces, *shape) < l2_energy(s.faces, faces, proxy.shape))) return best;
-  return candidate(s, faces, std::move(*shape));
+  if (type.polished && type.refine && s.options.fit.refine)
+    if (auto shape = type.refine({s.faces, s.least_curvature}, faces, proxy.shape, s.options.fit);
+        shape && l2_energy(s.faces, faces, *shape) < l2_energy(s.faces, faces, proxy.shape))
+      return candidate(s, faces, std::move(*shape));
+  return {proxy, energy_of(s, faces, proxy)};
 }
 
 void fit_proxies(VsaState& s) {
