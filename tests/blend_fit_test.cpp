@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <numeric>
 #include <optional>
 #include <random>
@@ -9,6 +10,7 @@
 #include "proxies/bspline.h"
 #include "mesh/face_data.h"
 #include "proxies/blend.h"
+#include "proxies/cylinder.h"
 #include "proxies/metric.h"
 #include "hvsa/proxy.h"
 #include "support/shapes.h"
@@ -297,4 +299,41 @@ TEST(BlendFit, FitIsInvariantUnderRigidMotionAndScaling) {
     EXPECT_LE(worst_distance(*b, f.mesh), 1e-9 * scale * r);
     EXPECT_LE(trajectory_error(*b, f), 1e-9 * scale * r);
   }
+}
+
+
+// Grown from the band's refined cylinder, the blend's path bends as the
+// torus's circle: one parabola for a 50° arc of it, its vertices within
+// 0.5 % r RMS and 2 % r at worst (measured 0.40 % and 1.36 %: the parabola's
+// own gap to the circle), a twentieth of the best cylinder's RMS (measured
+// 0.018), and its radius within 0.1 % (0.008 %).
+TEST(BlendFit, GrownFromACylinderFollowsABentBand) {
+  const double R = 2.6, r = 0.19;
+  const Mesh m = test::torus_band(R, r, 25 * M_PI / 180, M_PI / 3, 60, 12);
+  const FaceData d = compute_face_data(m);
+  const auto cylinder = fit_cylinder(d, all(m), {}, FitOptions{});
+  ASSERT_TRUE(cylinder);
+  auto grown = detail::blend_from_cylinder(d, all(m), *cylinder, FitOptions{});
+  ASSERT_TRUE(grown);
+  for (auto& c : grown->control) c += d.origin;
+  Cylinder world = *cylinder;
+  world.point += d.origin;
+  double cylinder_rms = 0;
+  for (const auto& p : m.positions) cylinder_rms += std::pow(signed_distance(world, p), 2);
+  cylinder_rms = std::sqrt(cylinder_rms / m.positions.size());
+  const double blend_rms = rms_distance(*grown, m), blend_worst = worst_distance(*grown, m);
+  std::cout << "[ grown    ] torus band R " << R << " r " << r << ": blend RMS " << blend_rms / r << " r, worst "
+            << blend_worst / r << " r, radius " << grown->radius << "; cylinder RMS " << cylinder_rms / r << " r\n";
+  EXPECT_LT(blend_rms, 5e-3 * r);
+  EXPECT_LT(blend_worst, 2e-2 * r);
+  EXPECT_LT(blend_rms, 0.05 * cylinder_rms);
+  EXPECT_NEAR(grown->radius, r, 1e-3 * r);
+}
+
+// Fewer faces than fit_blend's two windows: no grown blend.
+TEST(BlendFit, GrownFromACylinderNeedsTwoWindowsOfFaces) {
+  const Mesh m = test::torus_band(2.6, 0.19, 10 * M_PI / 180, M_PI / 3, 4, 4);  // 32 faces
+  const FaceData d = compute_face_data(m);
+  const Cylinder c{Vector3d::Zero(), Vector3d::UnitY(), 0.19};
+  EXPECT_FALSE(detail::blend_from_cylinder(d, all(m), c, FitOptions{}));
 }

@@ -21,7 +21,11 @@
 // regions around them hold at most half the area (Engine::judging): fandisk
 // 0.0006743 (within 1.01x), shark 0.0674 to 0.0684 at the default seeding
 // but its mean over 5 random seedings (--seeding random --seed 1..5) 0.0760
-// to 0.0754, cheese unchanged. Re-measure with
+// to 0.0754, cheese unchanged. Again when the final polish grew a blend
+// from a cylinder where no torus may be (polish_region): the same
+// partitions and energies; fandisk's three bands bent about distant axes
+// and shark's ten bent cylinders are delivered as blends (fandisk's
+// projection RMS 0.0351 to 0.0103 % of the diagonal). Re-measure with
 //   build/release/tests/golden_test | grep golden:
 // which prints one "golden:" line per case; the values are pasted below.
 // Region counts are compared exactly (the engine is deterministic, also
@@ -80,8 +84,8 @@ TEST_P(GoldenSummary, TypesAndEnergy) {
 
 INSTANTIATE_TEST_SUITE_P(
     CgalMeshes, GoldenSummary,
-    ::testing::Values(Golden{"fandisk.off", 24, Metric::L21, {10, 2, 10, 0, 0, 2}, 0.0006731247076},
-                      Golden{"mech-holes-shark.off", 30, Metric::L21, {1, 5, 24, 0, 0, 0}, 0.06840825618},
+    ::testing::Values(Golden{"fandisk.off", 24, Metric::L21, {10, 2, 7, 0, 0, 5}, 0.0006731247076},
+                      Golden{"mech-holes-shark.off", 30, Metric::L21, {1, 5, 14, 0, 0, 10}, 0.06840825618},
                       Golden{"cheese.off", 30, Metric::L2, {25, 3, 2, 0, 0, 0}, 1.087739295e-06}),
     [](const auto& param_info) {
       std::string n = param_info.param.mesh;

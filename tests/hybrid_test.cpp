@@ -175,4 +175,31 @@ TEST(Hybrid, ExactSphereCapTakesTheRadiusOfItsDistanceFit) {
   EXPECT_LT((s.center - centre).norm(), 1.5e-9);
 }
 
+// A band bent about a distant axis (a torus band), with the default types,
+// which have no torus: one region, delivered as a blend within 1e-3 r RMS of
+// the vertices (measured 3.8e-5 r under both metrics); a cylinder, the best
+// of the default types without blends, is off by more than 0.1 r.
+TEST(Hybrid, BandBentAboutADistantAxisIsABlendWithTheDefaultTypes) {
+  const double r = 0.19;
+  const Mesh m = test::torus_band(2.6, r, 25 * M_PI / 180, M_PI / 3, 60, 12);
+  auto rms = [&](const Result& res) {
+    double sum = 0;
+    for (const auto& p : m.positions) sum += std::pow(signed_distance(res.regions[0].proxy, p), 2);
+    return std::sqrt(sum / m.positions.size());
+  };
+  for (Metric metric : {Metric::L21, Metric::L2}) {
+    SCOPED_TRACE(metric == Metric::L21 ? "L2,1" : "L2");
+    Options o;
+    o.proxies = 1;
+    o.metric = metric;
+    const Result blend = approximate(m, o);
+    ASSERT_EQ(type_of(blend.regions[0].proxy), ProxyType::Blend);
+    EXPECT_LT(rms(blend), 1e-3 * r);
+    o.primitives = hvsa::Primitives::only({hvsa::ProxyType::Cylinder});
+    const Result cylinder = approximate(m, o);
+    ASSERT_EQ(type_of(cylinder.regions[0].proxy), ProxyType::Cylinder);
+    EXPECT_GT(rms(cylinder), 0.1 * r);
+  }
+}
+
 }  // namespace

@@ -150,8 +150,14 @@ FaceCheck check_distances(const TopoDS_Face& face, const Region& region, double 
     const double r = local_radius(region.proxy, vec(p.XYZ()), diag);
     const double delta = (2 * unit(rng) - 1) * std::min(0.25 * r, 0.02 * diag);
     const gp_Pnt q = p.Translated(n * delta);
-    projector.Init(q, s, std::max(su0, u0 - (u1 - u0)), std::min(su1, u1 + (u1 - u0)),
-                   std::max(sv0, v0 - (v1 - v0)), std::min(sv1, v1 + (v1 - v0)));
+    // Clamped to the surface's bounds in a direction that is not periodic;
+    // in a periodic one the face's box may cross the seam (u in [5.57,
+    // 6.51] on a blend's pipe of period 2π, fandisk k = 24), and clamping
+    // would cut off the samples beyond it.
+    projector.Init(q, s, s->IsUPeriodic() ? u0 - (u1 - u0) : std::max(su0, u0 - (u1 - u0)),
+                   s->IsUPeriodic() ? u1 + (u1 - u0) : std::min(su1, u1 + (u1 - u0)),
+                   s->IsVPeriodic() ? v0 - (v1 - v0) : std::max(sv0, v0 - (v1 - v0)),
+                   s->IsVPeriodic() ? v1 + (v1 - v0) : std::min(sv1, v1 + (v1 - v0)));
     // OpenCASCADE's search in the bounds near the face may find no extremum
     // (seen on a torus of fandisk at k = 200): then over the whole surface.
     if (!projector.IsDone() || projector.NbPoints() == 0) projector.Init(q, s);

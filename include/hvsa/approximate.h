@@ -288,8 +288,10 @@ class HybridVsa {
   /// result() with each curved proxy refined by distance to its region's
   /// faces, its type and the labels kept, where that brings it closer to
   /// them (under L2,1 the metric's own fit leaves a sphere 0.6 % small on
-  /// exact data and does not see a cylinder's radius), and the energies of
-  /// those proxies under the metric: what approximate() returns.
+  /// exact data and does not see a cylinder's radius), a cylinder replaced
+  /// by the blend grown from it where blends are allowed and tori are not
+  /// and the blend wins by Occam's margin (detail::polish_region), and the
+  /// energies of those proxies under the metric: what approximate() returns.
   Result polished_result() const;
 
  private:

@@ -450,5 +450,24 @@ std::optional<Blend> refine_blend(const FaceData& d, std::span<const int> face_i
   return blend;
 }
 
+std::optional<Blend> blend_from_cylinder(const FaceData& d, std::span<const int> face_ids, const Cylinder& start,
+                                         const FitOptions& options) {
+  double lo = INFINITY, hi = -INFINITY;
+  int n = 0;
+  for (int f : face_ids)
+    if (d.area[f] > 0) {
+      const double s = (d.barycenter[f] - start.point).dot(start.axis);
+      lo = std::min(lo, s), hi = std::max(hi, s);
+      ++n;
+    }
+  // As many faces as fit_blend needs (two windows): fewer do not determine a
+  // bending path.
+  if (n < 2 * std::max(options.blend_window, 6) || !(hi > lo) || !(start.radius > 0)) return std::nullopt;
+  Blend straight;
+  straight.radius = start.radius;
+  for (int j = 0; j < 3; ++j) straight.control.push_back(start.point + start.axis * (lo + 0.5 * j * (hi - lo)));
+  return refine_blend(d, face_ids, straight, options);
+}
+
 }  // namespace detail
 }  // namespace hvsa

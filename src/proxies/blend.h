@@ -34,6 +34,19 @@ namespace detail {
 std::optional<Blend> refine_blend(const FaceData& d, std::span<const int> face_ids, const Blend& start,
                                   const FitOptions& options);
 
+/// A blend grown from a refined cylinder: the straight path of three control
+/// points along its axis across the region, its radius, refined as
+/// refine_blend. A cylinder bent about a distant axis (a torus, or a fillet
+/// that follows a curved edge) is a blend whose path bends, and this start
+/// gets there where fit_blend's windows do not: on a wide band the
+/// barycentres' principal direction may run across the tube, and on one
+/// bent into an arc they look like a ring. One quadratic segment suffices
+/// for a start (on fandisk's bent bands 3 control points gave the torus's
+/// energy, 4-7 up to twice it). Empty when the refinement diverged or the
+/// region has no face with area.
+std::optional<Blend> blend_from_cylinder(const FaceData& d, std::span<const int> face_ids, const Cylinder& start,
+                                         const FitOptions& options);
+
 }  // namespace detail
 
 }  // namespace hvsa

@@ -100,7 +100,10 @@ constexpr ProxyTypeTraits blend{
       o.blend_refine_iterations = std::min(o.blend_refine_iterations, kWarmBlendIterations);
     },
     .refine = [](const FitInput& in, std::span<const int> faces, const Proxy& start,
-                 const FitOptions& o) { return wrap(refine_blend(in.faces, faces, std::get<Blend>(start), o)); }};
+                 const FitOptions& o) { return wrap(refine_blend(in.faces, faces, std::get<Blend>(start), o)); },
+    .grows_from = type_bit(ProxyType::Cylinder),
+    .grow = [](const FitInput& in, std::span<const int> faces, const Proxy& simpler,
+               const FitOptions& o) { return wrap(detail::blend_from_cylinder(in.faces, faces, std::get<Cylinder>(simpler), o)); }};
 
 constexpr std::array<ProxyTypeTraits, kProxyTypes> table{plane, sphere, cylinder, cone, torus, blend};
 

@@ -69,7 +69,9 @@ struct ProxyTypeTraits {
   /// empty when it stays the simpler type. fit_region tries it on a region
   /// whose refined winner is of such a type: the unrefined fits are compared
   /// first, and where this type's own unrefined fit is poor (a narrow band
-  /// of a big torus blurs its normal lines) it would never be refined.
+  /// of a big torus blurs its normal lines) it would never be refined. Of a
+  /// costly type, only polish_region grows it, once the partition is final;
+  /// of the types that grow from one type, only the simplest allowed.
   std::optional<Proxy> (*grow)(const FitInput& in, std::span<const int> faces, const Proxy& simpler,
                                const FitOptions& options) = nullptr;
 };

@@ -86,6 +86,44 @@ void refine_in_place(const VsaState& s, std::span<const int> faces, const ProxyT
   }
 }
 
+// Share of a region's area that a simpler proxy fits worst and that the
+// stray test below leaves out.
+constexpr double kStrayShare = 0.1;
+
+// Whether `grown`, a type grown from `simpler`, still wins by the margin
+// without the tenth of the area that `simpler` fits worst, `simpler`
+// refitted to the rest: it must win on the region's body, not by taking a
+// few stray faces. (On the filleted boss, a blend whose path bent to take a
+// row of 27 fillet faces beside the boss's 900 cylinder faces beat the
+// cylinder by far, the cylinder being pulled by them; a cylinder bent into a
+// torus misses the whole band.)
+bool wins_without_strays(const VsaState& s, std::span<const int> faces, const RegionFit& grown,
+                         const RegionFit& simpler) {
+  std::vector<std::pair<double, int>> by_density;
+  by_density.reserve(faces.size());
+  double area = 0;
+  for (int f : faces) {
+    const double a = s.faces.area[f];
+    area += a;
+    by_density.emplace_back(a > 0 ? s.error(f, simpler.proxy) / a : 0.0, f);
+  }
+  std::sort(by_density.begin(), by_density.end(),
+            [](const auto& x, const auto& y) { return x.first > y.first || (x.first == y.first && x.second < y.second); });
+  std::vector<int> body;
+  double left_out = 0;
+  for (const auto& [density, f] : by_density) {
+    if (density > 0 && left_out + s.faces.area[f] <= kStrayShare * area) {
+      left_out += s.faces.area[f];
+      continue;
+    }
+    body.push_back(f);
+  }
+  std::sort(body.begin(), body.end());
+  const RegionFit refit = refit_keeping_type(s, body, plane_moments(s.faces, body), simpler.proxy);
+  const RegionFit on_body{grown.proxy, energy_of(s, body, grown.proxy)};
+  return beats(s, on_body, refit, area - left_out);
+}
+
 }  // namespace
 
 RegionFit fit_region(const VsaState& s, std::span<const int> faces, const PlaneMoments& moments,
@@ -159,11 +197,14 @@ RegionFit fit_region(const VsaState& s, std::span<const int> faces, const PlaneM
       }
     }
     // A type that generalises the refined winner, grown from it (a copy:
-    // an earlier grower may replace the winner).
+    // an earlier grower may replace the winner). Not a costly one: grown at
+    // every fit, the blend from a cylinder made the engine 1.1-3x slower on
+    // the hybrid bench's rows; it grows once the partition is final
+    // (polish_region).
     const ProxyType winner_type = type_of(best.proxy.shape);
     std::optional<Proxy> simpler;
     for (const ProxyTypeTraits& t : proxy_types()) {
-      if (!t.grow || !s.allowed[t.type] || !(t.grows_from & type_bit(winner_type))) continue;
+      if (!t.grow || t.costly || !s.allowed[t.type] || !(t.grows_from & type_bit(winner_type))) continue;
       if (!simpler) simpler = best.proxy.shape;
       if (auto shape = t.grow(in, faces, *simpler, s.options.fit)) {
         RegionFit c = candidate(s, faces, std::move(*shape));
@@ -195,11 +236,32 @@ RegionFit refit_keeping_type(const VsaState& s, std::span<const int> faces, cons
 
 RegionFit polish_region(const VsaState& s, std::span<const int> faces, const RegionProxy& proxy) {
   const ProxyTypeTraits& type = traits(type_of(proxy.shape));
-  if (type.polished && type.refine && s.options.fit.refine)
+  RegionFit best{proxy, energy_of(s, faces, proxy)};
+  if (!s.options.fit.refine) return best;
+  if (type.polished && type.refine)
     if (auto shape = type.refine({s.faces, s.least_curvature}, faces, proxy.shape, s.options.fit);
-        shape && l2_energy(s.faces, faces, *shape) < l2_energy(s.faces, faces, proxy.shape))
-      return candidate(s, faces, std::move(*shape));
-  return {proxy, energy_of(s, faces, proxy)};
+        shape && l2_energy(s.faces, faces, *shape) < l2_energy(s.faces, faces, best.proxy.shape))
+      best = candidate(s, faces, std::move(*shape));
+  // The simplest allowed type that grows from the proxy's, when it is a
+  // costly one that fit_region does not grow (the blend from a cylinder,
+  // where no torus may be): grown once here, kept when it beats the proxy by
+  // Occam's margin under the metric, also without the tenth of the area the
+  // proxy fits worst, and lowers the L2 energy. A band bent about a distant
+  // axis (fandisk's torus bands, with the default types) so becomes a blend.
+  for (const ProxyTypeTraits& t : proxy_types()) {
+    if (!t.grow || !s.allowed[t.type] || !(t.grows_from & type_bit(type_of(best.proxy.shape)))) continue;
+    if (!t.costly || !normals_bend(s, faces)) break;  // fit_region grew the others
+    if (auto shape = t.grow({s.faces, s.least_curvature}, faces, best.proxy.shape, s.options.fit)) {
+      RegionFit c = candidate(s, faces, std::move(*shape));
+      double area = 0;
+      for (int f : faces) area += s.faces.area[f];
+      if (beats(s, c, best, area) && l2_energy(s.faces, faces, c.proxy.shape) < l2_energy(s.faces, faces, best.proxy.shape) &&
+          wins_without_strays(s, faces, c, best))
+        best = std::move(c);
+    }
+    break;
+  }
+  return best;
 }
 
 void fit_proxies(VsaState& s) {

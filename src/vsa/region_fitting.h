@@ -36,7 +36,12 @@ RegionFit refit_keeping_type(const VsaState& s, std::span<const int> faces, cons
 /// slightly too small and off centre (0.6 % of the radius on an exact cap),
 /// and it does not see a cylinder's radius at all; the distance fit of exact
 /// data is exact, and what the vertex projection and the errors measure.
-/// Planes stay as they are (the metric's own fit).
+/// Planes stay as they are (the metric's own fit). Then, where the simplest
+/// allowed type that grows from the proxy's is costly (the blend from a
+/// cylinder, where no torus may be), it is grown once and replaces the
+/// proxy when it beats it by Occam's margin under the metric, lowers the L2
+/// energy, and still wins without the tenth of the area the proxy fits worst
+/// (the proxy refitted to the rest).
 RegionFit polish_region(const VsaState& s, std::span<const int> faces, const RegionProxy& proxy);
 
 }  // namespace hvsa::detail

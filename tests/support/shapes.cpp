@@ -153,6 +153,20 @@ Mesh sphere_cap(const Eigen::Vector3d& center, double radius, double theta_max, 
   return m;
 }
 
+Mesh torus_band(double R, double r, double theta1, double phi1, int along, int around) {
+  Mesh m;
+  for (int j = 0; j <= along; ++j) {
+    const double th = -theta1 + 2 * theta1 * j / along;
+    for (int i = 0; i <= around; ++i) {
+      const double ph = -phi1 + 2 * phi1 * i / around;
+      const double rho = R + r * std::cos(ph);
+      m.positions.emplace_back(rho * std::cos(th), rho * std::sin(th), r * std::sin(ph));
+    }
+  }
+  add_grid_triangles(m, 0, around, along);
+  return m;
+}
+
 Mesh cylinder_strip(double radius, double angle, double length, int around, int along) {
   Mesh m;
   for (int j = 0; j <= along; ++j)

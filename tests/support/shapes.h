@@ -36,6 +36,11 @@ void add_grid_triangles(Mesh& m, int first, int columns, int rows);
 Mesh sphere_cap(const Eigen::Vector3d& center, double radius, double theta_max, int rings,
                 int sectors);
 
+/// Band of the torus of major radius R about z and minor radius r: major
+/// angle θ in [−theta1, theta1], minor angle φ in [−phi1, phi1] (φ = 0
+/// outermost), along × around quads; a cylinder bent about a distant axis.
+Mesh torus_band(double R, double r, double theta1, double phi1, int along, int around);
+
 /// Strip of the cylinder x² + y² = r² (axis z), angles [0, angle], z in
 /// [0, length], vertices exactly on the cylinder.
 Mesh cylinder_strip(double radius, double angle, double length, int around, int along);
