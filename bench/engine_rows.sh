@@ -30,11 +30,8 @@ for h in "$hvsa_a" "$hvsa_b"; do
 done
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-find_mesh() {
-  for d in data/cgal/data/meshes ../shared/data/meshes; do
-    [ -f "$d/$1" ] && { echo "$d/$1"; return; }
-  done
-}
+# shellcheck source=bench/find_mesh.sh
+. bench/find_mesh.sh
 # One run: "seconds energy iterations phases types" on one line.
 run() {  # hvsa mesh k metric out options
   local hvsa=$1 out=$5

@@ -12,11 +12,8 @@ hvsa=build/release/hvsa
 [ -x "$hvsa" ] || { echo "run_quality.sh: build first (bash scripts/setup.sh)" >&2; exit 1; }
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-find_mesh() {
-  for d in data/cgal/data/meshes ../shared/data/meshes; do
-    [ -f "$d/$1" ] && { echo "$d/$1"; return; }
-  done
-}
+# shellcheck source=bench/find_mesh.sh
+. bench/find_mesh.sh
 # "RMS / Hausdorff (types)" of one run, in % of the diagonal.
 run() {
   local mesh=$1 k=$2 prims=$3 out=$tmp/out
