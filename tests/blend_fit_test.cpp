@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <numeric>
 #include <optional>
 #include <random>
@@ -330,10 +331,29 @@ TEST(BlendFit, GrownFromACylinderFollowsABentBand) {
   EXPECT_NEAR(grown->radius, r, 1e-3 * r);
 }
 
-// Fewer faces than fit_blend's two windows: no grown blend.
+// Fewer faces than fit_blend's two windows: no grown blend (and the same
+// start on the same band, finer, gives one).
 TEST(BlendFit, GrownFromACylinderNeedsTwoWindowsOfFaces) {
-  const Mesh m = test::torus_band(2.6, 0.19, 10 * M_PI / 180, M_PI / 3, 4, 4);  // 32 faces
+  const Cylinder c{Vector3d(2.6, 0, 0), Vector3d::UnitY(), 0.19};
+  const Mesh coarse = test::torus_band(2.6, 0.19, 10 * M_PI / 180, M_PI / 3, 4, 4);  // 32 faces
+  EXPECT_FALSE(detail::blend_from_cylinder(compute_face_data(coarse), all(coarse), c, FitOptions{}));
+  const Mesh fine = test::torus_band(2.6, 0.19, 10 * M_PI / 180, M_PI / 3, 30, 12);  // 720 faces
+  const FaceData d = compute_face_data(fine);
+  Cylinder local = c;
+  local.point -= d.origin;
+  EXPECT_TRUE(detail::blend_from_cylinder(d, all(fine), local, FitOptions{}));
+}
+
+// A degenerate cylinder (zero or non-finite axis, radius zero or NaN) gives
+// no grown blend, never one with NaN in it.
+TEST(BlendFit, GrownFromADegenerateCylinderGivesNone) {
+  const Mesh m = test::torus_band(2.6, 0.19, 25 * M_PI / 180, M_PI / 3, 60, 12);
   const FaceData d = compute_face_data(m);
-  const Cylinder c{Vector3d::Zero(), Vector3d::UnitY(), 0.19};
-  EXPECT_FALSE(detail::blend_from_cylinder(d, all(m), c, FitOptions{}));
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const Cylinder& c : {Cylinder{Vector3d::Zero(), Vector3d::Zero(), 0.19},
+                            Cylinder{Vector3d::Zero(), Vector3d(nan, 1, 0), 0.19},
+                            Cylinder{Vector3d(nan, 0, 0), Vector3d::UnitY(), 0.19},
+                            Cylinder{Vector3d::Zero(), Vector3d::UnitY(), 0.0},
+                            Cylinder{Vector3d::Zero(), Vector3d::UnitY(), nan}})
+    EXPECT_FALSE(detail::blend_from_cylinder(d, all(m), c, FitOptions{}));
 }

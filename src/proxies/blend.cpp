@@ -452,11 +452,15 @@ std::optional<Blend> refine_blend(const FaceData& d, std::span<const int> face_i
 
 std::optional<Blend> blend_from_cylinder(const FaceData& d, std::span<const int> face_ids, const Cylinder& start,
                                          const FitOptions& options) {
+  const double length = start.axis.norm();
+  if (!(length > 0) || !std::isfinite(length) || !start.point.allFinite() || !std::isfinite(start.radius))
+    return std::nullopt;
+  const Eigen::Vector3d axis = start.axis / length;
   double lo = INFINITY, hi = -INFINITY;
   int n = 0;
   for (int f : face_ids)
     if (d.area[f] > 0) {
-      const double s = (d.barycenter[f] - start.point).dot(start.axis);
+      const double s = (d.barycenter[f] - start.point).dot(axis);
       lo = std::min(lo, s), hi = std::max(hi, s);
       ++n;
     }
@@ -465,7 +469,7 @@ std::optional<Blend> blend_from_cylinder(const FaceData& d, std::span<const int>
   if (n < 2 * std::max(options.blend_window, 6) || !(hi > lo) || !(start.radius > 0)) return std::nullopt;
   Blend straight;
   straight.radius = start.radius;
-  for (int j = 0; j < 3; ++j) straight.control.push_back(start.point + start.axis * (lo + 0.5 * j * (hi - lo)));
+  for (int j = 0; j < 3; ++j) straight.control.push_back(start.point + axis * (lo + 0.5 * j * (hi - lo)));
   return refine_blend(d, face_ids, straight, options);
 }
 

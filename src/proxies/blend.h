@@ -42,8 +42,10 @@ std::optional<Blend> refine_blend(const FaceData& d, std::span<const int> face_i
 /// barycentres' principal direction may run across the tube, and on one
 /// bent into an arc they look like a ring. One quadratic segment suffices
 /// for a start (on fandisk's bent bands 3 control points gave the torus's
-/// energy, 4-7 up to twice it). Empty when the refinement diverged or the
-/// region has no face with area.
+/// energy, 4-7 up to twice it). Empty when the refinement diverged, the
+/// region has fewer faces with area than two of fit_blend's windows, or the
+/// cylinder is degenerate (a zero or non-finite axis, a radius not positive
+/// or not finite).
 std::optional<Blend> blend_from_cylinder(const FaceData& d, std::span<const int> face_ids, const Cylinder& start,
                                          const FitOptions& options);
 
