@@ -310,7 +310,8 @@ TEST(BlendFit, FitIsInvariantUnderRigidMotionAndScaling) {
 // 0.018), and its radius within 0.1 % (0.008 %).
 TEST(BlendFit, GrownFromACylinderFollowsABentBand) {
   const double R = 2.6, r = 0.19;
-  const Mesh m = test::torus_band(R, r, 25 * M_PI / 180, M_PI / 3, 60, 12);
+  const double arc = 25 * M_PI / 180, band = M_PI / 3;  // half-angles around the axis and the tube
+  const Mesh m = test::torus_patch(Torus{Vector3d::Zero(), Vector3d::UnitZ(), R, r}, -arc, arc, 60, -band, band, 12);
   const FaceData d = compute_face_data(m);
   const auto cylinder = fit_cylinder(d, all(m), {}, FitOptions{});
   ASSERT_TRUE(cylinder);
@@ -335,9 +336,11 @@ TEST(BlendFit, GrownFromACylinderFollowsABentBand) {
 // start on the same band, finer, gives one).
 TEST(BlendFit, GrownFromACylinderNeedsTwoWindowsOfFaces) {
   const Cylinder c{Vector3d(2.6, 0, 0), Vector3d::UnitY(), 0.19};
-  const Mesh coarse = test::torus_band(2.6, 0.19, 10 * M_PI / 180, M_PI / 3, 4, 4);  // 32 faces
+  const Torus t{Vector3d::Zero(), Vector3d::UnitZ(), 2.6, 0.19};
+  const double arc = 10 * M_PI / 180, band = M_PI / 3;
+  const Mesh coarse = test::torus_patch(t, -arc, arc, 4, -band, band, 4);  // 32 faces
   EXPECT_FALSE(detail::blend_from_cylinder(compute_face_data(coarse), all(coarse), c, FitOptions{}));
-  const Mesh fine = test::torus_band(2.6, 0.19, 10 * M_PI / 180, M_PI / 3, 30, 12);  // 720 faces
+  const Mesh fine = test::torus_patch(t, -arc, arc, 30, -band, band, 12);  // 720 faces
   const FaceData d = compute_face_data(fine);
   Cylinder local = c;
   local.point -= d.origin;
@@ -347,7 +350,8 @@ TEST(BlendFit, GrownFromACylinderNeedsTwoWindowsOfFaces) {
 // A degenerate cylinder (zero or non-finite axis, radius zero or NaN) gives
 // no grown blend, never one with NaN in it.
 TEST(BlendFit, GrownFromADegenerateCylinderGivesNone) {
-  const Mesh m = test::torus_band(2.6, 0.19, 25 * M_PI / 180, M_PI / 3, 60, 12);
+  const double arc = 25 * M_PI / 180, band = M_PI / 3;
+  const Mesh m = test::torus_patch(Torus{Vector3d::Zero(), Vector3d::UnitZ(), 2.6, 0.19}, -arc, arc, 60, -band, band, 12);
   const FaceData d = compute_face_data(m);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (const Cylinder& c : {Cylinder{Vector3d::Zero(), Vector3d::Zero(), 0.19},

@@ -181,7 +181,8 @@ TEST(Hybrid, ExactSphereCapTakesTheRadiusOfItsDistanceFit) {
 // of the default types without blends, is off by more than 0.1 r.
 TEST(Hybrid, BandBentAboutADistantAxisIsABlendWithTheDefaultTypes) {
   const double r = 0.19;
-  const Mesh m = test::torus_band(2.6, r, 25 * M_PI / 180, M_PI / 3, 60, 12);
+  const double arc = 25 * M_PI / 180, band = M_PI / 3;  // half-angles around the axis and the tube
+  const Mesh m = test::torus_patch(Torus{Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 2.6, r}, -arc, arc, 60, -band, band, 12);
   auto rms = [&](const Result& res) {
     double sum = 0;
     for (const auto& p : m.positions) sum += std::pow(signed_distance(res.regions[0].proxy, p), 2);

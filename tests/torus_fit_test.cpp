@@ -27,35 +27,6 @@ std::vector<int> all(const Mesh& m) {
   return ids;
 }
 
-// u in [u0, u1] (nu quads), v in [v0, v1] (nv quads); a full turn wraps.
-// Vertex (u, v): center + (R + r cos v)(cos u e1 + sin u e2) + r sin v axis,
-// moved by N(0, sigma²) along the normal when sigma > 0.
-Mesh torus_mesh(const Torus& t, double u0, double u1, int nu, double v0, double v1, int nv,
-                double sigma = 0, unsigned seed = 1) {
-  const bool wrap_u = std::abs(u1 - u0 - 2 * kPi) < 1e-12, wrap_v = std::abs(v1 - v0 - 2 * kPi) < 1e-12;
-  const int cu = wrap_u ? nu : nu + 1, cv = wrap_v ? nv : nv + 1;
-  const Vector3d e1 = t.axis.unitOrthogonal(), e2 = t.axis.cross(e1);
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> noise(0, 1);
-  Mesh m;
-  for (int j = 0; j < cv; ++j)
-    for (int i = 0; i < cu; ++i) {
-      const double u = u0 + (u1 - u0) * i / nu, v = v0 + (v1 - v0) * j / nv;
-      const Vector3d radial = std::cos(u) * e1 + std::sin(u) * e2;
-      const Vector3d n = std::cos(v) * radial + std::sin(v) * t.axis;
-      Vector3d p = t.center + t.major_radius * radial + t.minor_radius * n;
-      if (sigma > 0) p += sigma * noise(rng) * n;
-      m.positions.push_back(p);
-    }
-  auto id = [&](int i, int j) { return (j % cv) * cu + (i % cu); };
-  for (int j = 0; j < nv; ++j)
-    for (int i = 0; i < nu; ++i) {
-      m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
-      m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
-    }
-  return m;
-}
-
 // Fit in input coordinates (FaceData works in a centred frame).
 std::optional<Torus> torus_of(const Mesh& m, const FitOptions& options = {}) {
   const FaceData d = compute_face_data(m);
@@ -105,7 +76,7 @@ constexpr double kFilletV0 = kPi, kFilletV1 = 1.5 * kPi;
 }  // namespace
 
 TEST(TorusFit, FullTorusExactRecoversCentreAxisAndRadii) {
-  const Mesh m = torus_mesh(kTruth, 0, 2 * kPi, 48, 0, 2 * kPi, 24);
+  const Mesh m = test::torus_patch(kTruth, 0, 2 * kPi, 48, 0, 2 * kPi, 24);
   const auto t = torus_of(m);
   ASSERT_TRUE(t);
   expect_exact(*t, kTruth, bounding_box_diagonal(m), "full torus");
@@ -114,7 +85,7 @@ TEST(TorusFit, FullTorusExactRecoversCentreAxisAndRadii) {
 TEST(TorusFit, FilletBandFullTurnExactRecoversTorus) {
   // The concave fillet quarter, and the convex one (a rounded outer edge).
   for (double v0 : {kFilletV0, 0.0}) {
-    const Mesh m = torus_mesh(kTruth, 0, 2 * kPi, 64, v0, v0 + 0.5 * kPi, 6);
+    const Mesh m = test::torus_patch(kTruth, 0, 2 * kPi, 64, v0, v0 + 0.5 * kPi, 6);
     const auto t = torus_of(m);
     ASSERT_TRUE(t) << v0;
     expect_exact(*t, kTruth, bounding_box_diagonal(m), v0 > 0 ? "fillet 360x90 concave" : "fillet 360x90 convex");
@@ -122,7 +93,7 @@ TEST(TorusFit, FilletBandFullTurnExactRecoversTorus) {
 }
 
 TEST(TorusFit, FilletBandQuarterTurnExactRecoversTorus) {
-  const Mesh m = torus_mesh(kTruth, 0.3, 0.3 + 0.5 * kPi, 16, kFilletV0, kFilletV1, 6);
+  const Mesh m = test::torus_patch(kTruth, 0.3, 0.3 + 0.5 * kPi, 16, kFilletV0, kFilletV1, 6);
   const auto t = torus_of(m);
   ASSERT_TRUE(t);
   expect_exact(*t, kTruth, bounding_box_diagonal(m), "fillet 90x90");
@@ -130,7 +101,7 @@ TEST(TorusFit, FilletBandQuarterTurnExactRecoversTorus) {
 
 TEST(TorusFit, OnePercentNormalNoiseRadiiWithinTwoPercentAxisWithinOneDegree) {
   const Torus truth{Vector3d(-0.4, 0.9, 0.2), kRotation * Vector3d(1, 0, 0), 3.0, 1.0};
-  const Mesh m = torus_mesh(truth, 0, 2 * kPi, 60, 0, 2 * kPi, 24, 0.01 * truth.minor_radius, 7);
+  const Mesh m = test::torus_patch(truth, 0, 2 * kPi, 60, 0, 2 * kPi, 24, 0.01 * truth.minor_radius, 7);
   const auto t = torus_of(m);
   ASSERT_TRUE(t);
   const Errors e = errors(*t, truth);
@@ -144,7 +115,7 @@ TEST(TorusFit, OnePercentNormalNoiseRadiiWithinTwoPercentAxisWithinOneDegree) {
 }
 
 TEST(TorusFit, NoisyFilletBandRadiiWithinTwoPercentAxisWithinOneDegree) {
-  const Mesh m = torus_mesh(kTruth, 0, 2 * kPi, 64, kFilletV0, kFilletV1, 8, 0.01 * kTruth.minor_radius, 3);
+  const Mesh m = test::torus_patch(kTruth, 0, 2 * kPi, 64, kFilletV0, kFilletV1, 8, 0.01 * kTruth.minor_radius, 3);
   const auto t = torus_of(m);
   ASSERT_TRUE(t);
   const Errors e = errors(*t, kTruth);
@@ -159,13 +130,13 @@ TEST(TorusFit, NoisyFilletBandRadiiWithinTwoPercentAxisWithinOneDegree) {
 TEST(TorusFit, SmallTorusFarFromOriginExact) {
   const Torus truth{Vector3d(1e3, -2e3, 5e2), kRotation * Vector3d(0, 1, 0), 0.02, 0.005};
   {
-    const Mesh m = torus_mesh(truth, 0, 2 * kPi, 48, 0, 2 * kPi, 24);
+    const Mesh m = test::torus_patch(truth, 0, 2 * kPi, 48, 0, 2 * kPi, 24);
     const auto t = torus_of(m);
     ASSERT_TRUE(t);
     expect_exact(*t, truth, bounding_box_diagonal(m), "small far full");
   }
   {
-    const Mesh m = torus_mesh(truth, 0, 2 * kPi, 64, kFilletV0, kFilletV1, 6);
+    const Mesh m = test::torus_patch(truth, 0, 2 * kPi, 64, kFilletV0, kFilletV1, 6);
     const auto t = torus_of(m);
     ASSERT_TRUE(t);
     expect_exact(*t, truth, bounding_box_diagonal(m), "small far fillet 360x90");
@@ -179,9 +150,9 @@ TEST(TorusFit, UnrefinedFitIsNearTheTruth) {
   const struct {
     const char* what;
     Mesh mesh;
-  } cases[] = {{"unrefined full", torus_mesh(kTruth, 0, 2 * kPi, 96, 0, 2 * kPi, 48)},
-               {"unrefined fillet 360x90", torus_mesh(kTruth, 0, 2 * kPi, 96, kFilletV0, kFilletV1, 12)},
-               {"unrefined fillet 90x90", torus_mesh(kTruth, 0.3, 0.3 + 0.5 * kPi, 24, kFilletV0, kFilletV1, 12)}};
+  } cases[] = {{"unrefined full", test::torus_patch(kTruth, 0, 2 * kPi, 96, 0, 2 * kPi, 48)},
+               {"unrefined fillet 360x90", test::torus_patch(kTruth, 0, 2 * kPi, 96, kFilletV0, kFilletV1, 12)},
+               {"unrefined fillet 90x90", test::torus_patch(kTruth, 0.3, 0.3 + 0.5 * kPi, 24, kFilletV0, kFilletV1, 12)}};
   for (const auto& c : cases) {
     const auto t = torus_of(c.mesh, unrefined);
     ASSERT_TRUE(t) << c.what;
@@ -195,7 +166,7 @@ TEST(TorusFit, UnrefinedFitIsNearTheTruth) {
 }
 
 TEST(TorusFit, RefineFromPerturbedStartConvergesToTruth) {
-  const Mesh m = torus_mesh(kTruth, 0, 2 * kPi, 64, kFilletV0, kFilletV1, 6);
+  const Mesh m = test::torus_patch(kTruth, 0, 2 * kPi, 64, kFilletV0, kFilletV1, 6);
   const FaceData d = compute_face_data(m);
   const Vector3d tilt_axis = kTruth.axis.unitOrthogonal();
   const Torus start{kTruth.center - d.origin, Eigen::AngleAxisd(3 * kPi / 180, tilt_axis) * kTruth.axis,
@@ -210,9 +181,9 @@ TEST(TorusFit, RefinementNeverRaisesTheEnergyAndEqualsFitWithRefine) {
   FitOptions unrefined;
   unrefined.refine = false;
   const Mesh meshes[] = {
-      torus_mesh(kTruth, 0, 2 * kPi, 48, 0, 2 * kPi, 24),
-      torus_mesh(kTruth, 0, 2 * kPi, 64, kFilletV0, kFilletV1, 8, 0.01 * kTruth.minor_radius, 5),
-      torus_mesh(kTruth, 0.3, 0.3 + 0.5 * kPi, 16, kFilletV0, kFilletV1, 6, 0.01 * kTruth.minor_radius, 9),
+      test::torus_patch(kTruth, 0, 2 * kPi, 48, 0, 2 * kPi, 24),
+      test::torus_patch(kTruth, 0, 2 * kPi, 64, kFilletV0, kFilletV1, 8, 0.01 * kTruth.minor_radius, 5),
+      test::torus_patch(kTruth, 0.3, 0.3 + 0.5 * kPi, 16, kFilletV0, kFilletV1, 6, 0.01 * kTruth.minor_radius, 9),
       test::sphere_cap(Vector3d(0.5, 0, 0), 1.0, 1.0, 12, 24)};
   for (const Mesh& m : meshes) {
     const FaceData d = compute_face_data(m);
@@ -266,12 +237,12 @@ TEST(TorusFit, SphereCapGivesNoneOrAValidTorus) {
 
 TEST(TorusFit, FewerThan21FacesWithAreaGiveNone) {
   // Three faces per parameter: 20 exact faces give none, 21 the torus.
-  Mesh m = torus_mesh(kTruth, 0, 0.6, 10, kFilletV0, kFilletV0 + 0.6, 1);
+  Mesh m = test::torus_patch(kTruth, 0, 0.6, 10, kFilletV0, kFilletV0 + 0.6, 1);
   ASSERT_EQ(m.num_faces(), 20u);
   EXPECT_FALSE(torus_of(m));
   m.triangles.push_back({0, 0, 1});  // a 21st face without area
   EXPECT_FALSE(torus_of(m));
-  Mesh m21 = torus_mesh(kTruth, 0, 0.6, 11, kFilletV0, kFilletV0 + 0.6, 1);
+  Mesh m21 = test::torus_patch(kTruth, 0, 0.6, 11, kFilletV0, kFilletV0 + 0.6, 1);
   m21.triangles.pop_back();
   ASSERT_EQ(m21.num_faces(), 21u);
   EXPECT_TRUE(torus_of(m21));
@@ -284,14 +255,14 @@ TEST(TorusFit, FewerThan21FacesWithAreaGiveNone) {
 const Torus kBigTorus{Vector3d(0.4, -2.9, 0.3), kRotation * Vector3d::UnitX(), 2.6, 0.19};
 
 TEST(TorusFit, NarrowBandOfABigTorusExactRecoversTorus) {
-  const Mesh m = torus_mesh(kBigTorus, -0.05 * kPi, 0.05 * kPi, 40, 0, 0.5 * kPi, 20);
+  const Mesh m = test::torus_patch(kBigTorus, -0.05 * kPi, 0.05 * kPi, 40, 0, 0.5 * kPi, 20);
   const auto t = torus_of(m);
   ASSERT_TRUE(t);
   expect_exact(*t, kBigTorus, bounding_box_diagonal(m), "big torus, narrow band");
 }
 
 TEST(TorusFit, NarrowBandOfABigTorusGrowsFromItsCylinder) {
-  const Mesh m = torus_mesh(kBigTorus, -0.05 * kPi, 0.05 * kPi, 40, 0, 0.5 * kPi, 20);
+  const Mesh m = test::torus_patch(kBigTorus, -0.05 * kPi, 0.05 * kPi, 40, 0, 0.5 * kPi, 20);
   const FaceData d = compute_face_data(m);
   const auto cylinder = fit_cylinder(d, all(m), {}, {});
   ASSERT_TRUE(cylinder);

@@ -153,17 +153,29 @@ Mesh sphere_cap(const Eigen::Vector3d& center, double radius, double theta_max, 
   return m;
 }
 
-Mesh torus_band(double R, double r, double theta1, double phi1, int along, int around) {
+Mesh torus_patch(const Torus& t, double u0, double u1, int nu, double v0, double v1, int nv, double sigma,
+                 unsigned seed) {
+  const bool wrap_u = std::abs(u1 - u0 - 2 * M_PI) < 1e-12, wrap_v = std::abs(v1 - v0 - 2 * M_PI) < 1e-12;
+  const int cu = wrap_u ? nu : nu + 1, cv = wrap_v ? nv : nv + 1;
+  const Eigen::Vector3d e1 = t.axis.unitOrthogonal(), e2 = t.axis.cross(e1);
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> noise(0, 1);
   Mesh m;
-  for (int j = 0; j <= along; ++j) {
-    const double th = -theta1 + 2 * theta1 * j / along;
-    for (int i = 0; i <= around; ++i) {
-      const double ph = -phi1 + 2 * phi1 * i / around;
-      const double rho = R + r * std::cos(ph);
-      m.positions.emplace_back(rho * std::cos(th), rho * std::sin(th), r * std::sin(ph));
+  for (int j = 0; j < cv; ++j)
+    for (int i = 0; i < cu; ++i) {
+      const double u = u0 + (u1 - u0) * i / nu, v = v0 + (v1 - v0) * j / nv;
+      const Eigen::Vector3d radial = std::cos(u) * e1 + std::sin(u) * e2;
+      const Eigen::Vector3d n = std::cos(v) * radial + std::sin(v) * t.axis;
+      Eigen::Vector3d p = t.center + t.major_radius * radial + t.minor_radius * n;
+      if (sigma > 0) p += sigma * noise(rng) * n;
+      m.positions.push_back(p);
     }
-  }
-  add_grid_triangles(m, 0, around, along);
+  auto id = [&](int i, int j) { return (j % cv) * cu + (i % cu); };
+  for (int j = 0; j < nv; ++j)
+    for (int i = 0; i < nu; ++i) {
+      m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
   return m;
 }
 

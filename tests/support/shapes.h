@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "hvsa/mesh.h"
+#include "hvsa/proxy.h"
 
 namespace hvsa::test {
 
@@ -36,10 +37,12 @@ void add_grid_triangles(Mesh& m, int first, int columns, int rows);
 Mesh sphere_cap(const Eigen::Vector3d& center, double radius, double theta_max, int rings,
                 int sectors);
 
-/// Band of the torus of major radius R about z and minor radius r: major
-/// angle θ in [−theta1, theta1], minor angle φ in [−phi1, phi1] (φ = 0
-/// outermost), along × around quads; a cylinder bent about a distant axis.
-Mesh torus_band(double R, double r, double theta1, double phi1, int along, int around);
+/// Patch of the torus t: u in [u0, u1] (nu quads) around its axis, v in
+/// [v0, v1] (nv quads) around the tube (v = 0 outermost); a full turn wraps.
+/// Vertex (u, v): center + (R + r cos v)(cos u e1 + sin u e2) + r sin v axis,
+/// moved by N(0, sigma²) along the normal when sigma > 0.
+Mesh torus_patch(const Torus& t, double u0, double u1, int nu, double v0, double v1, int nv, double sigma = 0,
+                 unsigned seed = 1);
 
 /// Strip of the cylinder x² + y² = r² (axis z), angles [0, angle], z in
 /// [0, length], vertices exactly on the cylinder.
