@@ -235,13 +235,18 @@ RegionFit refit_keeping_type(const VsaState& s, std::span<const int> faces, cons
 }
 
 RegionFit polish_region(const VsaState& s, std::span<const int> faces, const RegionProxy& proxy) {
+  if (!s.options.fit.refine) return {proxy, energy_of(s, faces, proxy)};
   const ProxyTypeTraits& type = traits(type_of(proxy.shape));
-  RegionFit best{proxy, energy_of(s, faces, proxy)};
-  if (!s.options.fit.refine) return best;
+  const FitInput in{s.faces, s.least_curvature};
+  double l2 = l2_energy(s.faces, faces, proxy.shape);
+  std::optional<RegionFit> polished;
   if (type.polished && type.refine)
-    if (auto shape = type.refine({s.faces, s.least_curvature}, faces, proxy.shape, s.options.fit);
-        shape && l2_energy(s.faces, faces, *shape) < l2_energy(s.faces, faces, best.proxy.shape))
-      best = candidate(s, faces, std::move(*shape));
+    if (auto shape = type.refine(in, faces, proxy.shape, s.options.fit)) {
+      const double e = l2_energy(s.faces, faces, *shape);
+      if (e < l2) polished = candidate(s, faces, std::move(*shape)), l2 = e;
+    }
+  // The metric's energy of the engine's proxy only when the polish is not kept.
+  RegionFit best = polished ? std::move(*polished) : RegionFit{proxy, energy_of(s, faces, proxy)};
   // The simplest allowed type that grows from the proxy's, when it is a
   // costly one that fit_region does not grow (the blend from a cylinder,
   // where no torus may be): grown once here, kept when it beats the proxy by
@@ -251,12 +256,11 @@ RegionFit polish_region(const VsaState& s, std::span<const int> faces, const Reg
   for (const ProxyTypeTraits& t : proxy_types()) {
     if (!t.grow || !s.allowed[t.type] || !(t.grows_from & type_bit(type_of(best.proxy.shape)))) continue;
     if (!t.costly || !normals_bend(s, faces)) break;  // fit_region grew the others
-    if (auto shape = t.grow({s.faces, s.least_curvature}, faces, best.proxy.shape, s.options.fit)) {
+    if (auto shape = t.grow(in, faces, best.proxy.shape, s.options.fit)) {
       RegionFit c = candidate(s, faces, std::move(*shape));
       double area = 0;
       for (int f : faces) area += s.faces.area[f];
-      if (beats(s, c, best, area) && l2_energy(s.faces, faces, c.proxy.shape) < l2_energy(s.faces, faces, best.proxy.shape) &&
-          wins_without_strays(s, faces, c, best))
+      if (beats(s, c, best, area) && l2_energy(s.faces, faces, c.proxy.shape) < l2 && wins_without_strays(s, faces, c, best))
         best = std::move(c);
     }
     break;
