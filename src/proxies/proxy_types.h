@@ -69,9 +69,10 @@ struct ProxyTypeTraits {
   /// empty when it stays the simpler type. fit_region tries it on a region
   /// whose refined winner is of such a type: the unrefined fits are compared
   /// first, and where this type's own unrefined fit is poor (a narrow band
-  /// of a big torus blurs its normal lines) it would never be refined. Of a
-  /// costly type, only polish_region grows it, once the partition is final;
-  /// of the types that grow from one type, only the simplest allowed.
+  /// of a big torus blurs its normal lines) it would never be refined. A
+  /// costly type is not grown there: polish_region grows it once the
+  /// partition is final, and only where it is the simplest allowed type that
+  /// grows from the proxy's (the blend from a cylinder where no torus may be).
   std::optional<Proxy> (*grow)(const FitInput& in, std::span<const int> faces, const Proxy& simpler,
                                const FitOptions& options) = nullptr;
 };
