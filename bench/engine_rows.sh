@@ -45,7 +45,9 @@ s = r["seconds"]
 engine = s["setup"] + s["seeding"] + s["lloyd"] + s["teleport"]
 phases = ", ".join(f"{p['iterations']}/{p['teleports']}" for p in r["phases"])
 types = " ".join(f"{n} {t}" for t, n in sorted(r["regions_by_type"].items()))
-print(f"{engine:.3f}\t{r['partition_energy']:.4g}\t{r['iterations']}\t{phases}\t{types}")
+# Builds before partition_energy reported the engine's energy as "energy".
+energy = r.get("partition_energy", r["energy"])
+print(f"{engine:.3f}\t{energy:.4g}\t{r['iterations']}\t{phases}\t{types}")
 PY
 }
 if [ "$two" = 1 ]; then
