@@ -155,6 +155,50 @@ TEST(Partition, HugeCoordinatesKeepPrecision) {
   for (const auto& g : r.regions) EXPECT_NEAR(g.area, 1.0, 1e-6);
 }
 
+// Under L2,1 the engine's plane has its faces' mean normal, which does not
+// see where the faces lie; the plane delivered is the L2 plane. A sheet
+// flat but for a lip along one side (z = 4 (x - 0.875) for x > 0.875), one
+// region, as on a scanned part where a region takes a row of fillet faces: the
+// delivered plane's L2 energy is the closed-form optimum's (within 1e-9),
+// and the mean-normal plane through the area centroid has 1.65 times it
+// (over 1.5 asserted).
+TEST(Partition, DeliveredPlaneUnderL21IsTheDistancePlane) {
+  const Mesh m = test::height_field(24, 1.0, [](double x, double) { return x > 0.875 ? 4 * (x - 0.875) : 0.0; });
+  Options o = planar(1);
+  o.metric = Metric::L21;
+  const Result r = approximate(m, o);
+  ASSERT_EQ(r.regions.size(), 1u);
+  ASSERT_TRUE(std::holds_alternative<Plane>(r.regions[0].proxy));
+  std::vector<int> all(m.num_faces());
+  std::iota(all.begin(), all.end(), 0);
+  Vector3d sum = Vector3d::Zero(), centroid = Vector3d::Zero();
+  double area = 0;
+  auto l2_of = [&](const Proxy& p) {
+    double e = 0;
+    for (int f : all) {
+      const auto& t = m.triangles[f];
+      e += l2_error(p, m.positions[t[0]], m.positions[t[1]], m.positions[t[2]], test::invariants_detail::face_area(m, f));
+    }
+    return e;
+  };
+  for (int f : all) {
+    const auto& t = m.triangles[f];
+    const double a = test::invariants_detail::face_area(m, f);
+    sum += a * test::invariants_detail::face_normal(m, f);
+    centroid += a * (m.positions[t[0]] + m.positions[t[1]] + m.positions[t[2]]) / 3.0;
+    area += a;
+  }
+  const Plane mean_normal{centroid / area, sum.normalized()};
+  const double best = test::best_plane_energy(m, all, Metric::L2, m.positions[0]);
+  const double delivered = l2_of(r.regions[0].proxy);
+  EXPECT_NEAR(delivered, best, 1e-9 * best);
+  EXPECT_GT(l2_of(mean_normal), 1.5 * delivered) << l2_of(mean_normal) / delivered;
+  // Oriented like the faces.
+  EXPECT_GT(std::get<Plane>(r.regions[0].proxy).normal.dot(sum), 0);
+  // The engine's own energy is the mean-normal plane's, the lower under L2,1.
+  EXPECT_LT(r.partition_energy, r.energy);
+}
+
 TEST(Partition, SameSeedSameLabels) {
   const Mesh m = load("fandisk.off");
   for (const Seeding seeding : {Seeding::Hierarchical, Seeding::Random}) {
@@ -189,13 +233,15 @@ TEST_P(RealMeshPartition, InvariantsAndImprovementOverSeeding) {
   expect_partition_invariants(m, r, o);
   // Lloyd iteration and teleports improved on the seeding: the energy right
   // after seeding (the same seeding approximate() starts from: same options,
-  // deterministic) is at least c.gain x the final one (see RealCase::gain).
+  // deterministic) is at least c.gain x the engine's final one (see
+  // RealCase::gain; Result::energy is that of the planes polished by
+  // distance, which under L2,1 is higher).
   HybridVsa seeded(m, o);
   seeded.initialize_seeds();
   const double after_seeding = seeded.energy();
-  EXPECT_LT(r.energy * c.gain, after_seeding)
-      << c.mesh << " k " << c.k << ": final " << r.energy << " after seeding " << after_seeding
-      << " (ratio " << after_seeding / r.energy << ")";
+  EXPECT_LT(r.partition_energy * c.gain, after_seeding)
+      << c.mesh << " k " << c.k << ": final " << r.partition_energy << " after seeding " << after_seeding
+      << " (ratio " << after_seeding / r.partition_energy << ")";
 }
 
 INSTANTIATE_TEST_SUITE_P(

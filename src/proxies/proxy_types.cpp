@@ -5,6 +5,7 @@
 #include "proxies/blend.h"
 #include "proxies/cone.h"
 #include "proxies/cylinder.h"
+#include "proxies/plane.h"
 #include "proxies/sphere.h"
 #include "proxies/torus.h"
 
@@ -26,8 +27,15 @@ std::optional<Proxy> wrap(std::optional<T> fitted) {
   return Proxy(std::move(*fitted));
 }
 
-constexpr ProxyTypeTraits plane{.type = ProxyType::Plane, .name = "plane", .plural = "planes", .phase = 0,
-                                .colour = {160, 160, 160}};
+constexpr ProxyTypeTraits plane{
+    .type = ProxyType::Plane, .name = "plane", .plural = "planes", .phase = 0, .colour = {160, 160, 160},
+    // The L2 plane of the faces, oriented like the engine's.
+    .polish = [](const FitInput& in, std::span<const int> faces, const Proxy& start,
+                 const FitOptions&) -> std::optional<Proxy> {
+      Plane p = fit_plane_l2(plane_moments(in.faces, faces));
+      if (p.normal.dot(std::get<Plane>(start).normal) < 0) p.normal = -p.normal;
+      return p;
+    }};
 
 constexpr ProxyTypeTraits sphere{
     .type = ProxyType::Sphere, .name = "sphere", .plural = "spheres", .phase = 1, .colour = {220, 40, 40},

@@ -42,6 +42,13 @@ struct ProxyTypeTraits {
   /// surface of the blends so refined was up to 2.4e-4 of the diagonal from
   /// the blend's own distance (Step.FandiskApproximation; 2e-11 unrefined).
   bool polished = true;
+  /// The proxy by distance once the partition is final, from `start` (of
+  /// this type), when that is not `refine` (null: `refine`). The plane's:
+  /// under L2,1 the engine's plane has the faces' mean normal, which does not
+  /// see where the faces lie (rocker-arm k = 30: the L2 plane of a region
+  /// 7-13 times closer to its faces in L2 energy).
+  std::optional<Proxy> (*polish)(const FitInput& in, std::span<const int> faces, const Proxy& start,
+                                 const FitOptions& options) = nullptr;
   /// Bit t set: every proxy of type t is a limit of this type (a plane is a
   /// sphere of infinite radius, a cylinder a cone of angle 0 or a blend on a
   /// straight path, ...). Against such a simpler type this one must win by

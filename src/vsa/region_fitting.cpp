@@ -240,8 +240,9 @@ RegionFit polish_region(const VsaState& s, std::span<const int> faces, const Reg
   const FitInput in{s.faces, s.least_curvature};
   double l2 = l2_energy(s.faces, faces, proxy.shape);
   std::optional<RegionFit> polished;
-  if (type.polished && type.refine)
-    if (auto shape = type.refine(in, faces, proxy.shape, s.options.fit)) {
+  const auto polish = type.polish ? type.polish : type.refine;
+  if (type.polished && polish)
+    if (auto shape = polish(in, faces, proxy.shape, s.options.fit)) {
       const double e = l2_energy(s.faces, faces, *shape);
       if (e < l2) polished = candidate(s, faces, std::move(*shape)), l2 = e;
     }

@@ -28,7 +28,9 @@
 //      per-face errors and local frame, so the tolerance is relative
 //      (1e-8 of the total) plus rounding of the coordinates' magnitude.
 //  I6  Proxies are fitted to the final labels: a plane proxy has no more
-//      energy than the optimal plane of its region, computed here in closed
+//      energy than the optimal plane of its region under the metric (the
+//      engine's plane, HybridVsa::result()) or under L2 (the plane polished
+//      by distance that approximate() delivers), computed here in closed
 //      form (L2,1: N = the normalised area-weighted mean normal, energy
 //      2A - 2|sum a_f n_f|; L2: the smallest eigenvalue of the region's
 //      covariance over the triangles' areas). Every proxy is valid
@@ -221,8 +223,18 @@ inline void expect_partition_invariants(const Mesh& mesh, const Result& r, const
     if (type_of(g.proxy) == ProxyType::Plane) {
       const Eigen::Vector3d centre = mesh.positions[mesh.triangles[faces_of[i][0]][0]];
       const double best = best_plane_energy(mesh, faces_of[i], options.metric, centre);
-      EXPECT_LE(g.energy, best + 1e-8 * std::max(r.energy, best) + absolute)
-          << "I6: region " << i << "'s plane is not fitted to its faces";
+      const bool metric_best = g.energy <= best + 1e-8 * std::max(r.energy, best) + absolute;
+      double l2 = 0;
+      for (int f : faces_of[i]) {
+        const auto& t = mesh.triangles[f];
+        l2 += l2_error(g.proxy, mesh.positions[t[0]], mesh.positions[t[1]], mesh.positions[t[2]], face_area(mesh, f));
+      }
+      const double best_l2 = best_plane_energy(mesh, faces_of[i], Metric::L2, centre);
+      const double absolute_l2 = 64 * eps * magnitude * std::max(diag, eps * magnitude) * total_area;
+      const bool l2_best = l2 <= best_l2 * (1 + 1e-8) + absolute_l2;
+      EXPECT_TRUE(metric_best || l2_best) << "I6: region " << i << "'s plane is not fitted to its faces: energy "
+                                          << g.energy << " (best plane " << best << "), L2 energy " << l2
+                                          << " (best plane " << best_l2 << ")";
     }
   }
   EXPECT_NEAR(r.energy, sum, 1e-12 * std::abs(sum) + absolute) << "I5: energy vs region energies";
