@@ -45,8 +45,9 @@ struct ProxyTypeTraits {
   /// The proxy by distance once the partition is final, from `start` (of
   /// this type), when that is not `refine` (null: `refine`). The plane's:
   /// under L2,1 the engine's plane has the faces' mean normal, which does not
-  /// see where the faces lie (rocker-arm k = 30: the L2 plane of a region
-  /// 7-13 times closer to its faces in L2 energy).
+  /// see where the faces lie (rocker-arm k = 30: the L2 planes were
+  /// 1.7-12.6 times closer to their faces in L2 energy for its four worst
+  /// planes).
   std::optional<Proxy> (*polish)(const FitInput& in, std::span<const int> faces, const Proxy& start,
                                  const FitOptions& options) = nullptr;
   /// Bit t set: every proxy of type t is a limit of this type (a plane is a
