@@ -173,14 +173,7 @@ TEST(Partition, DeliveredPlaneUnderL21IsTheDistancePlane) {
   std::iota(all.begin(), all.end(), 0);
   Vector3d sum = Vector3d::Zero(), centroid = Vector3d::Zero();
   double area = 0;
-  auto l2_of = [&](const Proxy& p) {
-    double e = 0;
-    for (int f : all) {
-      const auto& t = m.triangles[f];
-      e += l2_error(p, m.positions[t[0]], m.positions[t[1]], m.positions[t[2]], test::invariants_detail::face_area(m, f));
-    }
-    return e;
-  };
+  auto l2_of = [&](const Proxy& p) { return test::l2_energy_of(m, all, p); };
   for (int f : all) {
     const auto& t = m.triangles[f];
     const double a = test::invariants_detail::face_area(m, f);

@@ -120,6 +120,17 @@ inline int disconnected_region(const Mesh& mesh, const std::vector<int>& labels)
   return -1;
 }
 
+/// L2 energy (eq. 1) of `faces` against `proxy`, from the mesh itself.
+inline double l2_energy_of(const Mesh& mesh, const std::vector<int>& faces, const Proxy& proxy) {
+  double e = 0;
+  for (int f : faces) {
+    const auto& t = mesh.triangles[f];
+    e += l2_error(proxy, mesh.positions[t[0]], mesh.positions[t[1]], mesh.positions[t[2]],
+                  invariants_detail::face_area(mesh, f));
+  }
+  return e;
+}
+
 /// Energy of the optimal plane of `faces` under `metric` (closed form, I6).
 inline double best_plane_energy(const Mesh& mesh, const std::vector<int>& faces, Metric metric,
                                 const Eigen::Vector3d& centre) {
@@ -198,9 +209,12 @@ inline void expect_partition_invariants(const Mesh& mesh, const Result& r, const
   double sum = 0, total_area = 0;
   for (std::size_t f = 0; f < nf; ++f) total_area += face_area(mesh, f);
   const double eps = std::numeric_limits<double>::epsilon();
-  const double absolute = options.metric == Metric::L2
-                              ? 64 * eps * magnitude * std::max(diag, eps * magnitude) * total_area
-                              : 64 * eps * total_area;
+  // Rounding of a recomputed energy under each metric.
+  auto absolute_for = [&](Metric metric) {
+    return metric == Metric::L2 ? 64 * eps * magnitude * std::max(diag, eps * magnitude) * total_area
+                                : 64 * eps * total_area;
+  };
+  const double absolute = absolute_for(options.metric);
   for (int i = 0; i < k; ++i) {
     const Region& g = r.regions[i];
     ASSERT_TRUE(std::isfinite(g.energy)) << "I5: region " << i;
@@ -224,14 +238,9 @@ inline void expect_partition_invariants(const Mesh& mesh, const Result& r, const
       const Eigen::Vector3d centre = mesh.positions[mesh.triangles[faces_of[i][0]][0]];
       const double best = best_plane_energy(mesh, faces_of[i], options.metric, centre);
       const bool metric_best = g.energy <= best + 1e-8 * std::max(r.energy, best) + absolute;
-      double l2 = 0;
-      for (int f : faces_of[i]) {
-        const auto& t = mesh.triangles[f];
-        l2 += l2_error(g.proxy, mesh.positions[t[0]], mesh.positions[t[1]], mesh.positions[t[2]], face_area(mesh, f));
-      }
+      const double l2 = l2_energy_of(mesh, faces_of[i], g.proxy);
       const double best_l2 = best_plane_energy(mesh, faces_of[i], Metric::L2, centre);
-      const double absolute_l2 = 64 * eps * magnitude * std::max(diag, eps * magnitude) * total_area;
-      const bool l2_best = l2 <= best_l2 * (1 + 1e-8) + absolute_l2;
+      const bool l2_best = l2 <= best_l2 * (1 + 1e-8) + absolute_for(Metric::L2);
       EXPECT_TRUE(metric_best || l2_best) << "I6: region " << i << "'s plane is not fitted to its faces: energy "
                                           << g.energy << " (best plane " << best << "), L2 energy " << l2
                                           << " (best plane " << best_l2 << ")";
