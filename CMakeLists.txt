@@ -146,6 +146,7 @@ if(HVSA_BUILD_STEP)
     src/export/step_surface.cpp
     src/export/step_face.cpp
     src/export/brep_status.cpp
+    src/export/face_area.cpp
     src/export/seam_path.cpp
     src/export/trim_points.cpp
     src/export/uv_loops.cpp

@@ -131,4 +131,8 @@ if(TARGET hvsa_step)
                         TKTopAlgo TKXSBase TKSTEP)
   target_include_directories(step_test SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
   add_dependencies(step_test hvsa_cli)
+  hvsa_test(step_face_area_test)
+  target_link_libraries(step_face_area_test PRIVATE hvsa_step TKernel TKMath TKG2d TKG3d TKGeomBase TKGeomAlgo
+                        TKBRep TKTopAlgo)
+  target_include_directories(step_face_area_test SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 endif()

@@ -1,6 +1,7 @@
 #include "step_face.h"
 
 #include "brep_status.h"
+#include "face_area.h"
 #include "triangles_outline.h"
 #include "seam_path.h"
 #include "trim_points.h"
@@ -8,8 +9,6 @@
 
 #include <BRepBuilderAPI_MakeFace.hxx>
 #include <BRepCheck_Analyzer.hxx>
-#include <BRepGProp.hxx>
-#include <GProp_GProps.hxx>
 #include <BRep_Builder.hxx>
 #include <BRep_Tool.hxx>
 #include <Geom2d_BSplineCurve.hxx>
@@ -440,12 +439,6 @@ double folded_share(const Mesh& mesh, const FramedSurface& s, std::span<const in
     (area > 0 ? plus : minus) += std::abs(area);
   }
   return plus + minus > 0 ? std::min(plus, minus) / (plus + minus) : 0.0;
-}
-
-double face_area(const TopoDS_Face& f) {
-  GProp_GProps props;
-  BRepGProp::SurfaceProperties(f, props, 1e-6);
-  return props.Mass();
 }
 
 // Trims by the loops; throws Standard_Failure (with the reason) when it cannot.

@@ -2,10 +2,8 @@
 // (BRepBuilderAPI_Sewing), written by STEPControl_Writer.
 #include <BRepBuilderAPI_Sewing.hxx>
 #include <BRepCheck_Analyzer.hxx>
-#include <BRepGProp.hxx>
 #include <BRep_Builder.hxx>
 #include <BRep_Tool.hxx>
-#include <GProp_GProps.hxx>
 #include <Message.hxx>
 #include <Message_Messenger.hxx>
 #include <STEPControl_Writer.hxx>
@@ -27,6 +25,7 @@
 
 #include "hvsa/errors.h"
 #include "hvsa/step.h"
+#include "face_area.h"
 #include "region_boundary.h"
 #include "step_face.h"
 #include "trim_points.h"
@@ -314,12 +313,7 @@ std::string step_text(const Mesh& mesh, const std::vector<int>& triangle_labels,
     }
     if (f.trimmed) ++report.trimmed;
     if (f.outlined) ++report.outlined;
-    if (!sewn_face[f.region].IsNull()) {
-      GProp_GProps props;
-      // The adaptive integration: the fixed Gauss rule is off by percents on pipes.
-      BRepGProp::SurfaceProperties(sewn_face[f.region], props, 1e-6);
-      f.area = props.Mass();
-    }
+    if (!sewn_face[f.region].IsNull()) f.area = face_area(sewn_face[f.region]);
   }
 
   tell(0.9);
