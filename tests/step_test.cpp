@@ -39,6 +39,7 @@
 #include "hvsa/approximate.h"
 #include "hvsa/errors.h"
 #include "hvsa/io.h"
+#include "export/face_area.h"
 #include "export/seam_path.h"
 #include "export/triangles_outline.h"
 #include "export/uv_loops.h"
@@ -244,6 +245,10 @@ void check_export(const Mesh& mesh, const std::vector<int>& labels, const std::v
                                                                        : want.analytic_tolerance);
     }
     EXPECT_GT(outward_agreement(rb.faces[i], mesh, labels, f.region), 0.9) << "face normal not outward";
+    // What a reader gets is what was written and measured (a reader that
+    // took the file's precision for finer than the edges' tolerances would
+    // re-derive their pcurves and bound other faces).
+    EXPECT_NEAR(step_export::face_area(rb.faces[i]), f.area, 1e-6 * f.area) << "read back";
     if (f.trimmed) {
       ++trimmed;
       EXPECT_NEAR(f.area, f.region_area, want.area_tolerance * f.region_area);

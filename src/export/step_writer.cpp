@@ -6,7 +6,9 @@
 #include <BRep_Tool.hxx>
 #include <Message.hxx>
 #include <Message_Messenger.hxx>
+#include <STEPControl_Controller.hxx>
 #include <STEPControl_Writer.hxx>
+#include <Interface_Static.hxx>
 #include <Standard_Failure.hxx>
 #include <TopExp_Explorer.hxx>
 #include <memory>
@@ -76,6 +78,22 @@ void silence_occt() {
   std::call_once(once, [] {
     const Handle(Message_Messenger)& m = Message::DefaultMessenger();
     m->ChangePrinters().Clear();
+  });
+}
+
+// The file's uncertainty (GLOBAL_UNCERTAINTY_ASSIGNED_CONTEXT) is the
+// shape's largest tolerance, not OpenCASCADE's default, the average one. A
+// reader takes it for the file's precision and re-derives every pcurve
+// farther than it from its edge's 3D curve, within that precision: where
+// two proxies do not meet, a shared edge lies off both surfaces, and the
+// faces read back then differ from the ones written (mech-holes-shark
+// k = 30: four cylinder faces by -0.67 to +2.2 % of their area at the
+// average; none by more than 1e-6 at the largest).
+void declare_largest_tolerance() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    STEPControl_Controller::Init();
+    Interface_Static::SetIVal("write.precision.mode", 1);
   });
 }
 
@@ -323,6 +341,7 @@ std::string step_text(const Mesh& mesh, const std::vector<int>& triangle_labels,
                         std::to_string(reinterpret_cast<std::uintptr_t>(&report)) + ".step");
   std::string text;
   {
+    declare_largest_tolerance();
     STEPControl_Writer writer;
     if (writer.Transfer(shape, STEPControl_AsIs) != IFSelect_RetDone)
       throw InputError("STEP export: OpenCASCADE could not translate the shape");
