@@ -246,9 +246,11 @@ void check_export(const Mesh& mesh, const std::vector<int>& labels, const std::v
     }
     EXPECT_GT(outward_agreement(rb.faces[i], mesh, labels, f.region), 0.9) << "face normal not outward";
     // What a reader gets is what was written and measured (a reader that
-    // took the file's precision for finer than the edges' tolerances would
-    // re-derive their pcurves and bound other faces).
-    EXPECT_NEAR(step_export::face_area(rb.faces[i]), f.area, 1e-6 * f.area) << "read back";
+    // takes the file's precision for finer than the edges' tolerances, or
+    // finds a face a period off its surface's parameters, re-derives the
+    // pcurves and bounds another face). 1e-5: the elementary faces' areas
+    // are integrated to 1e-6.
+    EXPECT_NEAR(step_export::face_area(rb.faces[i]), f.area, 1e-5 * f.area) << "read back";
     if (f.trimmed) {
       ++trimmed;
       EXPECT_NEAR(f.area, f.region_area, want.area_tolerance * f.region_area);

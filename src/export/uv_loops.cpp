@@ -50,7 +50,9 @@ double central(const std::vector<double>& xs, double period) {
   }
   double c = 0, s = 0;
   for (double x : xs) c += std::cos(2 * kPi * x / period), s += std::sin(2 * kPi * x / period);
-  return (c == 0 && s == 0) ? xs.front() : std::atan2(s, c) * period / (2 * kPi);
+  if (c == 0 && s == 0) return xs.front();
+  const double mean = std::atan2(s, c) * period / (2 * kPi);
+  return mean < 0 ? mean + period : mean;
 }
 
 gp_Pnt2d centroid(const UvLoop& loop) {

@@ -19,7 +19,11 @@ namespace hvsa::step_export {
 /// the period is 0: not periodic).
 double unwrap(double x, double ref, double period);
 
-/// The circular mean of parameters of period `period` (their plain mean when 0).
+/// The circular mean of parameters of period `period`, in [0, period) (their
+/// plain mean when the period is 0). A face unwrapped around it lies where
+/// the surface's parameters start: a STEP reader re-derives the pcurves of
+/// a face a period off them (a torus face of mech-holes-shark read back 6 %
+/// larger).
 double central(const std::vector<double>& xs, double period);
 
 // A boundary chain on the surface: 3D points (the mesh's vertices) and their
