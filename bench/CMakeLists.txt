@@ -85,3 +85,13 @@ target_compile_options(ransac_report PRIVATE ${HVSA_WARNINGS})
 add_executable(generated_parts generated_parts.cpp)
 target_link_libraries(generated_parts PRIVATE bench_parts ransac_reference)
 target_compile_options(generated_parts PRIVATE ${HVSA_WARNINGS})
+
+# What a STEP reader gets back of primitives.step (bench/step_report.sh).
+if(TARGET hvsa_step)
+  add_executable(step_readback step_readback.cpp)
+  target_link_libraries(step_readback PRIVATE hvsa_step nlohmann_json::nlohmann_json TKernel TKMath TKG2d TKG3d
+                        TKGeomBase TKGeomAlgo TKBRep TKTopAlgo TKXSBase TKSTEP)
+  target_include_directories(step_readback PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_include_directories(step_readback SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+  target_compile_options(step_readback PRIVATE ${HVSA_WARNINGS})
+endif()

@@ -3,11 +3,16 @@
 # approximate` on the CAD meshes and prints, per mesh, the faces trimmed by
 # their region's boundary, the relative area errors of the trimmed faces
 # (B-rep face against region), the free edges after sewing and BRepCheck's
-# verdict, from report.json's "step" section.
-# Usage: bench/step_report.sh [BUILD_DIR]   (default build/release)
+# verdict, from report.json's "step" section; and what OpenCASCADE's STEP
+# reader gets back of the file (bench/step_readback: the faces whose area
+# read back differs from the written one by more than 1e-5, relative).
+# Usage: bench/step_report.sh [BUILD_DIR] [BENCH_BUILD_DIR]
+#   (default build/release and build/bench, where step_readback is built:
+#   cmake --build build/bench --target step_readback)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build/release}
+readback=${2:-build/bench}/bench/step_readback
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 run() {  # name mesh k [options...]
@@ -15,7 +20,9 @@ run() {  # name mesh k [options...]
   shift 3
   if [ ! -f "$mesh" ]; then echo "| $name | (missing: $mesh) |"; return; fi
   "$build/hvsa" approximate "$mesh" -k "$k" -o "$out/$name" --error-samples 0 --quiet "$@"
-  python3 - "$out/$name/report.json" "$name" "$k" "$*" <<'PY'
+  local back="(step_readback not built)"
+  if [ -x "$readback" ]; then back=$("$readback" "$out/$name" | sed 's/.*more than 1e-5: \([0-9]*\), largest relative change \(.*\)/\1 (largest \2)/' || echo "read back failed"); fi
+  python3 - "$out/$name/report.json" "$name" "$k" "$*" "$back" <<'PY'
 import json, sys
 s = json.load(open(sys.argv[1]))["step"]
 faces = s["face_list"]
@@ -32,12 +39,12 @@ print(f"| {sys.argv[2]} -k {sys.argv[3]} {sys.argv[4]} | {s['faces']} | {s['trim
       f"| {within}/{len(errs)} | {100*(errs[len(errs)//2] if errs else 0):.2f} % | {100*(errs[-1] if errs else 0):.2f} % "
       f"| {pwithin}/{len(perrs)} | {100*(perrs[-1] if perrs else 0):.2f} % "
       f"| {s['free_edges']} | {s['shells']} | {s['valid']} | {s['max_edge_tolerance']/s['diagonal']:.1e} | {blend_err:.1e} "
-      f"| {', '.join(f'{v} {k}' for k, v in sorted(types.items()))} |")
+      f"| {', '.join(f'{v} {k}' for k, v in sorted(types.items()))} | {sys.argv[5]} |")
 for f in s["untrimmed"]: print(f"|   untrimmed: region {f['region']} {f['type']} ({f.get('bounded_by', 'parameter box')}): {f['problem']} |", file=sys.stderr)
 PY
 }
-echo "| mesh | faces | trimmed | bounded by their outline | by their parameter box | area within 2 % | median area error | max area error | within 2 % of the projected region | max error against it | free edges | shells | BRepCheck | max edge tol / diag | blend pipe error / diag | types |"
-echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+echo "| mesh | faces | trimmed | bounded by their outline | by their parameter box | area within 2 % | median area error | max area error | within 2 % of the projected region | max error against it | free edges | shells | BRepCheck | max edge tol / diag | blend pipe error / diag | types | read back off by > 1e-5 |"
+echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
 run fandisk data/cgal/data/meshes/fandisk.off 24
 run fandisk-all data/cgal/data/meshes/fandisk.off 24 --primitives plane,sphere,cylinder,cone,torus,blend
 run shark data/cgal/data/meshes/mech-holes-shark.off 30
