@@ -21,6 +21,8 @@
 #include <Geom_RectangularTrimmedSurface.hxx>
 #include <Geom_SphericalSurface.hxx>
 #include <Geom_ToroidalSurface.hxx>
+#include <Interface_Static.hxx>
+#include <STEPControl_Controller.hxx>
 #include <STEPControl_Reader.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
@@ -994,6 +996,33 @@ TEST(Step, RingBlendIsBoundedByItsBox) {
   want.min_trimmed = double(result.regions.size() - blends) / result.regions.size();
   want.closed = false;
   check_export(boss.mesh, result.labels, result.regions, "boss", want);
+}
+
+TEST(Step, TheApplicationsOwnStepSettingIsGivenBack) {
+  // The export writes its file's uncertainty as the largest tolerance by
+  // OpenCASCADE's global setting; an application writing STEP itself keeps
+  // what it chose.
+  STEPControl_Controller::Init();
+  const int mode = Interface_Static::IVal("write.precision.mode");
+  const double value = Interface_Static::RVal("write.precision.val");
+  ASSERT_TRUE(Interface_Static::SetIVal("write.precision.mode", 2));  // "user": write.precision.val
+  ASSERT_TRUE(Interface_Static::SetRVal("write.precision.val", 0.5));
+  Mesh m;
+  m.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  m.triangles = {{0, 1, 2}};
+  std::vector<Region> regions(1);
+  regions[0].proxy = Plane{{0, 0, 0}, {0, 0, 1}};
+  const std::string text = step_text(m, {0}, regions);
+  // The file's uncertainty is its edges' tolerance (about 1e-7 of the
+  // diagonal here), not the application's 0.5.
+  const std::size_t at = text.find("UNCERTAINTY_MEASURE_WITH_UNIT(LENGTH_MEASURE(");
+  ASSERT_NE(at, std::string::npos);
+  const double uncertainty = std::stod(text.substr(at + std::string("UNCERTAINTY_MEASURE_WITH_UNIT(LENGTH_MEASURE(").size()));
+  EXPECT_LT(uncertainty, 1e-5);
+  EXPECT_EQ(Interface_Static::IVal("write.precision.mode"), 2);
+  EXPECT_EQ(Interface_Static::RVal("write.precision.val"), 0.5);
+  Interface_Static::SetIVal("write.precision.mode", mode);
+  Interface_Static::SetRVal("write.precision.val", value);
 }
 
 TEST(Step, DegenerateRegionsDoNotCrash) {

@@ -88,14 +88,29 @@ void silence_occt() {
 // two proxies do not meet, a shared edge lies off both surfaces, and the
 // faces read back then differ from the ones written (mech-holes-shark
 // k = 30: four cylinder faces by -0.67 to +2.2 % of their area at the
-// average; none by more than 1e-6 at the largest).
-void declare_largest_tolerance() {
-  static std::once_flag once;
-  std::call_once(once, [] {
-    STEPControl_Controller::Init();
+// average; none by more than 1e-6 at the largest). The setting is
+// OpenCASCADE's global one: held, and given back, while the file is
+// written, so that an application's own STEP writing keeps its own.
+class LargestToleranceAsUncertainty {
+ public:
+  LargestToleranceAsUncertainty() : lock_(mutex()) {
+    static std::once_flag once;
+    std::call_once(once, [] { STEPControl_Controller::Init(); });
+    previous_ = Interface_Static::IVal("write.precision.mode");
     Interface_Static::SetIVal("write.precision.mode", 1);
-  });
-}
+  }
+  ~LargestToleranceAsUncertainty() { Interface_Static::SetIVal("write.precision.mode", previous_); }
+  LargestToleranceAsUncertainty(const LargestToleranceAsUncertainty&) = delete;
+  LargestToleranceAsUncertainty& operator=(const LargestToleranceAsUncertainty&) = delete;
+
+ private:
+  static std::mutex& mutex() {
+    static std::mutex m;
+    return m;
+  }
+  std::lock_guard<std::mutex> lock_;
+  int previous_ = 0;
+};
 
 }  // namespace
 
@@ -341,7 +356,7 @@ std::string step_text(const Mesh& mesh, const std::vector<int>& triangle_labels,
                         std::to_string(reinterpret_cast<std::uintptr_t>(&report)) + ".step");
   std::string text;
   {
-    declare_largest_tolerance();
+    const LargestToleranceAsUncertainty uncertainty;
     STEPControl_Writer writer;
     if (writer.Transfer(shape, STEPControl_AsIs) != IFSelect_RetDone)
       throw InputError("STEP export: OpenCASCADE could not translate the shape");
