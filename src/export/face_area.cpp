@@ -92,7 +92,8 @@ double face_area(const TopoDS_Face& face) {
   TopLoc_Location location;
   const Handle(Geom_Surface) surface = BRep_Tool::Surface(face, location);
   if (surface.IsNull()) return 0;
-  if (elementary(GeomAdaptor_Surface(surface).GetType())) return adaptive_area(face);
+  const GeomAdaptor_Surface evaluator(surface);  // caches a B-spline span by span
+  if (elementary(evaluator.GetType())) return adaptive_area(face);
   // A scan: lines of constant v at Gauss nodes, each integrated over the
   // u-intervals inside the loops (weighted by their winding number), so
   // that the surface is evaluated inside the face only. Green's theorem
@@ -114,7 +115,6 @@ double face_area(const TopoDS_Face& face) {
   const double v_min = breaks.front(), v_max = breaks.back();
   if (!(v_max > v_min) || !(u_max > u_min)) return 0;
   for (int i = 1; i < kMinRows; ++i) breaks.push_back(v_min + (v_max - v_min) * i / kMinRows);
-  const GeomAdaptor_Surface evaluator(surface);  // caches the B-spline span by span
   if (evaluator.GetType() == GeomAbs_BSplineSurface) {
     const Handle(Geom_BSplineSurface) spline = evaluator.BSpline();
     for (int i = 1; i <= spline->NbVKnots(); ++i)
