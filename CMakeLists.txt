@@ -46,7 +46,6 @@ add_library(hvsa
   src/mesh/face_data.cpp
   src/mesh/face_adjacency.cpp
   src/mesh/curvature.cpp
-  src/mesh/vertex_clustering.cpp
   # Reading and writing meshes
   src/io/format.cpp
   src/io/guard.cpp

@@ -1,17 +1,18 @@
-// Multi-resolution (Options::multiresolution): the coarse copy by vertex
-// clustering keeps the surface and its parts, and a partition converged on
+// Multi-resolution (Options::multiresolution): the coarse copy keeps the
+// surface, its topology and its parts, and a partition converged on
 // the copy and refined on the mesh recovers the structure as well as a run on
 // the mesh itself.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <optional>
 
 #include <tbb/global_control.h>
 
 #include "hvsa/approximate.h"
-#include "mesh/face_adjacency.h"
-#include "mesh/vertex_clustering.h"
+#include "vsa/multiresolution.h"
 #include "support/cad_shapes.h"
 #include "support/partition_invariants.h"
 #include "support/shapes.h"
@@ -20,48 +21,70 @@ namespace {
 
 using hvsa::Mesh;
 
-std::vector<int> components_of(const Mesh& m) {
-  std::vector<int> c;
-  hvsa::detail::label_components(hvsa::detail::build_face_adjacency(m.triangles), c);
-  return c;
+// Every edge of a closed manifold mesh is shared by exactly two triangles.
+int edges_not_shared_by_two(const Mesh& m) {
+  std::map<std::pair<int, int>, int> uses;
+  for (const auto& t : m.triangles)
+    for (int i = 0; i < 3; ++i) {
+      const auto [a, b] = std::minmax(t[i], t[(i + 1) % 3]);
+      ++uses[{a, b}];
+    }
+  int bad = 0;
+  for (const auto& [edge, n] : uses) bad += n != 2;
+  return bad;
 }
 
-// Distance of a point to the surface of the cube [0, 1]³ (test::cube).
-double to_cube_surface(const Eigen::Vector3d& p) {
-  const Eigen::Vector3d q = (p - Eigen::Vector3d::Constant(0.5)).cwiseAbs();
-  const Eigen::Vector3d outside = (q - Eigen::Vector3d::Constant(0.5)).cwiseMax(0.0);
-  const double inside = std::min(0.0, (q - Eigen::Vector3d::Constant(0.5)).maxCoeff());
-  return outside.norm() + std::abs(inside);
+TEST(CoarseCopy, AThinPlateStaysAClosedManifold) {
+  // A plate 1/300 thick: cells of a uniform grid about 1/30 wide hold both
+  // sheets, and vertex clustering welded them (non-manifold edges, faces of
+  // no area); the flooding then crossed from one side to the other.
+  Mesh plate = hvsa::test::cube(60);  // 43200 triangles
+  for (auto& p : plate.positions) p.z() *= 0.003;
+  ASSERT_EQ(edges_not_shared_by_two(plate), 0);
+  const Mesh c = hvsa::detail::coarse_copy(plate, 2000, {});
+  EXPECT_LE(c.num_faces(), 2000u);
+  EXPECT_GT(c.num_faces(), 1000u);
+  EXPECT_EQ(edges_not_shared_by_two(c), 0);
+  EXPECT_EQ(hvsa::count_components(c), 1);
 }
 
-TEST(VertexClustering, QuadricVerticesOfACubeLieOnItsFacesEdgesAndCorners) {
-  // The quadric puts a cell's vertex on the cube's face plane, on its edge
-  // line or at its corner; the cell means alone would cut the corners by
-  // about half a cell.
-  const Mesh fine = hvsa::test::cube(60);  // 43200 triangles
-  const auto c = hvsa::detail::cluster_vertices(fine, components_of(fine), 2000);
-  ASSERT_GT(c.mesh.num_faces(), 1000u);
-  EXPECT_LT(c.mesh.num_faces(), 4000u);
-  double worst = 0;
-  for (const auto& p : c.mesh.positions) worst = std::max(worst, to_cube_surface(p));
-  EXPECT_LT(worst, 1e-9);
-  // All eight corners are vertices of the copy.
-  for (int corner = 0; corner < 8; ++corner) {
-    const Eigen::Vector3d at(corner & 1, (corner >> 1) & 1, (corner >> 2) & 1);
-    double nearest = 1;
-    for (const auto& p : c.mesh.positions) nearest = std::min(nearest, (p - at).norm());
-    EXPECT_LT(nearest, 1e-9) << "corner " << corner;
-  }
-  ASSERT_EQ(c.source_face.size(), c.mesh.num_faces());
+TEST(CoarseCopy, ANoisyClosedPartStaysAClosedManifoldWithoutDegenerateFaces) {
+  // Vertex noise of 0.3 times the edge length folds triangles inside a
+  // cell; a copy by clustering kept the folds and slivers of no area.
+  const auto shape = hvsa::test::rounded_box(1.0, 0.8, 0.6, 0.15, 60);
+  double edge = 0;
+  for (const auto& t : shape.mesh.triangles) edge += (shape.mesh.positions[t[1]] - shape.mesh.positions[t[0]]).norm();
+  edge /= double(shape.mesh.num_faces());
+  const Mesh noisy = hvsa::test::with_noise(shape.mesh, 0.3 * edge, 7);
+  ASSERT_EQ(edges_not_shared_by_two(noisy), 0);
+  const Mesh c = hvsa::detail::coarse_copy(noisy, 4000, {});
+  EXPECT_LE(c.num_faces(), 4000u);
+  EXPECT_EQ(edges_not_shared_by_two(c), 0);
+  int degenerate = 0;
+  for (const auto& t : c.triangles)
+    degenerate += (c.positions[t[1]] - c.positions[t[0]]).cross(c.positions[t[2]] - c.positions[t[0]]).norm() < 1e-12;
+  EXPECT_EQ(degenerate, 0);
 }
 
-TEST(VertexClustering, PartsCloserThanACellStaySeparate) {
-  // Two cubes 1/100 apart, cells about 1/20 wide: clustering over both
-  // would weld them into one part.
+TEST(CoarseCopy, ReportsItsProgress) {
+  const Mesh m = hvsa::test::cube(40);
+  double last = -1;
+  int calls = 0;
+  hvsa::detail::coarse_copy(m, 2000, [&](const hvsa::Progress& p) {
+    EXPECT_EQ(p.phase, "coarse copy");
+    EXPECT_GE(p.fraction, last);
+    last = p.fraction;
+    ++calls;
+  });
+  EXPECT_GT(calls, 0);
+  EXPECT_LE(last, 1.0);
+}
+
+TEST(CoarseCopy, PartsCloserThanTheCopysEdgesStaySeparate) {
+  // Two cubes 1/100 apart, the copy's edges about 1/20 long.
   const Mesh a = hvsa::test::cube(40);
   const Mesh both = hvsa::test::concatenate(a, hvsa::test::translated(a, {1.01, 0, 0}));
-  const auto c = hvsa::detail::cluster_vertices(both, components_of(both), 2000);
-  EXPECT_EQ(hvsa::count_components(c.mesh), 2);
+  EXPECT_EQ(hvsa::count_components(hvsa::detail::coarse_copy(both, 2000, {})), 2);
 }
 
 double type_accuracy(const hvsa::test::LabelledMesh& shape, const hvsa::Result& r) {
@@ -102,7 +125,7 @@ TEST(Multiresolution, RoundedBoxFromACoarseCopyMatchesTheDirectRun) {
 }
 
 TEST(Multiresolution, TheSameResultAtAnyThreadCount) {
-  // The clustering, the edge collapse, the coarse run and the fine
+  // The copy beside the setup, the coarse run and the fine
   // refinement each run parallel loops; none may depend on the scheduling.
   const auto shape = hvsa::test::rounded_box(1.0, 0.8, 0.6, 0.15, 60);
   hvsa::Options o;

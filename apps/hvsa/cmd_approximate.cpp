@@ -145,8 +145,11 @@ int run_approximate(const ApproximateArgs& a) {
       const std::string phase = p.stage.empty() ? p.phase : p.stage + " " + p.phase;
       char done[16] = "";
       if (p.fraction >= 0) std::snprintf(done, sizeof done, "%3.0f %%  ", 100 * p.fraction);
-      std::fprintf(stderr, "\r[%s] %sproxies %d  iteration %d  energy %.6g  %.1f s   ", phase.c_str(),
-                   done, p.proxies, p.iteration, p.energy, since(start));
+      if (p.proxies == 0)  // before the partition: the coarse copy
+        std::fprintf(stderr, "\r[%s] %s%.1f s   ", phase.c_str(), done, since(start));
+      else
+        std::fprintf(stderr, "\r[%s] %sproxies %d  iteration %d  energy %.6g  %.1f s   ", phase.c_str(),
+                     done, p.proxies, p.iteration, p.energy, since(start));
     };
   }
 

@@ -14,11 +14,11 @@
 #include <string>
 
 #include <tbb/parallel_for.h>
+#include <tbb/task_group.h>
 
 #include "hvsa/errors.h"
 #include "hvsa/remesh.h"
 #include "mesh/face_data.h"
-#include "mesh/vertex_clustering.h"
 #include "proxies/metric.h"
 #include "proxies/proxy_types.h"
 #include "vsa/engine.h"
@@ -74,6 +74,19 @@ std::vector<int> fine_seeds(const VsaState& s, const Mesh& coarse, const Result&
 
 }  // namespace
 
+Mesh coarse_copy(const Mesh& mesh, std::size_t target_faces, const std::function<void(const Progress&)>& progress) {
+  // Edge collapse of the whole mesh. Vertex clustering first (Lindstrom
+  // 2000) was a third of the cost, but cells that hold two sheets or a fold
+  // weld them: the copy of the noised rocker arm at 1.3M triangles had 7,645
+  // edges not shared by two triangles (the mesh: none), fandisk subdivided
+  // to 828K had 566 and 47 faces of no area, and flooding, which crosses
+  // edges, found partitions of twice the energy there (bench/RESULTS.md).
+  std::function<void(double)> told;
+  if (progress)
+    told = [&progress](double done) { progress({"coarse copy", 0, 0, 0, "", done}); };
+  return simplify_qem(mesh, target_faces, told);
+}
+
 std::optional<Result> approximate_coarse_to_fine(const Mesh& mesh, const Options& options) {
   const Multiresolution& mr = options.multiresolution;
   // The coarse copy holds at least kFacesPerRegion faces per region (fewer,
@@ -94,15 +107,12 @@ std::optional<Result> approximate_coarse_to_fine(const Mesh& mesh, const Options
       q.stage = "fine";
       options.progress(q);
     };
-  initialize(e.s, mesh, fine_options);
   VsaState& s = e.s;
-
-  // Vertex clustering alone leaves slivers whose normals scatter (the L2,1
-  // energy of rocker-arm's copy was 2.5 times the mesh's); edge collapse
-  // from eight times the target removes them, at a fraction of the cost of
-  // collapsing the full mesh (rocker-arm at 1.29M triangles: 4 s for the
-  // copy and the setup, against 10 s or more for the collapse alone).
-  Mesh coarse = simplify_qem(cluster_vertices(mesh, s.component, 8 * target).mesh, target);
+  // The copy and the full mesh's setup are independent: side by side.
+  Mesh coarse;
+  tbb::task_group both;
+  both.run([&] { coarse = coarse_copy(mesh, target, options.progress); });
+  both.run_and_wait([&] { initialize(e.s, mesh, fine_options); });
   if (count_components(coarse) != s.num_area_components) return std::nullopt;
   Options coarse_options = options;
   coarse_options.multiresolution.enabled = false;

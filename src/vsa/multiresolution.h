@@ -12,6 +12,12 @@ namespace hvsa::detail {
 /// multi-resolution); `polish` as run_pipeline's.
 Result approximate_directly(const Mesh& mesh, const Options& options, bool polish = true);
 
+/// The coarse copy the partition is converged on: about `target_faces`
+/// triangles by quadric edge collapse, which keeps the mesh's topology (a
+/// closed manifold stays one). `progress` (may be empty) is told the
+/// fraction done, as phase "coarse copy".
+Mesh coarse_copy(const Mesh& mesh, std::size_t target_faces, const std::function<void(const Progress&)>& progress);
+
 /// The coarse-to-fine run, or nothing when the mesh is too small for it or
 /// the coarse copy cannot stand for it (a part vanished or split, or k does
 /// not fit the copy): approximate() then partitions the mesh directly.
