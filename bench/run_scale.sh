@@ -14,7 +14,7 @@
 #   MESHES="fandisk rocker-arm bunny00"
 #   LADDER=DIR      where the ladder meshes are made (default: a temporary directory)
 #   THREADS=0       --threads (0: every core)
-#   MULTIRES=auto   --multiresolution (auto: coarse to fine from 200K triangles; off, the default of hvsa)
+#   MULTIRES=auto   --multiresolution (auto, the default of hvsa: coarse to fine from 200K triangles; off)
 # rocker-arm comes from ../shared/data/meshes; rows whose mesh is missing say so.
 set -euo pipefail
 cd "$(dirname "$0")/.."

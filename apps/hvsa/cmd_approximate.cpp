@@ -489,7 +489,7 @@ Command add_approximate_command(CLI::App& parent) {
   add_choice(approx, "--multiresolution", o.multiresolution.enabled,
              std::map<std::string, bool>{{"auto", true}, {"off", false}},
              "auto: a mesh of at least --coarse-above triangles is partitioned on a coarse copy "
-             "(vertex clustering) and the partition refined on the mesh; off: always on the mesh");
+             "(edge collapse) and the partition refined on the mesh; off: always on the mesh");
   add_value(approx, "--coarse-above", o.multiresolution.min_faces,
             "Triangles from which --multiresolution auto works on a coarse copy", at_least(1, std::numeric_limits<long long>::max()));
   add_value(approx, "--coarse-faces", o.multiresolution.coarse_faces,

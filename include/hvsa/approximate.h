@@ -108,11 +108,12 @@ struct Convergence {
 /// mesh by one flooding from the coarse proxies, then refined there by Lloyd
 /// iteration in which each region keeps the type the coarse run chose.
 struct Multiresolution {
-  /// Off by default: on the rocker arm at 1.29M triangles it gives the
-  /// direct run's energy in a twelfth of the time, but on fandisk at 828K
-  /// the coarse copy is poor and the energy 14 times the direct run's
-  /// (bench/RESULTS.md, README "Known limitations").
-  bool enabled = false;
+  /// On by default: with the copy made by edge collapse, on fandisk, the
+  /// rocker arm and the bunny subdivided (and noised) to 0.2-1.3M triangles
+  /// at k = 30 and 200, the energy is 0.97 times the direct run's
+  /// (geometric mean; 0.82-1.07, one row 1.38) in 0.32 times its wall time
+  /// (0.16-0.75; bench/RESULTS.md, "Multi-resolution against the direct run").
+  bool enabled = true;
   std::size_t min_faces = 200000;     ///< meshes with fewer triangles are partitioned directly
   /// About this many triangles in the coarse copy, and at least 250 per proxy.
   std::size_t coarse_faces = 50000;
