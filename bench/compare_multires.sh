@@ -16,12 +16,10 @@ SAMPLES=${SAMPLES:-20000}
 hvsa=build/release/hvsa
 [ -x "$hvsa" ] || { echo "compare_multires.sh: build first (bash scripts/setup.sh)" >&2; exit 1; }
 [ -x /usr/bin/time ] || { echo "compare_multires.sh: /usr/bin/time is missing (apt-get install time)" >&2; exit 1; }
-cmake -S . -B build/bench -DCMAKE_BUILD_TYPE=Release -DHVSA_BUILD_BENCH=ON -DHVSA_BUILD_TESTS=OFF >/dev/null
-cmake --build build/bench --target make_ladder -j "${JOBS:-2}" >/dev/null
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-ladder=${LADDER:-$tmp/ladder}
-mkdir -p "$ladder"
+# shellcheck source=bench/ladder.sh
+. bench/ladder.sh
 # shellcheck source=bench/find_mesh.sh
 . bench/find_mesh.sh
 log=$tmp/rows.txt

@@ -26,12 +26,10 @@ MULTIRES=${MULTIRES:-auto}
 [ -x /usr/bin/time ] || { echo "run_scale.sh: /usr/bin/time is missing (apt-get install time)" >&2; exit 1; }
 cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build/release --target hvsa_cli -j "${JOBS:-2}" >/dev/null
-cmake -S . -B build/bench -DCMAKE_BUILD_TYPE=Release -DHVSA_BUILD_BENCH=ON -DHVSA_BUILD_TESTS=OFF >/dev/null
-cmake --build build/bench --target make_ladder -j "${JOBS:-2}" >/dev/null
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-ladder=${LADDER:-$tmp/ladder}
-mkdir -p "$ladder"
+# shellcheck source=bench/ladder.sh
+. bench/ladder.sh
 . bench/replace_section.sh
 
 source_of() {

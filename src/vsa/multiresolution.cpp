@@ -79,8 +79,9 @@ Mesh coarse_copy(const Mesh& mesh, std::size_t target_faces, const std::function
   // 2000) was a third of the cost, but cells that hold two sheets or a fold
   // weld them: the copy of the noised rocker arm at 1.3M triangles had 7,645
   // edges not shared by two triangles (the mesh: none), fandisk subdivided
-  // to 828K had 566 and 47 faces of no area, and flooding, which crosses
-  // edges, found partitions of twice the energy there (bench/RESULTS.md).
+  // to 828K had 566 and 47 faces of no area; flooding crosses edges, and
+  // fandisk's partition at k = 200 had 2.1 times the energy on that copy
+  // (bench/RESULTS.md, "Multi-resolution against the direct run").
   std::function<void(double)> told;
   if (progress)
     told = [&progress](double done) { progress({"coarse copy", 0, 0, 0, "", done}); };
