@@ -210,6 +210,47 @@ TEST(Distance, FarFromTheOriginOrTinyTheNumbersScale) {
   expect_one_sided_near(tiny.b_to_a, ref.b_to_a, 1e-9, 1 / s);
 }
 
+/// The same surface with each triangle's corners rotated: different
+/// triangles, so measure_distance cannot pair it with another mesh's.
+Mesh rotated_corners(Mesh m) {
+  for (auto& t : m.triangles) t = {t[1], t[2], t[0]};
+  return m;
+}
+
+TEST(Distance, AMeshWithMovedVerticesMeasuresAsAnyOtherMesh) {
+  // b is a with its vertices moved (as projected.ply is to the input): the
+  // search starts from each sample's counterpart on b. It must give the
+  // distances of the search without one, including where the counterpart
+  // is on no face of positive area (the far triangle, a needle in b) and
+  // where b's frame is far from a's (b's spike moves its box).
+  Mesh a = t::with_noise(t::plane_grid(12, Vector3d::Zero(), Vector3d(1, 0, 0), Vector3d(0, 1, 0)), 0.02, 4);
+  Mesh b = t::with_noise(a, 0.05, 9);
+  b.positions[40].z() += 3;  // a spike
+  Mesh far_a, far_b;
+  far_a.positions = {Vector3d(9, 9, 9), Vector3d(10, 9, 9), Vector3d(10, 10, 9)};
+  far_b.positions = {Vector3d(9, 9, 9.1), Vector3d(10, 9, 9.1), Vector3d(11, 9, 9.1)};
+  far_a.triangles = far_b.triangles = {{0, 1, 2}};
+  a = t::concatenate(a, far_a);
+  b = t::concatenate(b, far_b);
+  for (std::size_t samples : {0, 5000}) {
+    const DistanceReport paired = measure_distance(a, b, with_samples(samples, 3));
+    const DistanceReport alone = measure_distance(a, rotated_corners(b), with_samples(samples, 3));
+    const DistanceReport back = measure_distance(b, a, with_samples(samples, 3));
+    const DistanceReport back_alone = measure_distance(b, rotated_corners(a), with_samples(samples, 3));
+    // Rotated corners move the area samples of the rotated mesh, so each
+    // pair compares the way out of the mesh that keeps its samples.
+    for (const auto& [x, y] : {std::pair{paired, alone}, std::pair{back, back_alone}}) {
+      EXPECT_EQ(x.a_to_b.samples, y.a_to_b.samples);
+      EXPECT_NEAR(x.a_to_b.max, y.a_to_b.max, 1e-12);
+      EXPECT_NEAR(x.a_to_b.mean, y.a_to_b.mean, 1e-12);
+      EXPECT_NEAR(x.a_to_b.rms, y.a_to_b.rms, 1e-12);
+    }
+    // The far triangle's corners are about 12 from b's surface, not 0.1
+    // from b's needle.
+    EXPECT_GT(paired.a_to_b.max, 9);
+  }
+}
+
 TEST(Distance, WithoutAreaSamplesVerticesAndMidpointsRemain) {
   const DistanceReport r = measure_distance(flat(), bump(0.25), with_samples(0));
   // 25 vertices and 56 edges each.

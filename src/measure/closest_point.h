@@ -27,6 +27,12 @@ class ClosestPoint {
   double distance(const Eigen::Vector3d& p) const {
     return std::sqrt(tree_.squared_distance(Kernel::Point_3(p.x(), p.y(), p.z())));
   }
+  /// The same from a hint, which must be a point of one of the tree's faces:
+  /// the search starts with its distance as the bound, so a hint near the
+  /// answer prunes nearly the whole tree.
+  double distance(const Eigen::Vector3d& p, const Eigen::Vector3d& hint) const {
+    return std::sqrt(tree_.squared_distance(point(p), point(hint)));
+  }
 
  private:
   using Kernel = CGAL::Simple_cartesian<double>;

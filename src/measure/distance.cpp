@@ -57,8 +57,48 @@ struct Measured {
   std::size_t averaged = 0;
 };
 
+/// When two surfaces have the same triangles (a mesh and the mesh with its
+/// vertices moved, as projected.ply is to the input), a sample's counterpart
+/// on the other surface (the same vertex, or the same point of the same face)
+/// is near its closest point there and starts the search. A counterpart
+/// counts only on a face of positive area, the faces the tree holds, so the
+/// distances are those of the unhinted search.
+class Counterparts {
+ public:
+  /// Null unless `from` and `to` have the same triangles.
+  static std::unique_ptr<Counterparts> of(const Surface& from, const Surface& to) {
+    if (from.data.triangles != to.data.triangles) return nullptr;
+    auto c = std::unique_ptr<Counterparts>(new Counterparts(to));
+    for (int f : to.faces)
+      for (int v : to.data.triangles[f]) c->on_tree_[v] = 1;
+    return c;
+  }
+  /// Sample i's counterpart in `to`'s frame; false when it has none.
+  bool hint(const Samples& s, std::size_t i, Eigen::Vector3d& out) const {
+    if (i < s.first_area_sample) {
+      for (int v : s.source[i])
+        if (on_tree_[v]) {
+          out = to_.data.positions[v];
+          return true;
+        }
+      return false;
+    }
+    const std::size_t k = i - s.first_area_sample;
+    const int f = s.face[k];
+    if (!(to_.data.area[f] > 0)) return false;
+    const Eigen::Vector3d &a = to_.corner(f, 0), &b = to_.corner(f, 1), &c = to_.corner(f, 2);
+    out = a + s.uv[k][0] * (b - a) + s.uv[k][1] * (c - a);
+    return true;
+  }
+
+ private:
+  explicit Counterparts(const Surface& to) : to_(to), on_tree_(to.data.positions.size(), 0) {}
+  const Surface& to_;
+  std::vector<char> on_tree_;
+};
+
 Measured measure(const Samples& samples, const Eigen::Vector3d& shift, const ClosestPoint& target,
-                 const std::function<void(double)>& progress) {
+                 const Counterparts* counterparts, const std::function<void(double)>& progress) {
   std::vector<double> d(samples.points.size());
   // In 20 slices, for progress.
   constexpr std::size_t kSlices = 20;
@@ -66,8 +106,11 @@ Measured measure(const Samples& samples, const Eigen::Vector3d& shift, const Clo
     const std::size_t begin = d.size() * slice / kSlices, end = d.size() * (slice + 1) / kSlices;
     tbb::parallel_for(tbb::blocked_range<std::size_t>(begin, end, 1024),
                       [&](const tbb::blocked_range<std::size_t>& r) {
+                        Eigen::Vector3d hint;
                         for (std::size_t i = r.begin(); i != r.end(); ++i)
-                          d[i] = target.distance(samples.points[i] + shift);
+                          d[i] = counterparts && counterparts->hint(samples, i, hint)
+                                     ? target.distance(samples.points[i] + shift, hint)
+                                     : target.distance(samples.points[i] + shift);
                       });
     if (progress) progress(double(slice + 1) / kSlices);
   }
@@ -123,9 +166,10 @@ std::vector<DistanceReport> measure_distances(const Mesh& a, std::span<const Mes
   for (std::size_t i = 0; i < others.size(); ++i) {
     const double at = double(i);
     const Eigen::Vector3d a_in_b = sa->data.origin - sb[i]->data.origin;
-    const Measured ab = measure(samples_a, a_in_b, *tb[i], report(at + 0.2, at + 0.6));
-    const Measured ba =
-        measure(sample(*sb[i], options.samples, options.seed, 2), -a_in_b, *ta, report(at + 0.6, at + 1.0));
+    const Measured ab = measure(samples_a, a_in_b, *tb[i], Counterparts::of(*sa, *sb[i]).get(),
+                                report(at + 0.2, at + 0.6));
+    const Measured ba = measure(sample(*sb[i], options.samples, options.seed, 2), -a_in_b, *ta,
+                                Counterparts::of(*sb[i], *sa).get(), report(at + 0.6, at + 1.0));
     DistanceReport r;
     r.a_to_b = ab.result;
     r.b_to_a = ba.result;

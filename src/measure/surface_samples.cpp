@@ -38,6 +38,8 @@ Samples sample(const Surface& s, std::size_t count, std::uint64_t seed, std::uin
   std::sort(edges.begin(), edges.end());
   edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
   out.points.reserve(s.data.positions.size() + edges.size() + count);
+  out.face.reserve(count);
+  out.uv.reserve(count);
   for (std::size_t v = 0; v < used.size(); ++v)
     if (used[v]) {
       out.points.push_back(s.data.positions[v]);
@@ -79,6 +81,8 @@ Samples sample(const Surface& s, std::size_t count, std::uint64_t seed, std::uin
         v = 1 - v;
       }
       out.points.push_back(a + u * (b - a) + v * (c - a));
+      out.face.push_back(f);
+      out.uv.push_back({u, v});
     }
   }
   return out;

@@ -33,6 +33,11 @@ struct Samples {
   /// Per point before first_area_sample, the mesh vertices it comes from:
   /// {v, v} for vertex v, {u, v} (u < v) for the midpoint of edge uv.
   std::vector<std::array<int, 2>> source;
+  /// Per area sample (point first_area_sample + i): its face and the point's
+  /// coordinates (u, v) there, corner 0 + u (corner 1 - corner 0) + v (corner 2
+  /// - corner 0).
+  std::vector<int> face;
+  std::vector<std::array<double, 2>> uv;
 };
 
 /// The vertices of the surface's faces of positive area, then (when `count`
