@@ -88,6 +88,7 @@ add_library(hvsa
   src/approximation/decimator_build.cpp
   src/approximation/collapse_rules.cpp
   src/approximation/edge_collapse.cpp
+  src/approximation/block_collapse.cpp
   src/approximation/fit_to_input.cpp
   src/approximation/remesh.cpp
   src/approximation/simplify_qem.cpp

@@ -38,6 +38,10 @@ Labels Decimator::labels_of(int v) {
 
 Plan Decimator::plan(int a, int b, Scratch& s) const {
   Plan p;
+  // A locked vertex keeps every edge (block_collapse.h): collapses into it
+  // would make fans from the block's edge across its inside, which the
+  // whole mesh's collapse, moving that edge too, does not make.
+  if (locked(a) || locked(b)) return p;
   const std::uint32_t tag = s.next_tag();
   const Labels la = scan(a, s.ring_a, s.mark_a, s.count_a, tag);
   const Labels lb = scan(b, s.ring_b, s.mark_b, s.count_b, tag);

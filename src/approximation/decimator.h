@@ -90,19 +90,52 @@ struct Plan {
   bool keep_end = false;  // the fallback is the kept end only (a boundary end)
 };
 
+/// What a decimator starts from, in its frame (centred on `centre`, where
+/// the quadrics keep their digits).
+struct DecimatorInput {
+  std::vector<Eigen::Vector3d> positions;
+  /// No repeated vertex, no two with the same three vertices.
+  std::vector<std::array<int, 3>> triangles;
+  std::vector<int> regions;       ///< per triangle; empty without structure
+  std::vector<int> source_face;   ///< per triangle: its index in the mesh
+  std::vector<Quadric> quadrics;  ///< per vertex: its face and constraint planes
+  /// Per vertex (empty: none): on a border or non-manifold edge.
+  std::vector<std::uint8_t> feature;
+  /// Per vertex (empty: none): no edge of it collapses, so it stays as it is.
+  std::vector<std::uint8_t> locked;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  double diag2 = 0;  ///< squared bounding-box diagonal
+  double inverse_cost_scale = 1;
+};
+
+/// The mesh in the decimator's frame with its quadrics: face planes, and
+/// constraint planes through border, non-manifold and region-boundary edges.
+DecimatorInput prepare(const Mesh& mesh, const CollapseOptions& options);
+
 class Decimator {
  public:
-  Decimator(const Mesh& mesh, const CollapseOptions& options) : options_(options) {
-    structure_ = !options.regions.empty();
-    build(mesh);
+  Decimator(const Mesh& mesh, const CollapseOptions& options) : Decimator(prepare(mesh, options), options) {}
+  Decimator(DecimatorInput input, const CollapseOptions& options) : options_(options) {
+    structure_ = !input.regions.empty();
+    adopt(std::move(input));
   }
 
+  /// Collapses in order of cost down to the target, then extracts the mesh.
   CollapseResult run();
+  /// The same, resumable, for as long as the cheapest collapse left costs at
+  /// most `cap` (a heap key: cost relative to the mesh's scale), with the
+  /// structure rules never relaxed. True when it stopped at the cap; false
+  /// at the target or with no collapse left.
+  bool collapse_below(float cap);
+  /// The mesh as it is (after collapse_below).
+  CollapseResult result() const;
+  /// Key of the cheapest waiting collapse (infinity when none waits).
+  float cheapest() const { return heap_.empty() ? std::numeric_limits<float>::infinity() : heap_.top().cost; }
+  std::size_t faces() const { return alive_faces_; }
 
  private:
   // ---- set-up -------------------------------------------------------------
-  void build(const Mesh& mesh);
-  void add_constraint_quadrics();
+  void adopt(DecimatorInput input);
 
   // ---- neighbourhoods -----------------------------------------------------
   template <typename F>
@@ -145,6 +178,10 @@ class Decimator {
   /// (no neighbourhood scan): the key of an edge pushed after a collapse.
   double estimate(int a, int b) const;
   void push_all_edges();
+  /// Collapses the entry's edge if it is still current, allowed, not dearer
+  /// than its key and legal (or legal elsewhere); true when it did.
+  bool try_collapse(const HeapEntry& e);
+  void start_reports();
   bool legal(const Plan& p);
   bool fallback(Plan& p);
   void apply(const Plan& p);
@@ -158,6 +195,8 @@ class Decimator {
   }
 
   const CollapseOptions& options_;
+  std::vector<std::uint8_t> locked_;  // empty: no vertex is locked
+  bool locked(int v) const { return !locked_.empty() && locked_[v]; }
   bool structure_ = false;  // the region rules hold (dropped when relaxed)
   bool relaxed_ = false;
   Eigen::Vector3d centre_ = Eigen::Vector3d::Zero();
@@ -192,6 +231,11 @@ class Decimator {
   std::vector<int> neighbours_, neighbours_after_;
   std::vector<std::uint8_t> blocked_;  // has an edge refused since it last changed
   int last_kept_ = -1;
+  std::size_t collapses_ = 0;
+  std::size_t next_report_ = 0, report_step_ = 1;
+  bool reports_started_ = false;
+  bool pass_open_ = false;  // collapse_below: a pass's entries are in the heap
+  std::size_t pass_collapses_ = 0;  // collapses_ when that pass began
 };
 
 }  // namespace hvsa::detail::collapse

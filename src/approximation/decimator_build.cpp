@@ -1,5 +1,5 @@
-// The decimator's set-up: flat arrays, vertex-triangle lists, face and
-// constraint quadrics.
+// The decimator's set-up: the mesh in its frame with face and constraint
+// quadrics (prepare), then flat arrays and vertex-triangle lists (adopt).
 #include <algorithm>
 #include <cmath>
 
@@ -7,16 +7,74 @@
 #include "detail/bounding_box.h"
 
 namespace hvsa::detail::collapse {
+namespace {
 
-void Decimator::build(const Mesh& mesh) {
+/// Constraint planes through border and non-manifold edges (and region
+/// boundaries, with structure), perpendicular to their faces; marks the
+/// vertices on a border or non-manifold edge.
+void add_constraint_quadrics(DecimatorInput& in, const CollapseOptions& options) {
+  // Every (undirected) edge with its faces: border edges have one, non-manifold
+  // ones three or more, region boundaries two of different regions.
+  struct HalfEdge {
+    std::uint64_t key;
+    int face;
+  };
+  const auto& tri = in.triangles;
+  const auto& position = in.positions;
+  const bool structure = !in.regions.empty();
+  std::vector<HalfEdge> edges;
+  edges.reserve(3 * tri.size());
+  for (std::size_t f = 0; f < tri.size(); ++f)
+    for (int i = 0; i < 3; ++i) {
+      const std::uint32_t a = tri[f][i], b = tri[f][(i + 1) % 3];
+      edges.push_back({(std::uint64_t(std::min(a, b)) << 32) | std::max(a, b), int(f)});
+    }
+  std::sort(edges.begin(), edges.end(), [](const HalfEdge& x, const HalfEdge& y) {
+    return x.key != y.key ? x.key < y.key : x.face < y.face;
+  });
+  in.feature.assign(position.size(), 0);
+  for (std::size_t i = 0; i < edges.size();) {
+    std::size_t j = i;
+    while (j < edges.size() && edges[j].key == edges[i].key) ++j;
+    const int a = int(edges[i].key >> 32), b = int(edges[i].key & 0xffffffffu);
+    double weight = 0;
+    if (j - i != 2) {
+      weight = options.border_weight;
+      in.feature[a] = in.feature[b] = 1;
+    } else if (structure && in.regions[edges[i].face] != in.regions[edges[i + 1].face]) {
+      weight = options.region_boundary_weight;
+    }
+    if (weight > 0) {
+      const Eigen::Vector3d e = position[b] - position[a];
+      const double length2 = e.squaredNorm();
+      for (std::size_t k = i; k < j; ++k) {
+        const auto& t = tri[edges[k].face];
+        const Eigen::Vector3d n = (position[t[1]] - position[t[0]]).cross(position[t[2]] - position[t[0]]);
+        Eigen::Vector3d m = e.cross(n);
+        const double norm = m.norm();
+        if (!(norm > 0)) continue;
+        m /= norm;
+        const Quadric q = Quadric::plane(m, -m.dot(position[a]), options.area_weights ? weight * length2 : weight);
+        in.quadrics[a] += q;
+        in.quadrics[b] += q;
+      }
+    }
+    i = j;
+  }
+}
+
+}  // namespace
+
+DecimatorInput prepare(const Mesh& mesh, const CollapseOptions& options) {
+  DecimatorInput in;
   const std::size_t nv = mesh.num_vertices();
   if (nv) {
     const detail::BoundingBox box = detail::bounding_box(mesh.positions);
-    centre_ = box.centre();
-    diag2_ = (box.hi - box.lo).squaredNorm();
+    in.centre = box.centre();
+    in.diag2 = (box.hi - box.lo).squaredNorm();
   }
-  position_.resize(nv);
-  for (std::size_t v = 0; v < nv; ++v) position_[v] = mesh.positions[v] - centre_;
+  in.positions.resize(nv);
+  for (std::size_t v = 0; v < nv; ++v) in.positions[v] = mesh.positions[v] - in.centre;
 
   // Triangles with a repeated vertex carry no surface; exact duplicates
   // (the same three vertices) would pin their edges forever.
@@ -36,12 +94,45 @@ void Decimator::build(const Mesh& mesh) {
     if (i == 0 || keyed[i].first != keyed[i - 1].first) kept_faces.push_back(keyed[i].second);
   std::sort(kept_faces.begin(), kept_faces.end());  // input order
 
-  tri_.reserve(kept_faces.size());
-  if (structure_) region_.reserve(kept_faces.size());
+  const bool structure = !options.regions.empty();
+  in.triangles.reserve(kept_faces.size());
+  if (structure) in.regions.reserve(kept_faces.size());
+  in.source_face = kept_faces;
   for (int f : kept_faces) {
-    tri_.push_back(mesh.triangles[f]);
-    if (structure_) region_.push_back(options_.regions[f]);
+    in.triangles.push_back(mesh.triangles[f]);
+    if (structure) in.regions.push_back(options.regions[f]);
   }
+
+  // Face quadrics, weighted by area (a face of zero area adds nothing).
+  in.quadrics.assign(nv, Quadric{});
+  for (const auto& t : in.triangles) {
+    const Eigen::Vector3d& p0 = in.positions[t[0]];
+    const Eigen::Vector3d n = (in.positions[t[1]] - p0).cross(in.positions[t[2]] - p0);
+    const double twice_area = n.norm();
+    if (!(twice_area > 0)) continue;
+    const Eigen::Vector3d u = n / twice_area;
+    const Quadric q = Quadric::plane(u, -u.dot(p0), options.area_weights ? 0.5 * twice_area : 1.0);
+    for (int v : t) in.quadrics[v] += q;
+  }
+  add_constraint_quadrics(in, options);
+  // The scale of a cost: the diagonal squared times a vertex's plane weight.
+  double weight = 0;
+  for (const Quadric& q : in.quadrics) weight += q.weight();
+  const double scale = in.diag2 * weight / std::max<std::size_t>(1, nv);
+  in.inverse_cost_scale = scale > 0 && std::isfinite(scale) ? 1.0 / scale : 1.0;
+  return in;
+}
+
+void Decimator::adopt(DecimatorInput in) {
+  const std::size_t nv = in.positions.size();
+  centre_ = in.centre;
+  diag2_ = in.diag2;
+  inverse_cost_scale_ = in.inverse_cost_scale;
+  position_ = std::move(in.positions);
+  quadric_ = std::move(in.quadrics);
+  tri_ = std::move(in.triangles);
+  region_ = std::move(in.regions);
+  locked_ = std::move(in.locked);
   face_alive_.assign(tri_.size(), 1);
   alive_faces_ = tri_.size();
 
@@ -65,71 +156,6 @@ void Decimator::build(const Mesh& mesh) {
   stamp_.assign(nv, 0);
   blocked_.assign(nv, 0);
   scratch_ = Scratch(nv);
-
-  // Face quadrics, weighted by area (a face of zero area adds nothing).
-  quadric_.assign(nv, Quadric{});
-  for (const auto& t : tri_) {
-    const Eigen::Vector3d& p0 = position_[t[0]];
-    const Eigen::Vector3d n = (position_[t[1]] - p0).cross(position_[t[2]] - p0);
-    const double twice_area = n.norm();
-    if (!(twice_area > 0)) continue;
-    const Eigen::Vector3d u = n / twice_area;
-    const Quadric q = Quadric::plane(u, -u.dot(p0), options_.area_weights ? 0.5 * twice_area : 1.0);
-    for (int v : t) quadric_[v] += q;
-  }
-  add_constraint_quadrics();
-  // The scale of a cost: the diagonal squared times a vertex's plane weight.
-  double weight = 0;
-  for (const Quadric& q : quadric_) weight += q.weight();
-  const double scale = diag2_ * weight / std::max<std::size_t>(1, nv);
-  inverse_cost_scale_ = scale > 0 && std::isfinite(scale) ? 1.0 / scale : 1.0;
-}
-
-void Decimator::add_constraint_quadrics() {
-  // Every (undirected) edge with its faces: border edges have one, non-manifold
-  // ones three or more, region boundaries two of different regions.
-  struct HalfEdge {
-    std::uint64_t key;
-    int face;
-  };
-  std::vector<HalfEdge> edges;
-  edges.reserve(3 * tri_.size());
-  for (std::size_t f = 0; f < tri_.size(); ++f)
-    for (int i = 0; i < 3; ++i) {
-      const std::uint32_t a = tri_[f][i], b = tri_[f][(i + 1) % 3];
-      edges.push_back({(std::uint64_t(std::min(a, b)) << 32) | std::max(a, b), int(f)});
-    }
-  std::sort(edges.begin(), edges.end(), [](const HalfEdge& x, const HalfEdge& y) {
-    return x.key != y.key ? x.key < y.key : x.face < y.face;
-  });
-  for (std::size_t i = 0; i < edges.size();) {
-    std::size_t j = i;
-    while (j < edges.size() && edges[j].key == edges[i].key) ++j;
-    const int a = int(edges[i].key >> 32), b = int(edges[i].key & 0xffffffffu);
-    double weight = 0;
-    if (j - i != 2) {
-      weight = options_.border_weight;
-    } else if (structure_ && region_[edges[i].face] != region_[edges[i + 1].face]) {
-      weight = options_.region_boundary_weight;
-    }
-    if (weight > 0) {
-      const Eigen::Vector3d e = position_[b] - position_[a];
-      const double length2 = e.squaredNorm();
-      for (std::size_t k = i; k < j; ++k) {
-        const auto& t = tri_[edges[k].face];
-        const Eigen::Vector3d n =
-            (position_[t[1]] - position_[t[0]]).cross(position_[t[2]] - position_[t[0]]);
-        Eigen::Vector3d m = e.cross(n);
-        const double norm = m.norm();
-        if (!(norm > 0)) continue;
-        m /= norm;
-        const Quadric q = Quadric::plane(m, -m.dot(position_[a]), options_.area_weights ? weight * length2 : weight);
-        quadric_[a] += q;
-        quadric_[b] += q;
-      }
-    }
-    i = j;
-  }
 }
 
 }  // namespace hvsa::detail::collapse

@@ -47,6 +47,7 @@ void Decimator::push(int a, int b) {
   // waits again when its cost is higher (run()), so the order stays nearly
   // that of the planned costs at a fraction of the neighbourhood scans.
   if (a > b) std::swap(a, b);
+  if (locked(a) || locked(b)) return;
   const double cost = estimate(a, b);
   if (!std::isfinite(cost)) return;
   heap_.push({key(cost), stamp_of(a, b), a, b});
@@ -109,6 +110,78 @@ void Decimator::compact_refs() {
   refs_compacted_ = refs_.size();
 }
 
+bool Decimator::try_collapse(const HeapEntry& e) {
+  if (!vertex_alive_[e.a] || !vertex_alive_[e.b] || stamp_of(e.a, e.b) != e.stamp) return false;
+  // The ends are as they were, but their neighbourhoods may not be (a
+  // region boundary vertex whose last other-region triangle went): plan
+  // again, and wait in the heap if that made the collapse dearer.
+  const Plan planned = plan(e.a, e.b);
+  if (!planned.allowed) return false;
+  if (key(planned.cost) > e.cost) {
+    heap_.push({key(planned.cost), e.stamp, e.a, e.b});
+    return false;
+  }
+  Plan chosen = planned;
+  if (!legal(chosen)) {
+    // The optimum folds the fan: the best of the ends and the midpoint
+    // that does not (a flat fan's optimum may lie anywhere on its plane,
+    // but its vertices are on it too), at its own cost.
+    if (!fallback(chosen)) {
+      blocked_[e.a] = blocked_[e.b] = 1;
+      return false;
+    }
+    if (key(chosen.cost) > e.cost) {
+      heap_.push({key(chosen.cost), e.stamp, e.a, e.b});
+      return false;
+    }
+  }
+  const Plan& p = chosen;
+  apply(p);
+  last_kept_ = p.kept;
+  ++collapses_;
+  push_edges_of(p.kept);
+  // Edges refused earlier near the collapse may be allowed now.
+  for (int w : neighbours_after_)
+    if (blocked_[w]) {
+      blocked_[w] = 0;
+      push_edges_of(w);
+    }
+  // Geometric growth between compactions keeps them O(1) per collapse.
+  if (refs_.size() > 2 * refs_compacted_ + (1u << 16)) compact_refs();
+  if (options_.progress && alive_faces_ + report_step_ <= next_report_) {
+    next_report_ = alive_faces_;
+    options_.progress(alive_faces_);
+  }
+  return true;
+}
+
+void Decimator::start_reports() {
+  const std::size_t target = options_.target_faces;
+  next_report_ = alive_faces_;
+  report_step_ = std::max<std::size_t>(1, (alive_faces_ - std::min(alive_faces_, target)) / 100);
+}
+
+bool Decimator::collapse_below(float cap) {
+  if (!reports_started_) start_reports(), reports_started_ = true;
+  const std::size_t target = options_.target_faces;
+  while (alive_faces_ > target) {
+    // A pass: every edge once, then collapses until the heap runs dry.
+    if (!pass_open_) {
+      push_all_edges();
+      pass_open_ = true;
+      pass_collapses_ = collapses_;
+    }
+    while (!heap_.empty() && alive_faces_ > target) {
+      if (heap_.top().cost > cap) return true;  // the rest waits for a higher cap
+      try_collapse(heap_.pop());
+    }
+    if (alive_faces_ <= target) break;
+    pass_open_ = false;
+    if (collapses_ == pass_collapses_) return false;  // none is left
+  }
+  return false;
+}
+
 CollapseResult Decimator::run() {
   CollapseResult out;
   if (structure_)
@@ -117,73 +190,36 @@ CollapseResult Decimator::run() {
 
   const std::size_t target = options_.target_faces;
   const bool structure_wanted = structure_;
-  std::size_t next_report = alive_faces_;
-  const std::size_t report_step = std::max<std::size_t>(1, (alive_faces_ - std::min(alive_faces_, target)) / 100);
+  start_reports();
+  reports_started_ = true;
   while (alive_faces_ > target) {
     // A pass: every edge once, then collapses until the heap runs dry.
     push_all_edges();
-    std::size_t collapsed = 0;
-    while (!heap_.empty() && alive_faces_ > target) {
-      const HeapEntry e = heap_.pop();
-      if (!vertex_alive_[e.a] || !vertex_alive_[e.b] || stamp_of(e.a, e.b) != e.stamp) continue;
-      // The ends are as they were, but their neighbourhoods may not be (a
-      // region boundary vertex whose last other-region triangle went): plan
-      // again, and wait in the heap if that made the collapse dearer.
-      const Plan planned = plan(e.a, e.b);
-      if (!planned.allowed) continue;
-      if (key(planned.cost) > e.cost) {
-        heap_.push({key(planned.cost), e.stamp, e.a, e.b});
-        continue;
-      }
-      Plan chosen = planned;
-      if (!legal(chosen)) {
-        // The optimum folds the fan: the best of the ends and the midpoint
-        // that does not (a flat fan's optimum may lie anywhere on its plane,
-        // but its vertices are on it too), at its own cost.
-        if (!fallback(chosen)) {
-          blocked_[e.a] = blocked_[e.b] = 1;
-          continue;
-        }
-        if (key(chosen.cost) > e.cost) {
-          heap_.push({key(chosen.cost), e.stamp, e.a, e.b});
-          continue;
-        }
-      }
-      const Plan& p = chosen;
-      apply(p);
-      last_kept_ = p.kept;
-
-      ++collapsed;
-      ++out.collapses;
-      push_edges_of(p.kept);
-      // Edges refused earlier near the collapse may be allowed now.
-      for (int w : neighbours_after_)
-        if (blocked_[w]) {
-          blocked_[w] = 0;
-          push_edges_of(w);
-        }
-      // Geometric growth between compactions keeps them O(1) per collapse.
-      if (refs_.size() > 2 * refs_compacted_ + (1u << 16)) compact_refs();
-      if (options_.progress && alive_faces_ + report_step <= next_report) {
-        next_report = alive_faces_;
-        options_.progress(alive_faces_);
-      }
-    }
-    if (collapsed > 0 && !structure_ && structure_wanted) relaxed_ = true;
-    if (collapsed == 0) {
+    const std::size_t before = collapses_;
+    while (!heap_.empty() && alive_faces_ > target) try_collapse(heap_.pop());
+    const bool collapsed = collapses_ > before;
+    if (collapsed && !structure_ && structure_wanted) relaxed_ = true;
+    if (!collapsed) {
       // No collapse is left that keeps the structure: a target the user set
       // is theirs, so the rules give way (and the result says so when that
       // made a difference). Without a target the rules decide where to stop.
-      if (!structure_ || target == 0) break;
+      if (!structure_ || target == 0 || !options_.relax_for_target) break;
       structure_ = false;
     }
   }
   if (options_.progress) options_.progress(alive_faces_);
   CollapseResult r = extract();
-  r.collapses = out.collapses;
+  r.collapses = collapses_;
   r.anchors = out.anchors;
   r.target_reached = alive_faces_ <= target;
   r.structure_relaxed = relaxed_;
+  return r;
+}
+
+CollapseResult Decimator::result() const {
+  CollapseResult r = extract();
+  r.collapses = collapses_;
+  r.target_reached = alive_faces_ <= options_.target_faces;
   return r;
 }
 
@@ -200,6 +236,7 @@ CollapseResult Decimator::extract() const {
         id = int(out.positions.size());
         out.positions.push_back(position_[tri_[f][i]] + centre_);
         out.quadrics.push_back(quadric_[tri_[f][i]]);
+        out.source_vertex.push_back(tri_[f][i]);
       }
       t[i] = id;
     }

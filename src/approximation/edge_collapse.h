@@ -53,6 +53,9 @@ struct CollapseOptions {
   /// Smallest cosine allowed between a triangle's normal before and after a
   /// collapse (0: no triangle turns by more than 90 degrees).
   double min_normal_cosine = 0;
+  /// When no collapse is left that keeps the structure before the target,
+  /// the rules give way (false: the decimation stops there).
+  bool relax_for_target = true;
   /// Called now and then with the current triangle count.
   std::function<void(std::size_t faces)> progress = {};
 };
@@ -73,6 +76,8 @@ struct CollapseResult {
   /// from the origin).
   std::vector<Quadric> quadrics;
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  /// Per output vertex: the decimator's vertex it is (the input's index).
+  std::vector<int> source_vertex;
 };
 
 /// Decimates `mesh` by edge collapse in order of least quadric error (face

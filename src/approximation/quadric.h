@@ -34,6 +34,12 @@ struct Quadric {
     return *this;
   }
   friend Quadric operator+(Quadric a, const Quadric& b) { return a += b; }
+  Quadric& operator-=(const Quadric& o) {
+    a00 -= o.a00, a01 -= o.a01, a02 -= o.a02, a11 -= o.a11, a12 -= o.a12, a22 -= o.a22;
+    b0 -= o.b0, b1 -= o.b1, b2 -= o.b2, c -= o.c;
+    return *this;
+  }
+  friend Quadric operator-(Quadric a, const Quadric& b) { return a -= b; }
 
   Eigen::Matrix3d A() const {
     Eigen::Matrix3d m;

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <string>
 
+#include "approximation/block_collapse.h"
 #include "approximation/edge_collapse.h"
 #include "approximation/fit_to_input.h"
 #include "approximation/self_intersection.h"
@@ -83,7 +84,16 @@ RemeshResult remesh(const Mesh& mesh, const Result& result, const RemeshOptions&
   if (options.progress)
     co.progress = detail::collapse_progress(source.num_faces(), options.target_faces,
                                     [&](double f) { options.progress({"collapse", f}); });
-  detail::CollapseResult c = detail::collapse_edges(source, co);
+  // From 200K triangles the regions are decimated side by side first
+  // (block_collapse.h): each region is the natural block, its boundary
+  // locked.
+  constexpr std::size_t kBlocksFrom = 200'000;
+  const std::size_t n = source.num_faces();
+  const std::size_t first_stage = detail::first_stage_faces(n, options.target_faces, 16);
+  detail::CollapseResult c =
+      n >= kBlocksFrom && 2 * first_stage <= n
+          ? detail::collapse_edges_in_blocks(source, co, result.labels, int(result.regions.size()), first_stage)
+          : detail::collapse_edges(source, co);
 
   RemeshResult out;
   out.anchors = c.anchors;

@@ -16,6 +16,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_group.h>
 
+#include "approximation/block_collapse.h"
 #include "hvsa/errors.h"
 #include "hvsa/remesh.h"
 #include "mesh/face_data.h"
@@ -82,10 +83,20 @@ Mesh coarse_copy(const Mesh& mesh, std::size_t target_faces, const std::function
   // to 828K had 566 and 47 faces of no area; flooding crosses edges, and
   // fandisk's partition at k = 200 had 2.1 times the energy on that copy
   // (bench/RESULTS.md, "Multi-resolution against the direct run").
-  std::function<void(double)> told;
+  // In 8 blocks side by side first (block_collapse.h).
+  check_collapse_size(mesh, "coarse copy");
+  CollapseOptions co;
+  co.target_faces = target_faces;
   if (progress)
-    told = [&progress](double done) { progress({"coarse copy", 0, 0, 0, "", done}); };
-  return simplify_qem(mesh, target_faces, told);
+    co.progress = collapse_progress(mesh.num_faces(), target_faces, [&progress](double done) {
+      progress({"coarse copy", 0, 0, 0, "", done});
+    });
+  CollapseResult c = collapse_edges_in_blocks(mesh, co, spatial_blocks(mesh, 3), 8,
+                                            first_stage_faces(mesh.num_faces(), target_faces, 2));
+  Mesh out;
+  out.positions = std::move(c.positions);
+  out.triangles = std::move(c.triangles);
+  return out;
 }
 
 std::optional<Result> approximate_coarse_to_fine(const Mesh& mesh, const Options& options) {
