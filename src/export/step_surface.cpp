@@ -1,6 +1,11 @@
 #include "step_surface.h"
 
+#include "proxies/bspline.h"
+
 #include <ElSLib.hxx>
+#include <Extrema_GenLocateExtPS.hxx>
+#include <Extrema_POnSurf.hxx>
+#include <GeomAdaptor_Surface.hxx>
 #include <GeomAPI_ProjectPointOnSurf.hxx>
 #include <GeomFill_Pipe.hxx>
 #include <Geom_BSplineCurve.hxx>
@@ -15,6 +20,7 @@
 #include <TColgp_Array1OfPnt.hxx>
 #include <gp_Ax3.hxx>
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
@@ -224,16 +230,53 @@ FramedSurface pipe(const Blend& b, const std::vector<Eigen::Vector3d>& points, d
   s.surface->Bounds(u0, u1, v0, v1);
   if (s.surface->IsUPeriodic()) s.u_period = s.surface->UPeriod(); else s.u_min = u0, s.u_max = u1;
   if (s.surface->IsVPeriodic()) s.v_period = s.surface->VPeriod(); else s.v_min = v0, s.v_max = v1;
-  auto projector = std::make_shared<GeomAPI_ProjectPointOnSurf>();
-  projector->Init(s.surface, u0, u1, v0, v1);
-  Handle(Geom_Surface) surface = s.surface;
-  s.parameters = [projector](const Eigen::Vector3d& q) {
-    projector->Perform(pnt(q));
-    if (!projector->IsDone() || projector->NbPoints() == 0)
+  // A point's parameters: the proxy's own closest point on its path gives
+  // the start (v is the path's parameter, u the angle about it in the
+  // section's frame there) and a local search on the pipe finishes. A
+  // result farther than the proxy's distance plus the pipe's approximation
+  // error (a wrong branch) falls back to the global search, whose grid over
+  // the whole surface was 90 % of the export's time at 10^6 triangles.
+  struct Projection {
+    Projection(const Blend& b, const Handle(Geom_Surface)& surface, double u0, double u1, double v0,
+               double v1)
+        : curve(b.control), adaptor(surface), local(adaptor), radius(b.radius),
+          spans(double(b.control.size()) - 2), u_lo(u0), u_span(u1 - u0), v_lo(v0), v_hi(v1) {
+      global.Init(surface, u0, u1, v0, v1);
+    }
+    detail::ExtendedCurve curve;
+    GeomAdaptor_Surface adaptor;
+    Extrema_GenLocateExtPS local;
+    GeomAPI_ProjectPointOnSurf global;
+    double radius, spans, u_lo, u_span, v_lo, v_hi, error = 0;
+  };
+  auto projection = std::make_shared<Projection>(b, s.surface, u0, u1, v0, v1);
+  projection->error = s.approximation_error;
+  s.parameters = [projection](const Eigen::Vector3d& q) {
+    Projection& p = *projection;
+    const detail::ClosestOnCurve foot = p.curve.closest(q);
+    const double v = std::clamp(foot.t * p.spans, p.v_lo, p.v_hi);
+    const gp_Pnt a = p.adaptor.Value(p.u_lo, v), c = p.adaptor.Value(p.u_lo + 0.25 * p.u_span, v);
+    const Eigen::Vector3d e1 = Eigen::Vector3d(a.X(), a.Y(), a.Z()) - foot.point;
+    Eigen::Vector3d e2 = Eigen::Vector3d(c.X(), c.Y(), c.Z()) - foot.point;
+    e2 -= e2.dot(e1) / std::max(e1.squaredNorm(), 1e-300) * e1;
+    const Eigen::Vector3d d = q - foot.point;
+    double angle = std::atan2(d.dot(e2) / std::max(e2.norm(), 1e-300), d.dot(e1) / std::max(e1.norm(), 1e-300));
+    if (angle < 0) angle += 2 * kPi;
+    const double u = p.u_lo + angle / (2 * kPi) * p.u_span;
+    const double expected = std::abs(foot.distance - p.radius);
+    p.local.Perform(pnt(q), u, v);
+    if (p.local.IsDone() &&
+        std::sqrt(p.local.SquareDistance()) <= expected + p.error + 1e-9 * (1 + p.radius)) {
+      double lu, lv;
+      p.local.Point().Parameter(lu, lv);
+      return gp_Pnt2d(lu, lv);
+    }
+    p.global.Perform(pnt(q));
+    if (!p.global.IsDone() || p.global.NbPoints() == 0)
       throw std::runtime_error("a point does not project on the pipe");
-    double u, v;
-    projector->LowerDistanceParameters(u, v);
-    return gp_Pnt2d(u, v);
+    double gu, gv;
+    p.global.LowerDistanceParameters(gu, gv);
+    return gp_Pnt2d(gu, gv);
   };
   return s;
 }
