@@ -80,6 +80,7 @@ CollapseResult collapse_edges_in_blocks(const Mesh& mesh, const CollapseOptions&
                                         std::size_t first_stage_faces) {
   DecimatorInput full = collapse::prepare(mesh, options);
   const std::size_t nv = full.positions.size(), nf = full.triangles.size();
+  const bool structure = !full.regions.empty();
   const std::size_t anchors = count_anchors(full);
 
   // Each triangle's block; a vertex in two blocks is shared.
@@ -105,8 +106,13 @@ CollapseResult collapse_edges_in_blocks(const Mesh& mesh, const CollapseOptions&
   const std::thread::id caller = std::this_thread::get_id();
 
   // One decimator per block, built side by side (options_ is a reference:
-  // each block's options live as long as its decimator).
-  std::vector<CollapseOptions> block_options(num_blocks, options);
+  // each block's options live as long as its decimator). Without the
+  // regions, which the inputs hold: a copy per block of the mesh's labels
+  // was 1 GB for 200 regions at 1.3M triangles.
+  CollapseOptions base = options;
+  base.regions = {};
+  base.progress = {};
+  std::vector<CollapseOptions> block_options(num_blocks, base);
   std::vector<std::unique_ptr<Decimator>> decimator(num_blocks);
   std::vector<std::vector<int>> global_of(num_blocks);
   tbb::parallel_for(0, num_blocks, [&](int b) {
@@ -139,7 +145,6 @@ CollapseResult collapse_edges_in_blocks(const Mesh& mesh, const CollapseOptions&
     CollapseOptions& bo = block_options[b];
     bo.target_faces = 0;
     bo.relax_for_target = false;
-    bo.progress = {};
     if (options.progress) {
       bo.progress = [&, last = end - begin](std::size_t faces) mutable {
         removed += last - faces;
@@ -149,6 +154,15 @@ CollapseResult collapse_edges_in_blocks(const Mesh& mesh, const CollapseOptions&
     }
     decimator[b] = std::make_unique<Decimator>(std::move(sub), bo);
   });
+
+  // The merge needs only the shared vertices' places and quadrics.
+  full.triangles = {};
+  full.regions = {};
+  full.source_face = {};
+  full.feature = {};
+  by_block = {};
+  tri_block = {};
+  first_block = {};
 
   // Rounds of a rising cost cap, each on all blocks side by side, until
   // first_stage_faces are left: every collapse of this stage is one the
@@ -206,7 +220,7 @@ CollapseResult collapse_edges_in_blocks(const Mesh& mesh, const CollapseOptions&
     for (std::size_t t = 0; t < r.triangles.size(); ++t) {
       const auto& x = r.triangles[t];
       merged.triangles.push_back({to_merged[x[0]], to_merged[x[1]], to_merged[x[2]]});
-      if (!full.regions.empty()) merged.regions.push_back(r.regions[t]);
+      if (structure) merged.regions.push_back(r.regions[t]);
     }
     part[b] = CollapseResult{};  // its memory back
   }
