@@ -437,11 +437,24 @@ namespace detail {
 
 std::optional<Blend> refine_blend(const FaceData& d, std::span<const int> face_ids, const Blend& start,
                                   const FitOptions& options) {
-  std::vector<Eigen::Vector3d> corners;
-  std::vector<double> cw;
+  // Each corner once, weighted by a third of the area of its faces in the
+  // region: the sum over every face's three corners, with a sixth of the
+  // closest-point searches on a closed mesh (each vertex has about six faces).
+  std::vector<std::pair<int, double>> weighted;
+  weighted.reserve(3 * face_ids.size());
   for (int f : face_ids)
     if (d.area[f] > 0)
-      for (int v : d.triangles[f]) corners.push_back(d.positions[v]), cw.push_back(d.area[f] / 3);
+      for (int v : d.triangles[f]) weighted.push_back({v, d.area[f] / 3});
+  std::sort(weighted.begin(), weighted.end());
+  std::vector<Eigen::Vector3d> corners;
+  std::vector<double> cw;
+  for (std::size_t i = 0; i < weighted.size();) {
+    const int v = weighted[i].first;
+    double w = 0;
+    for (; i < weighted.size() && weighted[i].first == v; ++i) w += weighted[i].second;
+    corners.push_back(d.positions[v]);
+    cw.push_back(w);
+  }
   Blend blend = start;
   refine_corners(blend, corners, cw, options.blend_refine_iterations);
   for (const auto& c : blend.control)
