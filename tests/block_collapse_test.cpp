@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <map>
 
 #include <tbb/global_control.h>
 
@@ -15,6 +14,7 @@
 namespace {
 
 using hvsa::Mesh;
+using hvsa::test::edges_not_shared_by_two;
 using hvsa::detail::CollapseOptions;
 using hvsa::detail::CollapseResult;
 
@@ -25,17 +25,6 @@ Mesh as_mesh(const CollapseResult& c) {
   return m;
 }
 
-int edges_not_shared_by_two(const Mesh& m) {
-  std::map<std::pair<int, int>, int> uses;
-  for (const auto& t : m.triangles)
-    for (int i = 0; i < 3; ++i) {
-      const auto [a, b] = std::minmax(t[i], t[(i + 1) % 3]);
-      ++uses[{a, b}];
-    }
-  int bad = 0;
-  for (const auto& [edge, n] : uses) bad += n != 2;
-  return bad;
-}
 
 hvsa::DistanceReport distance(const Mesh& a, const Mesh& b) {
   hvsa::DistanceOptions o;

@@ -20,19 +20,8 @@
 namespace {
 
 using hvsa::Mesh;
+using hvsa::test::edges_not_shared_by_two;
 
-// Every edge of a closed manifold mesh is shared by exactly two triangles.
-int edges_not_shared_by_two(const Mesh& m) {
-  std::map<std::pair<int, int>, int> uses;
-  for (const auto& t : m.triangles)
-    for (int i = 0; i < 3; ++i) {
-      const auto [a, b] = std::minmax(t[i], t[(i + 1) % 3]);
-      ++uses[{a, b}];
-    }
-  int bad = 0;
-  for (const auto& [edge, n] : uses) bad += n != 2;
-  return bad;
-}
 
 TEST(CoarseCopy, AThinPlateStaysAClosedManifold) {
   // A plate 1/300 thick: cells of a uniform grid about 1/30 wide hold both

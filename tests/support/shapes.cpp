@@ -228,4 +228,16 @@ void write_off(const std::string& path, const Mesh& m) {
   for (const auto& t : m.triangles) out << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
 }
 
+int edges_not_shared_by_two(const Mesh& m) {
+  std::map<std::pair<int, int>, int> uses;
+  for (const auto& t : m.triangles)
+    for (int i = 0; i < 3; ++i) {
+      const auto [a, b] = std::minmax(t[i], t[(i + 1) % 3]);
+      ++uses[{a, b}];
+    }
+  int bad = 0;
+  for (const auto& [edge, n] : uses) bad += n != 2;
+  return bad;
+}
+
 }  // namespace hvsa::test

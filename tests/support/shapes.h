@@ -71,6 +71,9 @@ Mesh with_normal_noise(Mesh m, double sigma, unsigned seed);
 /// Concatenation of two meshes (indices of b shifted).
 Mesh concatenate(const Mesh& a, const Mesh& b);
 
+/// Edges not shared by exactly two triangles (0 for a closed manifold mesh).
+int edges_not_shared_by_two(const Mesh& m);
+
 /// The mesh moved by `offset`.
 Mesh translated(Mesh m, const Eigen::Vector3d& offset);
 
