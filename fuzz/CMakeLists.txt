@@ -32,9 +32,10 @@ foreach(source IN LISTS hvsa_sources)
     list(APPEND io_sources ${file})
   endif()
   # Measurement is out (CGAL AABB trees, not what is fuzzed here).
-  # The plain decimator is in: multi-resolution's coarse copy uses it.
+  # The plain decimator is in: multi-resolution's coarse copy uses it (in
+  # two stages, block_collapse).
   if(NOT source MATCHES "(^|/)io/|(^|/)io_|distance|measure/|approximation/" OR
-     source MATCHES "approximation/(simplify_qem|edge_collapse|decimator_build|collapse_rules)\\.cpp$")
+     source MATCHES "approximation/(simplify_qem|edge_collapse|block_collapse|decimator_build|collapse_rules)\\.cpp$")
     list(APPEND engine_sources ${file})
   endif()
 endforeach()
