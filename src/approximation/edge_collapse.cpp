@@ -189,23 +189,16 @@ CollapseResult Decimator::run() {
       if (vertex_alive_[v] && status_of(labels_of(int(v))) == kAnchor) ++out.anchors;
 
   const std::size_t target = options_.target_faces;
-  const bool structure_wanted = structure_;
-  start_reports();
-  reports_started_ = true;
-  while (alive_faces_ > target) {
-    // A pass: every edge once, then collapses until the heap runs dry.
-    push_all_edges();
+  const float no_cap = std::numeric_limits<float>::infinity();
+  collapse_below(no_cap);
+  // No collapse is left that keeps the structure: a target the user set is
+  // theirs, so the rules give way (and the result says so when that made a
+  // difference). Without a target the rules decide where to stop.
+  if (alive_faces_ > target && structure_ && target > 0 && options_.relax_for_target) {
+    structure_ = false;
     const std::size_t before = collapses_;
-    while (!heap_.empty() && alive_faces_ > target) try_collapse(heap_.pop());
-    const bool collapsed = collapses_ > before;
-    if (collapsed && !structure_ && structure_wanted) relaxed_ = true;
-    if (!collapsed) {
-      // No collapse is left that keeps the structure: a target the user set
-      // is theirs, so the rules give way (and the result says so when that
-      // made a difference). Without a target the rules decide where to stop.
-      if (!structure_ || target == 0 || !options_.relax_for_target) break;
-      structure_ = false;
-    }
+    collapse_below(no_cap);
+    relaxed_ = collapses_ > before;
   }
   if (options_.progress) options_.progress(alive_faces_);
   CollapseResult r = extract();

@@ -1,6 +1,6 @@
-// hvsa::simplify_qem: the decimator alone (plain QEM, no structure rules).
-// Its own file: the engine's coarse copy (multi-resolution) needs it without
-// the remeshing around it.
+// hvsa::simplify_qem: the decimator alone (plain QEM, no structure rules),
+// in one pass over the whole mesh. Its own file: `hvsa simplify` and the
+// benchmarks' QEM baselines use it without the remeshing around it.
 #include "approximation/edge_collapse.h"
 #include "hvsa/remesh.h"
 

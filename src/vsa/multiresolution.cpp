@@ -18,7 +18,6 @@
 
 #include "approximation/block_collapse.h"
 #include "hvsa/errors.h"
-#include "hvsa/remesh.h"
 #include "mesh/face_data.h"
 #include "proxies/metric.h"
 #include "proxies/proxy_types.h"
