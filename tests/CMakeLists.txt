@@ -86,6 +86,7 @@ hvsa_test(regression_test SLOW Regression.ARejectedPickIsNeverConfirmedAgain_776
 hvsa_test(golden_test LABELS slow)
 hvsa_test(multiresolution_test)
 hvsa_test(block_collapse_test)
+hvsa_test(self_intersection_test)
 hvsa_test(cad_shapes_test)
 hvsa_test(generated_parts_test LABELS slow)
 target_link_libraries(multiresolution_test PRIVATE TBB::tbb)

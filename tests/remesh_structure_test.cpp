@@ -4,7 +4,7 @@
 // of self-intersections, reaches its target whenever the topology allows,
 // and is not worse than plain QEM when the proxies are poor.
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
-#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <gtest/gtest.h>
 
@@ -30,7 +30,7 @@ using Eigen::Vector3d;
 using test::hausdorff;
 
 bool self_intersects(const Mesh& m) {
-  using K = CGAL::Simple_cartesian<double>;
+  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
   CGAL::Surface_mesh<K::Point_3> sm;
   std::vector<CGAL::Surface_mesh<K::Point_3>::Vertex_index> v;
   for (const auto& p : m.positions) v.push_back(sm.add_vertex(K::Point_3(p.x(), p.y(), p.z())));

@@ -1,8 +1,8 @@
 // Self-intersections through CGAL. See self_intersection.h.
 #include "approximation/self_intersection.h"
 
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
-#include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
 
 #include <algorithm>
@@ -13,7 +13,10 @@ namespace hvsa::detail {
 
 std::vector<int> self_intersecting_triangles(const std::vector<Eigen::Vector3d>& positions,
                                              const std::vector<std::array<int, 3>>& triangles) {
-  using K = CGAL::Simple_cartesian<double>;
+  // Exact predicates: with plain doubles the test reported crossings that
+  // are not there (74 triangles of OpenCASCADE's sample shape.stl, remeshed
+  // to itself; none with exact predicates, none by an independent check).
+  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
   using SurfaceMesh = CGAL::Surface_mesh<K::Point_3>;
   SurfaceMesh sm;
   std::vector<SurfaceMesh::Vertex_index> vertex;
