@@ -3,7 +3,7 @@
 # planes): the vertex-projection RMS and Hausdorff errors, in % of the
 # bounding-box diagonal, of hybrid k (the default types, and every type
 # with cones and tori) against planar 5k, from `hvsa approximate` at
-# defaults otherwise. Replaces the section between <!-- quality-begin --> and
+# defaults otherwise, at metric L2,1 and at L2 (both for hybrid and planar). Replaces the section between <!-- quality-begin --> and
 # <!-- quality-end --> of bench/RESULTS.md. Meshes from data/cgal and
 # ../shared; a mesh that is not there is said to be missing.
 set -euo pipefail
@@ -29,24 +29,32 @@ PY
 }
 body=$tmp/body.md
 {
-  echo "Vertex-projection error against the input (RMS / Hausdorff, % of the diagonal; \`report.json\` projected.error), metric L2,1."
+  echo "Vertex-projection error against the input (RMS / Hausdorff, % of the diagonal; \`report.json\` projected.error)."
   echo "Default types: plane, sphere, cylinder, blend; every type: with cone and torus."
-  echo
-  echo "| mesh | k | hybrid k, default types | hybrid k, every type | planar 5k | hybrid RMS / planar 5k RMS (default; every) |"
-  echo "|---|---:|---|---|---|---|"
-  for spec in "fandisk.off 24" "rocker-arm.off 30" "mech-holes-shark.off 30" "anchor_dense.off 30" "blade.off 30"; do
-    set -- $spec
-    mesh=$(find_mesh "$1")
-    if [ -z "$mesh" ]; then echo "| $1 | $2 | missing | | | |"; continue; fi
-    echo "run_quality.sh: $1" >&2
-    d=$(run "$mesh" "$2" plane,sphere,cylinder,blend)
-    a=$(run "$mesh" "$2" plane,sphere,cylinder,cone,torus,blend)
-    p=$(run "$mesh" $((5 * $2)) plane)
-    ratio=$(/usr/bin/python3 -c "import sys; d, a, p = (float(x.split('/')[0]) for x in sys.argv[1:]); print(f'{d / p:.2f}; {a / p:.2f}' if p > 1e-9 else 'planar 5k is exact')" "$d" "$a" "$p")
-    echo "| $1 | $2 | $d | $a | $p | $ratio |"
+  for metric in l21 l2; do
+    echo
+    if [ "$metric" = l21 ]; then
+      echo "Metric L2,1 (the default, the paper's) for all three:"
+    else
+      echo "Metric L2 (\`--metric l2\`) for all three: the partition then minimises the distance that RMS measures, planar 5k's too."
+    fi
+    echo
+    echo "| mesh | k | hybrid k, default types | hybrid k, every type | planar 5k | hybrid RMS / planar 5k RMS (default; every) |"
+    echo "|---|---:|---|---|---|---|"
+    for spec in "fandisk.off 24" "rocker-arm.off 30" "mech-holes-shark.off 30" "anchor_dense.off 30" "blade.off 30"; do
+      set -- $spec
+      mesh=$(find_mesh "$1")
+      if [ -z "$mesh" ]; then echo "| $1 | $2 | missing | | | |"; continue; fi
+      echo "run_quality.sh: $1, metric $metric" >&2
+      d=$(run "$mesh" "$2" plane,sphere,cylinder,blend --metric "$metric")
+      a=$(run "$mesh" "$2" plane,sphere,cylinder,cone,torus,blend --metric "$metric")
+      p=$(run "$mesh" $((5 * $2)) plane --metric "$metric")
+      ratio=$(/usr/bin/python3 -c "import sys; d, a, p = (float(x.split('/')[0]) for x in sys.argv[1:]); print(f'{d / p:.2f}; {a / p:.2f}' if p > 1e-5 else 'planar 5k is exact (below 1e-5 %)')" "$d" "$a" "$p")
+      echo "| $1 | $2 | $d | $a | $p | $ratio |"
+    done
   done
   echo
-  echo 'One partition is one sample of a local search: below, the same with `--seeding random --seed S` for S = 0 to 4, geometric mean of the RMS (and its range), against planar 5k at the default seeding.'
+  echo 'One partition is one sample of a local search: below, metric L2,1, the same with `--seeding random --seed S` for S = 0 to 4, geometric mean of the RMS (and its range), against planar 5k at the default seeding.'
   echo
   echo "| mesh | k | hybrid k, default types | hybrid k, every type | planar 5k RMS | hybrid RMS / planar 5k RMS (default; every) |"
   echo "|---|---:|---|---|---:|---|"

@@ -33,6 +33,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -1023,6 +1024,34 @@ TEST(Step, TheApplicationsOwnStepSettingIsGivenBack) {
   EXPECT_EQ(Interface_Static::RVal("write.precision.val"), 0.5);
   Interface_Static::SetIVal("write.precision.mode", mode);
   Interface_Static::SetRVal("write.precision.val", value);
+}
+
+TEST(Step, TheHeaderTimeStampIsFixedSoTheSameInputGivesTheSameFile) {
+  // OpenCASCADE stamps the header with the time of the run; the export
+  // writes StepOptions::time_stamp, SOURCE_DATE_EPOCH or 1970-01-01.
+  Mesh m;
+  m.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  m.triangles = {{0, 1, 2}};
+  std::vector<Region> regions(1);
+  regions[0].proxy = Plane{{0, 0, 0}, {0, 0, 1}};
+  const auto stamp = [](const std::string& text) {
+    const std::size_t at = text.find("FILE_NAME(");
+    if (at == std::string::npos) return std::string();
+    const std::size_t open = text.find("','", at);
+    return open == std::string::npos ? std::string() : text.substr(open + 3, 19);
+  };
+  unsetenv("SOURCE_DATE_EPOCH");
+  const std::string first = step_text(m, {0}, regions);
+  EXPECT_EQ(stamp(first), "1970-01-01T00:00:00");
+  EXPECT_EQ(step_text(m, {0}, regions), first);
+  setenv("SOURCE_DATE_EPOCH", "1766620800", 1);
+  EXPECT_EQ(stamp(step_text(m, {0}, regions)), "2025-12-25T00:00:00");
+  setenv("SOURCE_DATE_EPOCH", "not a number", 1);
+  EXPECT_EQ(stamp(step_text(m, {0}, regions)), "1970-01-01T00:00:00");
+  unsetenv("SOURCE_DATE_EPOCH");
+  StepOptions options;
+  options.time_stamp = "2026-12-25T10:20:30";
+  EXPECT_EQ(stamp(step_text(m, {0}, regions, nullptr, options)), "2026-12-25T10:20:30");
 }
 
 TEST(Step, DegenerateRegionsDoNotCrash) {

@@ -20,7 +20,7 @@ namespace {
 using hvsa::test::read_all;
 
 const char* const kOutputs[] = {"labels.txt", "proxies.json", "segmentation.ply",
-                                "projected.ply", "remeshed.ply", "report.json"};
+                                "projected.ply", "remeshed.ply", "primitives.step", "report.json"};
 
 // Timings are the only part of report.json allowed to differ: every key
 // named "seconds", at any depth.

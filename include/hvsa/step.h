@@ -32,6 +32,11 @@ struct StepOptions {
   /// along a clean feature line keeps its shape, and by a tenth of the
   /// region's area over its boundary length. 0: trim_tolerance alone.
   double trim_edge_fraction = 0.5;
+  /// The file header's time stamp (ISO 8601). Empty: SOURCE_DATE_EPOCH
+  /// (seconds since 1970, the reproducible-builds convention) when it is set,
+  /// else 1970-01-01T00:00:00: the same input and options give the same file,
+  /// byte for byte, as every other output does.
+  std::string time_stamp;
   /// Told the share of the export done, 0..1 (faces, then sewing, the
   /// B-rep check and the STEP translation); empty: silent.
   std::function<void(double fraction)> progress;

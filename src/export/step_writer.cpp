@@ -1,5 +1,6 @@
 // write_step: one face per region (step_surface, step_face), sewn into shells
 // (BRepBuilderAPI_Sewing), written by STEPControl_Writer.
+#include <APIHeaderSection_MakeHeader.hxx>
 #include <BRepBuilderAPI_Sewing.hxx>
 #include <BRepCheck_Analyzer.hxx>
 #include <BRep_Builder.hxx>
@@ -7,9 +8,12 @@
 #include <Message.hxx>
 #include <Message_Messenger.hxx>
 #include <STEPControl_Controller.hxx>
+#include <StepBasic_Product.hxx>
+#include <StepData_StepModel.hxx>
 #include <STEPControl_Writer.hxx>
 #include <Interface_Static.hxx>
 #include <Standard_Failure.hxx>
+#include <TCollection_HAsciiString.hxx>
 #include <TopExp_Explorer.hxx>
 #include <memory>
 #include <TopTools_ListOfShape.hxx>
@@ -19,6 +23,8 @@
 #include <TopoDS_Compound.hxx>
 #include <TopoDS_Shell.hxx>
 #include <cstdio>
+#include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
@@ -45,6 +51,22 @@ double triangle_area(const Mesh& m, int t, Eigen::Vector3d* normal = nullptr) {
       (m.positions[tri[1]] - m.positions[tri[0]]).cross(m.positions[tri[2]] - m.positions[tri[0]]);
   if (normal) *normal = n;
   return 0.5 * n.norm();
+}
+
+// StepOptions::time_stamp, or what it says when empty.
+std::string header_time_stamp(const StepOptions& options) {
+  if (!options.time_stamp.empty()) return options.time_stamp;
+  std::time_t when = 0;
+  if (const char* epoch = std::getenv("SOURCE_DATE_EPOCH")) {
+    char* end = nullptr;
+    const long long s = std::strtoll(epoch, &end, 10);
+    if (end != epoch && *end == '\0' && s >= 0) when = static_cast<std::time_t>(s);
+  }
+  std::tm utc{};
+  gmtime_r(&when, &utc);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%S", &utc);
+  return text;
 }
 
 // +1 when the region's outward normal (normal_at, negated when flipped) is
@@ -111,6 +133,20 @@ class LargestToleranceAsUncertainty {
   std::lock_guard<std::mutex> lock_;
   int previous_ = 0;
 };
+
+// The file's header and its product carry no trace of the run: OpenCASCADE
+// stamps the header with the time and numbers its products by a counter of
+// the process (the second export of a shape in one process, from Python or
+// a batch, differed from the first).
+void make_reproducible(const Handle(StepData_StepModel)& model, const StepOptions& options) {
+  APIHeaderSection_MakeHeader header(model);
+  header.SetTimeStamp(new TCollection_HAsciiString(header_time_stamp(options).c_str()));
+  for (Standard_Integer i = 1; i <= model->NbEntities(); ++i)
+    if (const auto product = Handle(StepBasic_Product)::DownCast(model->Value(i)); !product.IsNull()) {
+      product->SetId(new TCollection_HAsciiString("hvsa primitives"));
+      product->SetName(new TCollection_HAsciiString("hvsa primitives"));
+    }
+}
 
 }  // namespace
 
@@ -360,6 +396,7 @@ std::string step_text(const Mesh& mesh, const std::vector<int>& triangle_labels,
     STEPControl_Writer writer;
     if (writer.Transfer(shape, STEPControl_AsIs) != IFSelect_RetDone)
       throw InputError("STEP export: OpenCASCADE could not translate the shape");
+    make_reproducible(writer.Model(), options);
     if (writer.Write(tmp.string().c_str()) != IFSelect_RetDone) {
       std::error_code ec;
       fs::remove(tmp, ec);
