@@ -8,7 +8,7 @@
 # ../shared; a mesh that is not there is said to be missing.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-hvsa=build/release/hvsa
+hvsa=${HVSA:-build/release/hvsa}  # HVSA=PATH: another binary (a frozen copy while the tree rebuilds)
 [ -x "$hvsa" ] || { echo "run_quality.sh: build first (bash scripts/setup.sh)" >&2; exit 1; }
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT

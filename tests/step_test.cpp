@@ -982,6 +982,33 @@ TEST(Step, BlendStripIsATrimmedPipe) {
   check_export(m, std::vector<int>(m.num_faces(), 0), {r}, "blend_strip", want);
 }
 
+// A closed component that is one region, on a sphere or a ring torus, is
+// the whole surface: its natural face (seams and poles), trimmed exactly, one
+// closed shell with no free edge. It was bounded by the parameter box of its
+// vertices, a face a little short of closed, with four free edges.
+TEST(Step, AWholeSphereOrTorusIsOneClosedFace) {
+  const Eigen::Vector3d c(0.3, -0.2, 0.5);
+  const int rings = 48, sectors = 96;
+  Mesh ball = test::sphere_cap(c, 1.5, M_PI * (rings - 1) / rings, rings - 1, sectors);
+  const int pole = static_cast<int>(ball.positions.size());
+  ball.positions.push_back(c - Eigen::Vector3d(0, 0, 1.5));
+  for (int j = 0; j < sectors; ++j)
+    ball.triangles.push_back({pole - sectors + j, pole, pole - sectors + (j + 1) % sectors});
+  std::vector<Region> sphere(1);
+  sphere[0].proxy = Sphere{c, 1.5};
+  check_export(ball, std::vector<int>(ball.num_faces(), 0), sphere, "whole sphere");
+
+  Torus t;
+  t.center = c;
+  t.axis = Eigen::Vector3d(1, 2, 2).normalized();
+  t.major_radius = 2.0;
+  t.minor_radius = 0.6;
+  const Mesh ring = test::torus_patch(t, 0, 2 * M_PI, 120, 0, 2 * M_PI, 48);
+  std::vector<Region> torus(1);
+  torus[0].proxy = t;
+  check_export(ring, std::vector<int>(ring.num_faces(), 0), torus, "whole torus");
+}
+
 TEST(Step, RingBlendIsBoundedByItsBox) {
   // The boss's fillet, without tori, is a rolling-ball blend whose path runs
   // around the boss: its region is a band the open pipe cannot carry, so the

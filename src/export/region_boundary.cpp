@@ -142,7 +142,10 @@ std::vector<RegionBoundary> region_boundaries(const Mesh& mesh, const std::vecto
       if (chain.vertices.size() > 1) result.chains.push_back(std::move(chain));
       out[r].loops.push_back(std::move(result));
     }
-    if (out[r].problem.empty() && out[r].loops.empty()) out[r].problem = "no boundary (a closed region)";
+    if (out[r].problem.empty() && out[r].loops.empty()) {
+      out[r].problem = "no boundary (a closed region)";
+      out[r].closed = true;
+    }
   }
   return out;
 }

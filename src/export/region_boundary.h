@@ -24,6 +24,9 @@ struct Loop {
 struct RegionBoundary {
   std::vector<Loop> loops;
   std::string problem;  ///< non-empty: the loops are unusable (non-manifold edge, ...)
+  /// No loop: each edge of the region's triangles joins two of them (a
+  /// closed component, all in the region).
+  bool closed = false;
 };
 
 /// One entry per region id 0..k-1. A corner is a vertex with other than two

@@ -671,6 +671,19 @@ RegionFace region_face(const Mesh& mesh, const FramedSurface& s, const RegionBou
       if (problem.find("SelfIntersectingWire") == std::string::npos) break;
     }
   }
+  // A closed region on a closed surface (a whole ball, a whole ring) is all
+  // of it: the surface's natural face, with its seams and poles, trimmed
+  // exactly by the region's (empty) boundary.
+  if (boundary.closed && s.closed && !triangles.empty()) {
+    BRepBuilderAPI_MakeFace make(s.surface, 1e-7 * diagonal);
+    if (make.IsDone()) {
+      RegionFace whole;
+      whole.face = make.Face();
+      whole.trimmed = true;
+      if (outward < 0) whole.face.Reverse();
+      return whole;
+    }
+  }
   // Next best: the outline of the region's triangles on the surface, where
   // they fold over each other (its edges are its own, not its neighbours').
   if (!outlined && !triangles.empty())

@@ -117,6 +117,7 @@ FramedSurface analytic(const Sphere& p, const std::vector<Eigen::Vector3d>& poin
   s.u_period = 2 * kPi;
   s.v_min = -kPi / 2;
   s.v_max = kPi / 2;
+  s.closed = true;
   return s;
 }
 
@@ -154,6 +155,7 @@ FramedSurface analytic(const Torus& p, const std::vector<Eigen::Vector3d>& point
   s.parameters = elementary_parameters(torus);
   s.u_period = 2 * kPi;
   s.v_period = 2 * kPi;
+  s.closed = p.major_radius > p.minor_radius;  // a spindle torus passes through itself
   return s;
 }
 

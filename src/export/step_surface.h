@@ -23,6 +23,9 @@ struct FramedSurface {
   double u_min = -std::numeric_limits<double>::infinity();
   double u_max = std::numeric_limits<double>::infinity();
   bool exact = true;  ///< false: an approximation (a blend's pipe)
+  /// The surface is bounded all round (a sphere, a ring torus): a region
+  /// without a boundary is all of it.
+  bool closed = false;
   double approximation_error = 0;
 };
 
