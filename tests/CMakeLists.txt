@@ -97,6 +97,11 @@ if(TARGET threads_test)
 endif()
 target_link_libraries(cli_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(cli_test hvsa_cli)
+# The CLI's progress line: its source compiled in, as the renderer's below.
+hvsa_test(progress_line_test ${PROJECT_SOURCE_DIR}/apps/hvsa/progress_line.cpp)
+if(TARGET progress_line_test)
+  target_include_directories(progress_line_test PRIVATE ${PROJECT_SOURCE_DIR}/apps/hvsa)
+endif()
 # The renderer is part of the CLI, not of the library: its sources are
 # compiled in here.
 hvsa_test(render_test ${PROJECT_SOURCE_DIR}/apps/hvsa/render.cpp

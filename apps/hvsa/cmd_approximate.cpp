@@ -135,27 +135,20 @@ int run_approximate(const ApproximateArgs& a) {
   if (fs::exists(a.outdir) && !fs::is_directory(a.outdir))
     throw hvsa::InputError(a.outdir + ": output path exists and is not a directory");
 
-  auto last = Clock::now();
-  bool progress_shown = false;
-  if (!a.quiet) {
-    opt.progress = [&](const hvsa::Progress& p) {
-      if (since(last) < 0.5) return;  // long runs only, twice a second at most
-      last = Clock::now();
-      progress_shown = true;
-      const std::string phase = p.stage.empty() ? p.phase : p.stage + " " + p.phase;
-      char done[16] = "";
-      if (p.fraction >= 0) std::snprintf(done, sizeof done, "%3.0f %%  ", 100 * p.fraction);
-      if (p.proxies == 0)  // before the partition: the coarse copy
-        std::fprintf(stderr, "\r[%s] %s%.1f s   ", phase.c_str(), done, since(start));
-      else
-        std::fprintf(stderr, "\r[%s] %sproxies %d  iteration %d  energy %.6g  %.1f s   ", phase.c_str(),
-                     done, p.proxies, p.iteration, p.energy, since(start));
-    };
-  }
-
   check_can_create(a.outdir);
   const hvsa::Mesh mesh = hvsa::cli::read_mesh_shown(a.mesh, a.quiet);
   const double read_seconds = since(start);
+  // The engine's phases on one line, timed from the start of the run.
+  ProgressLine engine_line("approximate", a.quiet, start);
+  if (!a.quiet)
+    opt.progress = [&engine_line](const hvsa::Progress& p) {
+      const std::string phase = p.stage.empty() ? p.phase : p.stage + " " + p.phase;
+      char detail[128] = "";
+      if (p.proxies > 0)  // from the seeding on
+        std::snprintf(detail, sizeof detail, "proxies %d  iteration %d  energy %.6g  ", p.proxies, p.iteration,
+                      p.energy);
+      engine_line.show(phase, p.fraction, detail);
+    };
   hvsa::Result result;
   std::optional<hvsa::ToleranceResult> search;
   try {
@@ -168,7 +161,7 @@ int run_approximate(const ApproximateArgs& a) {
   } catch (const hvsa::InputError& e) {
     throw hvsa::InputError(a.mesh + ": " + e.what());
   }
-  if (progress_shown) std::fprintf(stderr, "\r%119s\r", "");
+  engine_line.finish();
   // primitives.step depends on the partition alone, and its making, like
   // the remesh, is mostly serial: with more than one thread allowed it is
   // made on a thread of its own beside the remesh and the errors, and its

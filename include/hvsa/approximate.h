@@ -57,7 +57,7 @@ enum class Seeding {
 
 /// What a progress callback is told after each step.
 struct Progress {
-  std::string phase;  ///< "seeding", "lloyd", "teleport"
+  std::string phase;  ///< "setup", "seeding", "lloyd", "teleport", "polish"
   int iteration = 0;  ///< Lloyd iterations done so far
   int proxies = 0;    ///< current number of proxies
   double energy = 0;  ///< current total energy

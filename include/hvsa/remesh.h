@@ -24,7 +24,7 @@ enum class RemeshPlacement { Quadric, OnProxies };
 
 /// What the remesher is told while it runs.
 struct RemeshProgress {
-  std::string phase;  ///< "collapse" or "fit"
+  std::string phase;  ///< "collapse", "fit" or "self-intersection check"
   double fraction = 0;  ///< of the phase, 0..1
 };
 

@@ -105,7 +105,10 @@ RemeshResult remesh(const Mesh& mesh, const Result& result, const RemeshOptions&
     detail::FitToInputOptions fo;
     fo.rounds = options.fit_rounds;
     fo.power = options.fit_power;
-    if (options.progress) fo.progress = [&](double f) { options.progress({"fit", f}); };
+    if (options.progress) {
+      fo.progress = [&](double f) { options.progress({"fit", f}); };
+      options.progress({"fit", 0});  // its search tree of the input first
+    }
     const std::vector<Eigen::Vector3d> decimated = coarse.positions;
     // Against the input itself, whichever mesh was decimated.
     out.fit_rounds = detail::fit_to_input(coarse, mesh, result.labels, c.quadrics, c.centre, fo);
@@ -119,6 +122,7 @@ RemeshResult remesh(const Mesh& mesh, const Result& result, const RemeshOptions&
       if (!moved_back) break;
     }
   }
+  if (options.progress) options.progress({"self-intersection check", 1});
   out.self_intersecting = detail::self_intersecting_triangles(coarse.positions, coarse.triangles).size();
   out.mesh.positions = std::move(coarse.positions);
   out.mesh.triangles = std::move(coarse.triangles);

@@ -123,6 +123,8 @@ Result run_pipeline(HybridVsa& vsa, const Options& options, PipelineProgress& pr
   }
   const auto t3 = Clock::now();
   std::vector<PhaseReport> phases = std::move(r.phases);
+  // The polish fits each proxy to its faces by distance: seconds at 10⁶ faces.
+  if (polish && options.progress) options.progress({"polish", vsa.iterations(), 0, 0, "", -1});
   r = polish ? vsa.polished_result() : vsa.result();
   r.phases = std::move(phases);
   r.converged = converged;
@@ -137,6 +139,8 @@ Result approximate_directly(const Mesh& mesh, const Options& options, bool polis
   // Progress names the stage of progressive partitioning and, during
   // teleports, how many attempts of the most allowed have been made.
   PipelineProgress progress;
+  // Face data, adjacency and curvature: seconds at 10⁶ faces, before any seed.
+  if (options.progress) options.progress({"setup", 0, 0, 0, "", -1});
   HybridVsa vsa(mesh, with_stage_progress(options, progress));
   return run_pipeline(vsa, options, progress, seconds(t0, std::chrono::steady_clock::now()), polish);
 }

@@ -146,6 +146,7 @@ std::optional<Result> approximate_coarse_to_fine(const Mesh& mesh, const Options
 
   // The full mesh takes the coarse proxies, each seeded at the mesh face
   // nearest its coarse seed (fine_seeds), and the final phase's types.
+  if (options.progress) options.progress({"seeding", 0, 0, 0, "fine", -1});
   const std::vector<int> forced = fine_seeds(s, coarse, coarse_result, options.metric);
   for (const Region& g : coarse_result.regions)
     s.proxies.push_back({translated(g.proxy, -s.faces.origin), g.normal_flipped});
@@ -170,6 +171,7 @@ std::optional<Result> approximate_coarse_to_fine(const Mesh& mesh, const Options
   const bool converged = e.converge(mr.fine.max_iterations, true);
   const double fine_seconds = seconds_since(t1);
 
+  if (options.progress) options.progress({"polish", s.iterations, 0, 0, "fine", -1});
   Result r = make_result(e, true);
   for (PhaseReport p : coarse_result.phases) {
     p.name = "coarse " + p.name;
