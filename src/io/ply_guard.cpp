@@ -98,6 +98,21 @@ std::optional<Problem> check_ply_data(std::string_view bytes, std::size_t pos,
       return Problem{line, "expected an integer (" + p.type + ") for " + where + ", got " + quote(token)};
     return std::nullopt;
   };
+  // ASCII: a face's vertex index in range, with its line (check_soup,
+  // after CGAL's reader, can name the face only).
+  std::size_t vertices = 0;
+  for (const PlyElement& e : elements)
+    if (e.name == "vertex" || e.name == "vertices") vertices = e.count;
+  const auto check_index = [&](std::string_view token, const PlyElement& e,
+                               const PlyProperty& p) -> std::optional<Problem> {
+    if (!(e.name == "face" || e.name == "faces") || !(p.name == "vertex_indices" || p.name == "vertex_index"))
+      return std::nullopt;
+    long long index = 0;
+    if (parse_integer(token, index) && (index < 0 || static_cast<unsigned long long>(index) >= vertices))
+      return Problem{line, "face index " + std::string(token) + " out of range in face " + std::to_string(item) +
+                               " (file has " + std::to_string(vertices) + " vertices)"};
+    return std::nullopt;
+  };
   for (const PlyElement& e : elements) {
     element = &e;
     for (item = 0; item < e.count; ++item) {
@@ -117,6 +132,7 @@ std::optional<Problem> check_ply_data(std::string_view bytes, std::size_t pos,
           for (long long k = 0; k < length; ++k) {
             if (!next_token(token)) return truncated(e, item);
             if (auto problem = check_value(token, p)) return problem;
+            if (auto problem = check_index(token, e, p)) return problem;
           }
           continue;
         }
