@@ -43,6 +43,7 @@ endif()
 add_library(hvsa
   # The mesh and its per-face data
   src/mesh/mesh.cpp
+  src/mesh/mesh_defects.cpp
   src/mesh/face_data.cpp
   src/mesh/face_adjacency.cpp
   src/mesh/curvature.cpp

@@ -54,6 +54,31 @@ class Cli : public hvsa::test::CliTest {
   }
 };
 
+// Defects the reader keeps are named on stderr and counted in report.json;
+// a clean mesh gets no such line.
+TEST_F(Cli, DefectsOfTheInputAreNamedAndCounted) {
+  const std::string clean = cube_off(), out = (dir_ / "clean").string();
+  RunResult r = run("approximate " + clean + " -k 6 -o " + out + " --primitives plane --error-samples 0");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err.find("kept as read"), std::string::npos) << r.err;
+  auto report = nlohmann::json::parse(read_all(fs::path(out) / "report.json"));
+  EXPECT_EQ(report["mesh"]["defects"]["duplicate_triangles"], 0);
+  EXPECT_EQ(report["mesh"]["defects"]["non_manifold_edges"], 0);
+
+  hvsa::Mesh twice = hvsa::test::cube(2);
+  twice.triangles.push_back(twice.triangles[0]);
+  const std::string mesh = (dir_ / "twice.off").string(), out2 = (dir_ / "twice").string();
+  hvsa::test::write_off(mesh, twice);
+  r = run("approximate " + mesh + " -k 6 -o " + out2 + " --primitives plane --error-samples 0");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("1 duplicate triangle, 3 non-manifold edges, kept as read"), std::string::npos) << r.err;
+  report = nlohmann::json::parse(read_all(fs::path(out2) / "report.json"));
+  EXPECT_EQ(report["mesh"]["defects"]["duplicate_triangles"], 1);
+  EXPECT_EQ(report["mesh"]["defects"]["non_manifold_edges"], 3);
+  r = run("approximate " + mesh + " -k 6 -o " + out2 + " --primitives plane --error-samples 0 -q");
+  EXPECT_EQ(r.err, "") << "--quiet";
+}
+
 TEST_F(Cli, WritesTheFourOutputs) {
   const std::string mesh = cube_off(), out = (dir_ / "out").string();
   const RunResult r = run("approximate " + mesh + " -k 6 -o " + out + " --quiet --primitives plane");

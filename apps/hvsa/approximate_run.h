@@ -38,6 +38,7 @@ struct Derived {
   std::optional<DistanceReport> projected_error, remeshed_error;
   double seconds_project = 0, seconds_remesh = 0, seconds_errors = 0;
   std::optional<ToleranceResult> search;  // -k auto
+  MeshDefects defects;                     // of the input, as read
 };
 
 }  // namespace hvsa::cli

@@ -138,6 +138,21 @@ int run_approximate(const ApproximateArgs& a) {
   check_can_create(a.outdir);
   const hvsa::Mesh mesh = hvsa::cli::read_mesh_shown(a.mesh, a.quiet);
   const double read_seconds = since(start);
+  const hvsa::MeshDefects defects = hvsa::mesh_defects(mesh);
+  if (!a.quiet && defects.any()) {
+    std::string what;
+    const auto add = [&what](std::size_t n, const char* one, const char* many) {
+      if (n) what += (what.empty() ? "" : ", ") + std::to_string(n) + " " + (n == 1 ? one : many);
+    };
+    add(defects.duplicate_triangles, "duplicate triangle", "duplicate triangles");
+    add(defects.repeated_vertex_triangles, "triangle with a repeated vertex", "triangles with a repeated vertex");
+    add(defects.zero_area_triangles, "zero-area triangle", "zero-area triangles");
+    add(defects.non_manifold_edges, "non-manifold edge", "non-manifold edges");
+    std::fprintf(stderr,
+                 "hvsa: %s: %s, kept as read (report.json mesh.defects; a duplicate weighs twice in the fits, "
+                 "a non-manifold edge keeps its regions' STEP faces from being trimmed)\n",
+                 a.mesh.c_str(), what.c_str());
+  }
   // The engine's phases on one line, timed from the start of the run.
   ProgressLine engine_line("approximate", a.quiet, start);
   if (!a.quiet)
@@ -177,6 +192,7 @@ int run_approximate(const ApproximateArgs& a) {
     });
   Derived derived = derive(a, mesh, result, search && a.distance.samples > 0 ? &search->distance : nullptr);
   derived.search = std::move(search);
+  derived.defects = defects;
   StepExport step;
   {
     ProgressLine line(std::string("step ") + kStepFile, a.quiet);

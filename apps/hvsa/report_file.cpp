@@ -113,6 +113,12 @@ nlohmann::json approximate_report(const ApproximateArgs& a, const Options& opt, 
   report["command"] = "approximate";
   report["mesh"]["path"] = a.mesh;
   report["mesh"]["absolute_path"] = fs::absolute(a.mesh).lexically_normal().string();
+  const MeshDefects& d = derived.defects;
+  report["mesh"]["defects"] = {{"repeated_vertex_triangles", d.repeated_vertex_triangles},
+                               {"zero_area_triangles", d.zero_area_triangles},
+                               {"duplicate_triangles", d.duplicate_triangles},
+                               {"non_manifold_edges", d.non_manifold_edges},
+                               {"border_edges", d.border_edges}};
   report["projected"] = {{"vertices", derived.projected.num_vertices()},
                          {"triangles", derived.projected.num_faces()},
                          {"error", error_json(derived.projected_error)}};

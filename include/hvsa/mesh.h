@@ -38,4 +38,25 @@ std::vector<double> face_areas(const Mesh& mesh);
 /// Length of the diagonal of the axis-aligned bounding box (0 for no vertices).
 double bounding_box_diagonal(const Mesh& mesh);
 
+/// What is unusual in a mesh. All of it is accepted (see Mesh); it is
+/// counted so that the user hears of it: a duplicated triangle weighs twice
+/// in every fit, and a non-manifold edge stops a region's boundary from
+/// trimming its STEP face.
+struct MeshDefects {
+  std::size_t repeated_vertex_triangles = 0;  ///< a triangle naming one vertex twice
+  /// Distinct vertices but no area: below 1e-12 of the squared bounding-box diagonal.
+  std::size_t zero_area_triangles = 0;
+  std::size_t duplicate_triangles = 0;  ///< the same three vertices as an earlier triangle, in any order
+  std::size_t non_manifold_edges = 0;   ///< edges of three or more triangles
+  std::size_t border_edges = 0;         ///< edges of one triangle: an open mesh (not a defect)
+
+  /// A defect other than borders.
+  bool any() const {
+    return repeated_vertex_triangles + zero_area_triangles + duplicate_triangles + non_manifold_edges > 0;
+  }
+};
+
+/// Counts them, in O(F log F).
+MeshDefects mesh_defects(const Mesh& mesh);
+
 }  // namespace hvsa
