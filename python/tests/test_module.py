@@ -456,7 +456,7 @@ def test_progress_callback():
     assert np.array_equal(hvsa.approximate(V, F, k=6).labels, r.labels)  # and nothing is left behind
     phases = []
     hvsa.remesh(V, F, r, faces=100, progress=lambda p: phases.append(p["phase"]))
-    assert set(phases) <= {"collapse", "fit"} and "collapse" in phases
+    assert set(phases) <= {"collapse", "fit", "self-intersection check"} and "collapse" in phases
 
 
 def ticks_during(call):

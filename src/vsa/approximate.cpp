@@ -124,7 +124,8 @@ Result run_pipeline(HybridVsa& vsa, const Options& options, PipelineProgress& pr
   const auto t3 = Clock::now();
   std::vector<PhaseReport> phases = std::move(r.phases);
   // The polish fits each proxy to its faces by distance: seconds at 10⁶ faces.
-  if (polish && options.progress) options.progress({"polish", vsa.iterations(), 0, 0, "", -1});
+  if (polish && options.progress)
+    options.progress({"polish", vsa.iterations(), vsa.num_proxies(), vsa.energy(), "", -1});
   r = polish ? vsa.polished_result() : vsa.result();
   r.phases = std::move(phases);
   r.converged = converged;

@@ -171,7 +171,7 @@ std::optional<Result> approximate_coarse_to_fine(const Mesh& mesh, const Options
   const bool converged = e.converge(mr.fine.max_iterations, true);
   const double fine_seconds = seconds_since(t1);
 
-  if (options.progress) options.progress({"polish", s.iterations, 0, 0, "fine", -1});
+  if (options.progress) options.progress({"polish", s.iterations, s.num_proxies(), s.energy, "fine", -1});
   Result r = make_result(e, true);
   for (PhaseReport p : coarse_result.phases) {
     p.name = "coarse " + p.name;
