@@ -35,6 +35,11 @@ struct PlyElement {
   }
 };
 
+// The element names and the index property name CGAL's reader accepts.
+bool is_vertex_element(std::string_view name) { return name == "vertex" || name == "vertices"; }
+bool is_face_element(std::string_view name) { return name == "face" || name == "faces"; }
+bool is_index_property(std::string_view name) { return name == "vertex_indices" || name == "vertex_index"; }
+
 bool is_ply_integer_type(std::string_view t) {
   for (const char* name : {"char", "int8", "uchar", "uint8", "short", "int16", "ushort", "uint16",
                            "int", "int32", "uint", "uint32"})
@@ -82,7 +87,7 @@ std::optional<Problem> check_ply_data(std::string_view bytes, std::size_t pos,
     if (is_ply_float_type(p.type)) {
       const Number n = parse_coordinate(token);
       if (n == Number::garbled) return Problem{line, "expected a number for " + where + ", got " + quote(token)};
-      const bool coordinate = (element->name == "vertex" || element->name == "vertices") &&
+      const bool coordinate = is_vertex_element(element->name) &&
                               (p.name == "x" || p.name == "y" || p.name == "z");
       if (n == Number::non_finite && coordinate)
         return Problem{line, "non-finite coordinate " + quote(token) + " in " + element->name + " " +
@@ -102,10 +107,10 @@ std::optional<Problem> check_ply_data(std::string_view bytes, std::size_t pos,
   // after CGAL's reader, can name the face only).
   std::size_t vertices = 0;
   for (const PlyElement& e : elements)
-    if (e.name == "vertex" || e.name == "vertices") vertices = e.count;
+    if (is_vertex_element(e.name)) vertices = e.count;
   const auto check_index = [&](std::string_view token, const PlyElement& e,
                                const PlyProperty& p) -> std::optional<Problem> {
-    if (!(e.name == "face" || e.name == "faces") || !(p.name == "vertex_indices" || p.name == "vertex_index"))
+    if (!is_face_element(e.name) || !is_index_property(p.name))
       return std::nullopt;
     long long index = 0;
     if (parse_integer(token, index) && (index < 0 || static_cast<unsigned long long>(index) >= vertices))
@@ -250,7 +255,7 @@ std::optional<Problem> check_ply_header(std::string_view bytes) {
 
   bool has_vertices = false;
   for (const PlyElement& e : elements) {
-    if (e.name == "vertex" || e.name == "vertices") {
+    if (is_vertex_element(e.name)) {
       has_vertices = true;
       for (const char* axis : {"x", "y", "z"}) {
         const PlyProperty* p = e.find(axis);
@@ -259,7 +264,7 @@ std::optional<Problem> check_ply_header(std::string_view bytes) {
           return Problem{p->line, "PLY vertex property '" + p->name + "' has type " +
                                       (p->list ? "list" : p->type) + " (expected float or double)"};
       }
-    } else if (e.name == "face" || e.name == "faces") {
+    } else if (is_face_element(e.name)) {
       const PlyProperty* p = e.find("vertex_indices");
       if (!p) p = e.find("vertex_index");
       if (!p) return Problem{e.line, "PLY " + e.name + " element has no vertex_indices property"};
