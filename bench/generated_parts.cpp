@@ -4,14 +4,17 @@
 // issue's definitions, tests/support/ground_truth.h), hvsa's fitted cone
 // half-angles against the true ones, and the reference's figures beside.
 //
-//   generated_parts [--parts N] [--first S] [--seeds A B] [--no-ransac] [--write DIR] [--output FILE]
+//   generated_parts [--parts N] [--first S] [--seeds A B] [--noise F] [--no-ransac] [--write DIR] [--output FILE]
 //
 // The reference is CGAL's Efficient RANSAC at the best configuration of its
 // sweep per part (bench/ransac_reference.h: about a minute per part);
 // --no-ransac leaves it out.
 // --seeds A B runs hvsa with every Options::seed in [A, B] and reports the
 // worst; --write DIR writes each part as DIR/part_S.off with
-// DIR/part_S.facelabels.txt ("patch type" per face, the ABC files' format).
+// DIR/part_S.facelabels.txt ("patch type" per face, the ABC files' format);
+// --noise F displaces every vertex by isotropic Gaussian noise of σ = F times
+// the part's bounding-box diagonal (a scan's noise; the same for hvsa and the
+// reference).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -111,6 +114,7 @@ void write_part(const hvsa::test::LabelledMesh& part, const std::string& dir) {
 
 int main(int argc, char** argv) {
   int parts = 10, first = 0, seed_lo = 0, seed_hi = 0;
+  double noise = 0;
   std::string write_dir, output;
   bool ransac = true;
   for (int i = 1; i < argc; ++i) {
@@ -119,10 +123,11 @@ int main(int argc, char** argv) {
     else if (a == "--first" && i + 1 < argc) first = std::atoi(argv[++i]);
     else if (a == "--seeds" && i + 2 < argc) seed_lo = std::atoi(argv[++i]), seed_hi = std::atoi(argv[++i]);
     else if (a == "--write" && i + 1 < argc) write_dir = argv[++i];
+    else if (a == "--noise" && i + 1 < argc) noise = std::atof(argv[++i]);
     else if (a == "--no-ransac") ransac = false;
     else if (a == "--output" && i + 1 < argc) output = argv[++i];
     else {
-      std::fprintf(stderr, "usage: generated_parts [--parts N] [--first S] [--seeds A B] [--no-ransac] [--write DIR] "
+      std::fprintf(stderr, "usage: generated_parts [--parts N] [--first S] [--seeds A B] [--noise F] [--no-ransac] [--write DIR] "
                            "[--output FILE]\n");
       return 2;
     }
@@ -131,6 +136,7 @@ int main(int argc, char** argv) {
   md << "Parts " << first << "–" << first + parts - 1 << " of tests/support/cad_generator.h, k = the number of "
      << "patches, every type allowed";
   if (seed_hi > seed_lo) md << ", the worst of seeds " << seed_lo << "–" << seed_hi;
+  if (noise > 0) md << ", vertices displaced by isotropic Gaussian noise of σ = " << noise << " × the diagonal";
   md << ".\n\n| part | faces | patches | chamfers | stretch | L2,1 types | L2,1 patches | L2 types | L2 patches "
         "| worst cone angle error | hvsa s | RANSAC types | RANSAC patches | RANSAC ε, normals |\n"
         "|---|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
@@ -139,7 +145,10 @@ int main(int argc, char** argv) {
   double ransac_types = 0, ransac_min = 1;
   for (int i = first; i < first + parts; ++i) {
     const auto params = hvsa::test::cad_part_parameters(static_cast<std::uint64_t>(i));
-    const auto part = hvsa::test::random_cad_part(static_cast<std::uint64_t>(i));
+    auto part = hvsa::test::random_cad_part(static_cast<std::uint64_t>(i));
+    if (noise > 0)
+      part.mesh = hvsa::test::with_noise(std::move(part.mesh), noise * hvsa::bounding_box_diagonal(part.mesh),
+                                         static_cast<unsigned>(1000 + i));
     if (!write_dir.empty()) write_part(part, write_dir);
     Score s[2];
     int m = 0;
