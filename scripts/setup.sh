@@ -9,6 +9,7 @@ packages=(build-essential cmake libcgal-dev libcgal-demo libeigen3-dev libcli11-
           libboost-dev libosmesa6-dev libpng-dev
           pybind11-dev python3-dev python3-numpy python3-pytest  # the Python module (python/) and its tests
           libocct-data-exchange-dev  # OpenCASCADE 7.6 for the STEP export (hvsa_step); pulls in the modeling toolkits
+          occt-misc  # OpenCASCADE's sample meshes (/usr/share/opencascade/data/stl): real CAD tessellations for tests
           time  # /usr/bin/time -v for bench/run_scale.sh
           python3-distributed  # python3 -m hvsa.batch on Dask (its tests use python3-pytest)
           clang-14 libclang-rt-14-dev llvm-14)  # the last three for scripts/fuzz.sh (libFuzzer is in libclang-rt)

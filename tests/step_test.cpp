@@ -913,6 +913,38 @@ TEST(Step, AShapeThatSewingBreaksIsGroupedByItsSharedEdges) {
               report.faces.size(), report.free_edges, report.shells);
 }
 
+TEST(Step, AFaceThatFailsAmongTheOthersIsMadeAgainOnItsOwnEdges) {
+  // OpenCASCADE's head.stl (Debian's occt-misc, 117,694 triangles, 2 parts)
+  // at k = 30: one trimmed face passed the B-rep check alone and failed it in
+  // the shape, once the faces made after it had put their pcurves on the
+  // edges they share (BRepCheck_BadOrientationOfSubshape of its wire), and
+  // the whole shape was invalid (0edde37: valid = false). Such a face is
+  // made again, bounded by its outline or its parameter box on edges of its
+  // own, and the shape assembled again.
+  const std::string path = "/usr/share/opencascade/data/stl/head.stl";
+  if (!fs::is_regular_file(path)) GTEST_SKIP() << path << " not found (Debian's occt-misc; scripts/setup.sh installs it)";
+  const Mesh mesh = read_mesh(path);
+  Options opt;
+  opt.proxies = 30;
+  const Result result = approximate(mesh, opt);
+  StepReport report;
+  const std::string text = step_text(mesh, result.labels, result.regions, &report);
+  EXPECT_NE(text.find("ADVANCED_FACE"), std::string::npos);
+  ASSERT_EQ(report.faces.size(), result.regions.size());
+  EXPECT_TRUE(report.valid);
+  int remade = 0;
+  for (const StepFace& f : report.faces) {
+    EXPECT_TRUE(f.valid) << "region " << f.region << ": " << f.problem;
+    if (f.problem.find("among the others") != std::string::npos) {
+      ++remade;
+      EXPECT_FALSE(f.trimmed) << "region " << f.region;
+    }
+  }
+  std::printf("[ figures  ] head.stl k=30: %zu trimmed of %zu, %d made again on their own edges, %zu free edges, "
+              "%zu shells\n",
+              report.trimmed, report.faces.size(), remade, report.free_edges, report.shells);
+}
+
 TEST(Step, GeneratedPartApproximation) {
   const test::LabelledMesh part = test::random_cad_part(3);
   Options opt;

@@ -606,7 +606,8 @@ RegionFace trimmed_face(const Mesh& mesh, const FramedSurface& s, const RegionBo
 
 RegionFace region_face(const Mesh& mesh, const FramedSurface& s, const RegionBoundary& boundary,
                        std::span<const int> triangles, const std::vector<int>& vertices, int outward,
-                       double diagonal, double trim_tolerance, SharedTopology& shared) {
+                       double diagonal, double trim_tolerance, SharedTopology& shared,
+                       const std::string& refused) {
   // The region's centre in parameters, where unwrapping starts, from at most
   // 512 of its vertices spread over it (a pipe's parameters are a
   // projection, which costs; a region may have 10^5 vertices).
@@ -618,7 +619,7 @@ RegionFace region_face(const Mesh& mesh, const FramedSurface& s, const RegionBou
     raw.push_back(uv), us.push_back(uv.X()), vs.push_back(uv.Y());
   }
   const double u_ref = central(us, s.u_period), v_ref = central(vs, s.v_period);
-  std::string problem = boundary.problem;
+  std::string problem = refused.empty() ? boundary.problem : refused;
   std::optional<RegionFace> outlined;  // made to check a trim, when it was
   if (problem.empty()) {
     // Plain first; when a loop then crosses itself on the surface (a loose
@@ -674,7 +675,7 @@ RegionFace region_face(const Mesh& mesh, const FramedSurface& s, const RegionBou
   // A closed region on a closed surface (a whole ball, a whole ring) is all
   // of it: the surface's natural face, with its seams and poles, trimmed
   // exactly by the region's (empty) boundary.
-  if (boundary.closed && s.closed && !triangles.empty()) {
+  if (refused.empty() && boundary.closed && s.closed && !triangles.empty()) {
     BRepBuilderAPI_MakeFace make(s.surface, 1e-7 * diagonal);
     if (make.IsDone()) {
       RegionFace whole;

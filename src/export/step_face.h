@@ -60,8 +60,11 @@ struct RegionFace {
 /// with one of them gets its pcurve on this surface added, used reversed.
 /// The edges keep the chain's vertices that are farther than
 /// `trim_tolerance` (a length) from the polyline through the others.
+/// A non-empty `refused` (why) skips the trim: the face is bounded by its
+/// outline or its parameter box, `refused` its problem.
 RegionFace region_face(const Mesh& mesh, const FramedSurface& surface, const RegionBoundary& boundary,
                        std::span<const int> triangles, const std::vector<int>& vertices, int outward,
-                       double diagonal, double trim_tolerance, SharedTopology& shared);
+                       double diagonal, double trim_tolerance, SharedTopology& shared,
+                       const std::string& refused = {});
 
 }  // namespace hvsa::step_export

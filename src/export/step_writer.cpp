@@ -5,6 +5,8 @@
 #include <BRepCheck_Analyzer.hxx>
 #include <BRep_Builder.hxx>
 #include <BRep_Tool.hxx>
+#include <Geom2d_Curve.hxx>
+#include <Geom_Surface.hxx>
 #include <Message.hxx>
 #include <Message_Messenger.hxx>
 #include <STEPControl_Controller.hxx>
@@ -33,6 +35,7 @@
 
 #include "hvsa/errors.h"
 #include "hvsa/step.h"
+#include "brep_status.h"
 #include "face_area.h"
 #include "region_boundary.h"
 #include "step_face.h"
@@ -289,9 +292,12 @@ std::string step_text(const Mesh& mesh, const std::vector<int>& triangle_labels,
   auto tell = [&](double fraction) {
     if (options.progress) options.progress(fraction);
   };
-  for (int r = 0; r < k; ++r) {
-    tell(0.7 * r / k);
+  // Region r's face: trimmed by its boundary, sharing its chains with the
+  // faces made before; or, when `refused` says why it may not be, bounded by
+  // its outline (else its parameter box) on edges of its own.
+  auto make_face = [&](int r, const std::string& refused) {
     StepFace& f = info[r];
+    f = StepFace{};
     f.region = r;
     f.type = std::string(type_name(regions[r].proxy));
     f.region_area = area[r];
@@ -314,7 +320,7 @@ std::string step_text(const Mesh& mesh, const std::vector<int>& triangle_labels,
     }
     if (vertices.empty()) {
       f.problem = "no triangles";
-      continue;
+      return;
     }
     std::vector<Eigen::Vector3d> points;
     for (int v : vertices) points.push_back(mesh.positions[v]);
@@ -328,8 +334,9 @@ std::string step_text(const Mesh& mesh, const std::vector<int>& triangle_labels,
             framed_surface(regions[r].proxy, points, options.blend_tolerance * diag, variant);
         f.approximation_error = s.approximation_error;
         const int outward = outward_sign(mesh, triangles[r], regions[r], s);
+        SharedTopology own;
         RegionFace attempt = region_face(mesh, s, boundaries[r], triangles[r], vertices, outward, diag,
-                                                 options.trim_tolerance * diag, shared);
+                                         options.trim_tolerance * diag, refused.empty() ? shared : own, refused);
         if (variant == 0 || attempt.trimmed) rf = attempt;
       }
       faces[r] = rf.face;
@@ -344,6 +351,10 @@ std::string step_text(const Mesh& mesh, const std::vector<int>& triangle_labels,
     } catch (const std::exception& e) {
       f.problem = e.what();
     }
+  };
+  for (int r = 0; r < k; ++r) {
+    tell(0.7 * r / k);
+    make_face(r, "");
   }
 
   tell(0.7);
@@ -355,31 +366,65 @@ std::string step_text(const Mesh& mesh, const std::vector<int>& triangle_labels,
   std::vector<TopoDS_Face> sewn_face(k);
   std::unique_ptr<BRepCheck_Analyzer> analyzer;
   TopoDS_Shape shape;
-  for (bool sew : {true, false}) {
-    StepReport attempt = report;
-    std::vector<TopoDS_Face> attempt_face(k);
-    const TopoDS_Shape assembled = assemble(faces, info, options.sewing_tolerance * diag, sew, attempt, attempt_face);
-    tell(0.8);
-    // In parallel over the sub-shapes: the check of a large shape costs seconds.
-    auto check = std::make_unique<BRepCheck_Analyzer>(assembled, Standard_True, Standard_True);
-    attempt.valid = attempt.shells > 0 && check->IsValid();
-    if (sew || attempt.valid) {
-      report = std::move(attempt);
-      sewn_face = std::move(attempt_face);
-      analyzer = std::move(check);
-      shape = assembled;
+  const StepReport before_assembly = report;
+  // Whether region r's face, as the shape holds it, passes the check with
+  // its edges.
+  auto valid_in_shape = [&](int r) {
+    try {  // Standard_NoSuchObject for a face the shape does not hold
+      bool valid = !sewn_face[r].IsNull() && analyzer->IsValid(sewn_face[r]);
+      for (TopExp_Explorer e(sewn_face[r], TopAbs_EDGE); valid && e.More(); e.Next())
+        valid = analyzer->IsValid(e.Current());
+      return valid;
+    } catch (const Standard_Failure&) {
+      return false;
     }
-    if (report.valid) break;
+  };
+  // A face valid alone may fail among the others (a neighbour made after it
+  // added its pcurves to their shared edges: the 1.08M-face subdivided
+  // TR12J at k = 200 had one blend face so, BRepCheck_UnorientableShape,
+  // and the whole shape failed). Such faces are made again on edges of
+  // their own, and the shape assembled again, up to kRounds times.
+  constexpr int kRounds = 3;
+  for (int round = 0; round < kRounds; ++round) {
+    report = before_assembly;
+    for (bool sew : {true, false}) {
+      StepReport attempt = before_assembly;
+      std::vector<TopoDS_Face> attempt_face(k);
+      const TopoDS_Shape assembled =
+          assemble(faces, info, options.sewing_tolerance * diag, sew, attempt, attempt_face);
+      tell(0.8);
+      // In parallel over the sub-shapes: the check of a large shape costs seconds.
+      auto check = std::make_unique<BRepCheck_Analyzer>(assembled, Standard_True, Standard_True);
+      attempt.valid = attempt.shells > 0 && check->IsValid();
+      if (sew || attempt.valid) {
+        report = std::move(attempt);
+        sewn_face = std::move(attempt_face);
+        analyzer = std::move(check);
+        shape = assembled;
+      }
+      if (report.valid) break;
+    }
+    if (report.valid || round + 1 == kRounds) break;
+    std::vector<std::pair<int, std::string>> remake;
+    for (int r = 0; r < k; ++r)
+      if (!faces[r].IsNull() && info[r].trimmed && !valid_in_shape(r))
+        remake.emplace_back(r, sewn_face[r].IsNull() ? std::string("not in the shape")
+                                                     : first_status(*analyzer, sewn_face[r]));
+    if (remake.empty()) break;
+    BRep_Builder builder;
+    for (const auto& [r, status] : remake) {
+      // Its pcurves come off the edges its neighbours keep.
+      TopLoc_Location location;
+      const Handle(Geom_Surface) surface = BRep_Tool::Surface(faces[r], location);
+      for (TopExp_Explorer e(faces[r], TopAbs_EDGE); e.More(); e.Next()) {
+        const TopoDS_Edge& edge = TopoDS::Edge(e.Current());
+        builder.UpdateEdge(edge, Handle(Geom2d_Curve)(), surface, location, BRep_Tool::Tolerance(edge));
+      }
+      make_face(r, "the trimmed face fails BRepCheck among the others (" + status + ")");
+    }
   }
   for (auto& f : report.faces) {
-    try {  // Standard_NoSuchObject for a face the shape does not hold
-      f.valid = !sewn_face[f.region].IsNull() && analyzer->IsValid(sewn_face[f.region]);
-      if (f.valid)
-        for (TopExp_Explorer e(sewn_face[f.region], TopAbs_EDGE); e.More(); e.Next())
-          f.valid = f.valid && analyzer->IsValid(e.Current());
-    } catch (const Standard_Failure&) {
-      f.valid = false;
-    }
+    f.valid = valid_in_shape(f.region);
     if (f.trimmed) ++report.trimmed;
     if (f.outlined) ++report.outlined;
     if (!sewn_face[f.region].IsNull()) f.area = face_area(sewn_face[f.region]);
