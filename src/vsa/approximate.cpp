@@ -44,6 +44,15 @@ Options with_stage_progress(const Options& options, PipelineProgress& progress) 
   return run_options;
 }
 
+bool teleports_stopped_paying(const std::vector<double>& energy_before, int proxies) {
+  constexpr std::size_t kWindow = 8;
+  constexpr double kShare = 0.5;
+  const std::size_t n = energy_before.size();
+  if (n <= kWindow || proxies < 1) return false;
+  const double now = energy_before[n - 1];
+  return energy_before[n - 1 - kWindow] - now < kShare * now / proxies;
+}
+
 PhaseRun converge_and_teleport(HybridVsa& vsa, const Options& options, bool hybrid, int attempts,
                                PipelineProgress& progress) {
   const Convergence& rules = hybrid ? options.hybrid : options.planar;
@@ -66,8 +75,12 @@ PhaseRun converge_and_teleport(HybridVsa& vsa, const Options& options, bool hybr
       if (got == 0) m /= 2;
     }
   }
-  // Teleport until three attempts in a row fail to lower the energy.
+  // Teleport until three attempts in a row fail to lower the energy, or
+  // the kept ones no longer pay (teleports_stopped_paying).
+  std::vector<double> energy_before;  // before each single attempt, the current energy last
   for (int failures = 0; n < attempts && failures < 3; ++n) {
+    energy_before.push_back(vsa.energy());
+    if (teleports_stopped_paying(energy_before, vsa.num_proxies())) break;
     progress.teleport_fraction = double(n + 1) / std::max(1, attempts);
     const bool ok = vsa.teleport();
     if (options.progress)

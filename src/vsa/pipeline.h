@@ -3,6 +3,7 @@
 // the tolerance search, which goes on from where it leaves the engine.
 #pragma once
 #include <string>
+#include <vector>
 
 #include "hvsa/approximate.h"
 
@@ -25,10 +26,21 @@ struct PhaseRun {
   double lloyd_seconds = 0, teleport_seconds = 0;
 };
 
+/// Whether single teleports stopped paying: `energy_before` holds the
+/// energy before each attempt of the phase, the current one last; true when
+/// the last 8 attempts together lowered it by less than half an average
+/// region's energy (E / k). Kept teleports whose gains shrink to a few
+/// parts in 10⁴ can go on for a hundred attempts: fandisk subdivided twice
+/// and noised, k = 200, L2,1, 105 attempts (43 kept) in the coarse copy's
+/// spheres+cylinders phase lowered its energy by 0.7 % in 56 s, and the
+/// final partition's energy was 0.2 % higher than with this rule (65 s in
+/// all against 15 s).
+bool teleports_stopped_paying(const std::vector<double>& energy_before, int proxies);
+
 /// Converges by the current phase's rules, then teleports (batches first
-/// when options.teleport_batch > 0) until three attempts in a row fail or
-/// `attempts` are made; `hybrid`: a phase beyond the planar one (its
-/// convergence rules).
+/// when options.teleport_batch > 0) until three attempts in a row fail,
+/// they stop paying (teleports_stopped_paying) or `attempts` are made;
+/// `hybrid`: a phase beyond the planar one (its convergence rules).
 PhaseRun converge_and_teleport(HybridVsa& vsa, const Options& options, bool hybrid, int attempts,
                                PipelineProgress& progress);
 
