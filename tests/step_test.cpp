@@ -945,6 +945,70 @@ TEST(Step, AFaceThatFailsAmongTheOthersIsMadeAgainOnItsOwnEdges) {
               report.trimmed, report.faces.size(), remade, report.free_edges, report.shells);
 }
 
+// A thick-walled tube, consistently oriented (outward of the solid): outer
+// wall radius 1, bore radius 0.5, height 2, annular ends.
+Mesh thick_tube(int around = 48, int rows = 8) {
+  Mesh m;
+  const double R = 1.0, r = 0.5, h = 2.0;
+  for (double radius : {R, r})
+    for (int j = 0; j <= rows; ++j)
+      for (int i = 0; i < around; ++i) {
+        const double t = 2 * M_PI * i / around;
+        m.positions.emplace_back(radius * std::cos(t), radius * std::sin(t), h * j / rows);
+      }
+  auto outer = [&](int i, int j) { return j * around + (i % around); };
+  auto inner = [&](int i, int j) { return (rows + 1) * around + j * around + (i % around); };
+  for (int j = 0; j < rows; ++j)
+    for (int i = 0; i < around; ++i) {
+      m.triangles.push_back({outer(i, j), outer(i + 1, j), outer(i + 1, j + 1)});
+      m.triangles.push_back({outer(i, j), outer(i + 1, j + 1), outer(i, j + 1)});
+      m.triangles.push_back({inner(i, j), inner(i + 1, j + 1), inner(i + 1, j)});
+      m.triangles.push_back({inner(i, j), inner(i, j + 1), inner(i + 1, j + 1)});
+    }
+  for (int i = 0; i < around; ++i) {
+    m.triangles.push_back({outer(i, rows), outer(i + 1, rows), inner(i + 1, rows)});
+    m.triangles.push_back({outer(i, rows), inner(i + 1, rows), inner(i, rows)});
+    m.triangles.push_back({outer(i, 0), inner(i + 1, 0), outer(i + 1, 0)});
+    m.triangles.push_back({outer(i, 0), inner(i, 0), inner(i + 1, 0)});
+  }
+  return m;
+}
+
+TEST(Step, UnderL2ABoreIsFlippedAndTrimmedAsUnderL21) {
+  // The flip of a proxy's normal is part of the L2,1 error only; under L2
+  // the delivered proxy was left unflipped, so the bore's STEP face was
+  // oriented against its region and bounded by its parameter box (the
+  // tester's tube at k = 4: 32 free edges; fandisk at k = 30: 11 shells).
+  const Mesh mesh = thick_tube();
+  for (Metric metric : {Metric::L21, Metric::L2}) {
+    SCOPED_TRACE(metric == Metric::L2 ? "L2" : "L2,1");
+    Options opt;
+    opt.proxies = 4;
+    opt.metric = metric;
+    const Result result = approximate(mesh, opt);
+    int cylinders = 0, planes = 0;
+    for (const Region& g : result.regions) {
+      if (type_of(g.proxy) == ProxyType::Plane) {
+        ++planes;
+        continue;
+      }
+      ASSERT_EQ(type_of(g.proxy), ProxyType::Cylinder);
+      ++cylinders;
+      const double radius = std::get<Cylinder>(g.proxy).radius;
+      // The bore's faces face the axis, against the cylinder's outward normal.
+      EXPECT_EQ(g.normal_flipped, radius < 0.75) << "radius " << radius;
+    }
+    EXPECT_EQ(cylinders, 2);
+    EXPECT_EQ(planes, 2);
+    StepReport report;
+    step_text(mesh, result.labels, result.regions, &report);
+    EXPECT_TRUE(report.valid);
+    EXPECT_EQ(report.trimmed, 4u);
+    EXPECT_EQ(report.free_edges, 0u);
+    EXPECT_EQ(report.shells, 1u);
+  }
+}
+
 TEST(Step, GeneratedPartApproximation) {
   const test::LabelledMesh part = test::random_cad_part(3);
   Options opt;

@@ -42,13 +42,20 @@ Result make_result(const Engine& e, bool polish) {
   // regions are independent, so any thread count gives the same.
   std::vector<RegionFit> polished(k);
   for (int i = 0; i < k; ++i) polished[i] = {s.proxies[i], s.region_energy[i]};
-  if (polish) {
+  const bool orient = s.options.metric == Metric::L2;
+  if (polish || orient) {
     std::vector<int> offsets, region_faces;
     faces_by_region(s, offsets, region_faces);
     tbb::parallel_for(0, k, [&](int i) {
       if (new_id[i] < 0) return;
       const std::span<const int> faces(region_faces.data() + offsets[i], offsets[i + 1] - offsets[i]);
-      polished[i] = polish_region(s, faces, s.proxies[i]);
+      if (polish) polished[i] = polish_region(s, faces, s.proxies[i]);
+      // Under L2 the engine never needs the flip (distances have no side):
+      // it orients the delivered proxy (proxies.json, the STEP faces) as
+      // under L2,1, by its region's normals. A plane's normal is oriented so
+      // by its fit already.
+      if (orient && polished[i].proxy.shape.index() != 0)
+        polished[i].proxy.flip = majority_flip(s, faces, polished[i].proxy.shape);
     });
   }
   Result r;

@@ -15,6 +15,16 @@
 #include "proxies/metric.h"
 
 namespace hvsa::detail {
+
+bool majority_flip(const VsaState& s, std::span<const int> faces, const Proxy& shape) {
+  double agree = 0;
+  for (int f : faces) {
+    const double a = s.faces.area[f];
+    if (a > 0) agree += a * (s.faces.normal[f].dot(normal_at(shape, s.faces.barycenter[f])) >= 0 ? 1 : -1);
+  }
+  return agree < 0;
+}
+
 namespace {
 
 // Part of a region's area that may have changed since its proxy was fitted
@@ -25,16 +35,6 @@ constexpr int kCostlySkips = 3;
 // A costly fit whose unrefined energy is within this factor of the best
 // unrefined fit is refined as well (see fit_region).
 constexpr double kCostlyRefineFactor = 10.0;
-
-// Flip N for the region when most of its area disagrees with it.
-bool majority_flip(const VsaState& s, std::span<const int> faces, const Proxy& shape) {
-  double agree = 0;
-  for (int f : faces) {
-    const double a = s.faces.area[f];
-    if (a > 0) agree += a * (s.faces.normal[f].dot(normal_at(shape, s.faces.barycenter[f])) >= 0 ? 1 : -1);
-  }
-  return agree < 0;
-}
 
 // Whether the region's normals spread beyond ~2° (λ₁ of Σ|T|nnᵀ / trace).
 bool normals_bend(const VsaState& s, std::span<const int> faces) {

@@ -11,6 +11,11 @@ namespace hvsa::detail {
 /// Refits every proxy to its region: the allowed type of least energy.
 void fit_proxies(VsaState& s);
 
+/// Whether the proxy's normal N must be flipped for the region: most of its
+/// area's face normals disagree with N (the inside of a hole). Under L2,1
+/// the flip is part of the error; under L2 it only orients the output.
+bool majority_flip(const VsaState& s, std::span<const int> faces, const Proxy& shape);
+
 struct RegionFit {
   RegionProxy proxy;
   double energy;
