@@ -50,6 +50,25 @@ TEST(Tolerance, CubeNeedsSixPlanes) {
   EXPECT_EQ(r.log.back().proxies, 6);
 }
 
+TEST(Tolerance, AVertexNoTriangleUsesDoesNotSizeTheSurface) {
+  // The tester's cube with one unused vertex at (1e6, 1e6, 1e6): the
+  // diagonal was 1.73e6, so 1 % of it accepted one sphere for the whole
+  // cube. The diagonal is the triangles' box, and the search needs 6 planes.
+  Mesh mesh = test::cube(3);
+  const double diagonal = bounding_box_diagonal(mesh);
+  mesh.positions.emplace_back(1e6, 1e6, 1e6);
+  EXPECT_EQ(bounding_box_diagonal(mesh), diagonal);
+  EXPECT_NEAR(diagonal, std::sqrt(3.0), 1e-12);
+  ToleranceOptions t;
+  t.tolerance = 0.01;
+  const ToleranceResult r = approximate_to_tolerance(mesh, Options{}, t);
+  EXPECT_TRUE(r.met);
+  EXPECT_LE(r.error, 0.01);
+  EXPECT_EQ(r.distance.diagonal, diagonal);
+  ASSERT_EQ(r.result.regions.size(), 6u);
+  for (const Region& g : r.result.regions) EXPECT_EQ(type_of(g.proxy), ProxyType::Plane);
+}
+
 TEST(Tolerance, FinerToleranceNeverFewerProxiesAndEveryPickMeetsIt) {
   const Mesh mesh = plate_and_cylinder();
   std::size_t previous = 0;

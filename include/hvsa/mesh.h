@@ -35,7 +35,8 @@ void validate(const Mesh& mesh, const std::string& what = "mesh");
 /// Area of each triangle (0 for a degenerate one), as the engine computes it.
 std::vector<double> face_areas(const Mesh& mesh);
 
-/// Length of the diagonal of the axis-aligned bounding box (0 for no vertices).
+/// Length of the diagonal of the axis-aligned bounding box of the vertices
+/// the triangles use (of all vertices when there is no triangle; 0 for none).
 double bounding_box_diagonal(const Mesh& mesh);
 
 /// What is unusual in a mesh. All of it is accepted (see Mesh); it is

@@ -69,7 +69,7 @@ DecimatorInput prepare(const Mesh& mesh, const CollapseOptions& options) {
   DecimatorInput in;
   const std::size_t nv = mesh.num_vertices();
   if (nv) {
-    const detail::BoundingBox box = detail::bounding_box(mesh.positions);
+    const detail::BoundingBox box = detail::bounding_box(mesh.positions, mesh.triangles);
     in.centre = box.centre();
     in.diag2 = (box.hi - box.lo).squaredNorm();
   }

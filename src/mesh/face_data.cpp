@@ -18,7 +18,7 @@ std::array<double, 6> triangle_second_moment(const Eigen::Vector3d& a, const Eig
 
 CentredGeometry centred_geometry(const Mesh& mesh) {
   CentredGeometry g;
-  g.origin = detail::bounding_box(mesh.positions).centre();
+  g.origin = detail::bounding_box(mesh.positions, mesh.triangles).centre();
   g.positions.reserve(mesh.positions.size());
   for (const auto& p : mesh.positions) g.positions.push_back(p - g.origin);
   g.area.resize(mesh.triangles.size());

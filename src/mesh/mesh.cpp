@@ -45,7 +45,7 @@ void validate(const Mesh& mesh, const std::string& what) {
 }
 
 double bounding_box_diagonal(const Mesh& mesh) {
-  return detail::bounding_box(mesh.positions).diagonal();
+  return detail::bounding_box(mesh.positions, mesh.triangles).diagonal();
 }
 
 }  // namespace hvsa
