@@ -136,6 +136,7 @@ endif()
 # STEP export: links hvsa_step and reads the files back with OpenCASCADE.
 if(TARGET hvsa_step)
   hvsa_test(step_test SLOW Step.FandiskManyRegions:Step.AFaceThatFailsAmongTheOthersIsMadeAgainOnItsOwnEdges)
+  target_link_libraries(step_test PRIVATE nlohmann_json::nlohmann_json)
   target_link_libraries(step_test PRIVATE hvsa_step TKernel TKMath TKG2d TKG3d TKGeomBase TKGeomAlgo TKBRep
                         TKTopAlgo TKXSBase TKSTEP)
   target_include_directories(step_test SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})

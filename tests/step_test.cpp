@@ -32,6 +32,8 @@
 #include <TopoDS_Face.hxx>
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -1255,8 +1257,24 @@ TEST_F(StepCli, BrokenInputsAreOneLineErrorsAndNoFile) {
   const auto at = bad_radius.find(radius_key);
   ASSERT_NE(at, std::string::npos);
   bad_radius.insert(at + radius_key.size(), " -");
+  // A direction that is not of unit length (the tester's [0, 0, 0] normal
+  // and [0, 0, 100] axis were accepted: faces bounded by their boxes,
+  // "gp_Dir() - input vector has zero norm", exit 0).
+  auto with_direction = [&](const char* type, const char* key, std::vector<double> value) {
+    nlohmann::json j = nlohmann::json::parse(proxies);
+    for (auto& p : j["proxies"])
+      if (p["type"] == type) {
+        p["parameters"][key] = value;
+        return j.dump(1);
+      }
+    ADD_FAILURE() << "no " << type << " in proxies.json";
+    return proxies;
+  };
   for (const Case& c : {Case{"truncated", proxies.substr(0, proxies.size() / 2), "proxies.json"},
                         Case{"negative radius", bad_radius, "proxies.json"},
+                        Case{"zero plane normal", with_direction("plane", "normal", {0, 0, 0}), "invalid plane"},
+                        Case{"long cylinder axis", with_direction("cylinder", "axis", {0, 0, 100}),
+                             "invalid cylinder"},
                         Case{"no proxies", "{}", "proxies.json"}}) {
     SCOPED_TRACE(c.name);
     std::ofstream(out / "proxies.json", std::ios::binary) << c.content;

@@ -150,13 +150,16 @@ std::string_view type_name(const Proxy& proxy) { return type_name(type_of(proxy)
 
 bool is_valid(const Proxy& proxy) {
   return std::visit(
-      overloaded{[](const Plane& s) { return s.point.allFinite() && s.normal.allFinite(); },
+      overloaded{[](const Plane& s) {
+                   return s.point.allFinite() && s.normal.allFinite() &&
+                          std::abs(s.normal.squaredNorm() - 1) < 1e-9;
+                 },
                  [](const Sphere& s) {
                    return s.center.allFinite() && std::isfinite(s.radius) && s.radius > 0;
                  },
                  [](const Cylinder& s) {
-                   return s.point.allFinite() && s.axis.allFinite() && std::isfinite(s.radius) &&
-                          s.radius > 0;
+                   return s.point.allFinite() && s.axis.allFinite() &&
+                          std::abs(s.axis.squaredNorm() - 1) < 1e-9 && std::isfinite(s.radius) && s.radius > 0;
                  },
                  [](const Cone& s) {
                    return s.apex.allFinite() && s.axis.allFinite() &&
