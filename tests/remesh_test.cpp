@@ -101,6 +101,28 @@ TEST(Projection, BoundaryVertexIsTheMeanOfItsProjections) {
   EXPECT_NEAR(p.positions[2].x(), 0.5, 1e-15);  // moved along the normal only
 }
 
+TEST(Projection, ARegionOfZeroAreaTrianglesDoesNotMoveTheSurface) {
+  // A region whose triangles have no area has a proxy fitted to nothing;
+  // its vertices are the surface's, so they are projected by the regions
+  // with area alone. Two triangles sharing vertex 1: region 0 on z = 0,
+  // region 1 the degenerate (1, 1, 2) whose proxy is the plane z = 1.
+  Mesh m;
+  m.positions = {Vector3d(0, 0, 0), Vector3d(1, 0, 0), Vector3d(0, 1, 0)};
+  m.triangles = {{0, 1, 2}, {1, 1, 2}};
+  Result r;
+  r.labels = {0, 1};
+  r.regions.resize(2);
+  r.regions[0].proxy = Plane{Vector3d::Zero(), Vector3d::UnitZ()};
+  r.regions[1].proxy = Plane{Vector3d(0, 0, 1), Vector3d::UnitZ()};
+  const Mesh p = project_vertices(m, r);
+  for (int v = 0; v < 3; ++v) EXPECT_EQ(p.positions[v], m.positions[v]) << v;
+  // A vertex of degenerate triangles alone still takes their regions.
+  m.positions.emplace_back(2, 2, 0);
+  m.triangles.push_back({3, 3, 3});
+  r.labels.push_back(1);
+  EXPECT_EQ(project_vertices(m, r).positions[3], Vector3d(2, 2, 1));
+}
+
 TEST(Projection, MismatchedLabelsAreAnError) {
   const Mesh cube = test::cube(2);
   Result r = single_region(cube, Plane{Vector3d::Zero(), Vector3d::UnitZ()});
