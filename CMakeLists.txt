@@ -56,6 +56,7 @@ add_library(hvsa
   src/io/stl_guard.cpp
   src/io/read_soup.cpp
   src/io/soup.cpp
+  src/io/orient_mesh.cpp
   src/io/read_mesh.cpp
   src/io/write_ply.cpp
   # Proxy types (paper §2, §3.1-3.3): geometry, metrics, fits

@@ -22,6 +22,13 @@ namespace hvsa {
 /// triangulating): a mesh of 10^6 faces takes seconds.
 Mesh read_mesh(const std::string& path, const std::function<void(double fraction)>& progress = {});
 
+/// Orients the triangles consistently where the surface allows it, as
+/// read_mesh does (the majority orientation of each part wins), keeping
+/// their count, order and vertex indices: for a mesh built from arrays.
+/// Returns whether any triangle was turned; a consistent mesh costs one sort
+/// of its edges and is left as it is.
+bool orient_consistently(Mesh& mesh);
+
 /// A binary little-endian PLY with one RGB colour per triangle (gray where
 /// face_colors has none), as bytes: any mesh, non-manifold as it is.
 std::string colored_ply(const Mesh& mesh, const std::vector<std::array<std::uint8_t, 3>>& face_colors);

@@ -35,7 +35,9 @@ def _document_approximate():
     approximate.__signature__ = _inspect.Signature(parameters)
     approximate.__doc__ = (
         "Partitions the mesh (V, F) into k regions, each fitted by a proxy.\n\n"
-        "V: (n, 3) real numbers; F: (m, 3) integer vertex indices. Returns a Result:\n"
+        "V: (n, 3) real numbers; F: (m, 3) integer vertex indices, oriented consistently first\n"
+        "where the surface allows it, as read_mesh orients a file's faces (F itself is not\n"
+        "changed; labels follow its rows). Returns a Result:\n"
         "    labels  int32 (m,), the region of each face;\n"
         "    proxies one dict per region, as proxies.json's entries (id, type, parameters,\n"
         "            normal_flipped, face_count, area, energy, faces);\n"

@@ -4,6 +4,7 @@
 #include <pybind11/pybind11.h>
 
 #include "arrays.h"
+#include "hvsa/io.h"
 #include "interrupt.h"
 #include "bindings.h"
 #include "json_to_python.h"
@@ -31,7 +32,9 @@ py::dict progress_dict(const Progress& p) {
 
 PyResult run(py::handle V, py::handle F, const py::kwargs& keywords) {
   ApproximateCall call = parse_options(keywords);
-  const Mesh mesh = mesh_from_arrays(V, F);
+  Mesh mesh = mesh_from_arrays(V, F);
+  // As read_mesh orients a file's faces: arrays from elsewhere may not be.
+  orient_consistently(mesh);
   Interrupt interrupt(call.progress);
   call.options.progress = [&interrupt](const Progress& p) { interrupt.step([&] { return progress_dict(p); }); };
   PyResult out;

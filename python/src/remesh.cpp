@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "arrays.h"
+#include "hvsa/io.h"
 #include "interrupt.h"
 #include "bindings.h"
 #include "hvsa/errors.h"
@@ -41,7 +42,9 @@ std::size_t target_of(py::handle faces, const PyResult& r) {
 py::dict run(py::handle V, py::handle F, const PyResult& r, py::handle faces, const std::string& source,
              const std::string& placement, double boundary_factor, double boundary_weight, int fit_rounds,
              double fit_power, const std::string& variant, int threads, py::object progress) {
-  const Mesh mesh = mesh_from_arrays(V, F);
+  Mesh mesh = mesh_from_arrays(V, F);
+  // As read_mesh orients a file's faces: arrays from elsewhere may not be.
+  orient_consistently(mesh);
   check_matches(mesh, r, "remesh");
   require(source == "input" || source == "projected", "source: expected 'input' or 'projected' (got '" + source + "')");
   require(placement == "quadric" || placement == "proxies",

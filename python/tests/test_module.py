@@ -428,6 +428,21 @@ def test_determinism(fandisk, fandisk_result):
     assert a.report["options"]["seed"] == 1 and a.report["options"]["primitives"] == "plane"
 
 
+def test_inconsistent_orientation_is_repaired(fandisk, fandisk_result):
+    # Every third triangle listed backwards (arrays from another tool): the
+    # faces are oriented as read_mesh orients a file's, the majority winning,
+    # so the result is the consistent mesh's; without it the energy was
+    # thousands of times higher (every other triangle: 16000 times).
+    V, F = fandisk
+    flipped = np.array(F, copy=True)
+    flipped[::3] = flipped[::3, ::-1]
+    r = hvsa.approximate(V, flipped, k=24)
+    assert np.array_equal(r.labels, fandisk_result.labels)
+    assert r.energy == pytest.approx(fandisk_result.energy, rel=1e-12)
+    assert [p["normal_flipped"] for p in r.proxies] == [p["normal_flipped"] for p in fandisk_result.proxies]
+    assert np.array_equal(flipped[1::3], np.asarray(F)[1::3]) and not np.array_equal(flipped, F)  # F untouched
+
+
 def test_labels_and_proxies_agree(fandisk_result):
     r = fandisk_result
     assert not r.labels.flags.writeable
