@@ -109,6 +109,34 @@ INSTANTIATE_TEST_SUITE_P(Meshes, RealMeshHybrid,
                            return n + "_k" + std::to_string(test_info.param.k);
                          });
 
+TEST(Hybrid, TheScaleOfTheInputDoesNotChangeThePartition) {
+  // The fits' Levenberg–Marquardt damping had an absolute floor (1e-12)
+  // that outweighed JᵀJ on small parts: fandisk scaled by 1e-6 gave 2944 of
+  // 12946 labels other than at its own scale, and by 2⁻²⁰ 28 (tester). Every
+  // threshold is relative to the data, so a scaled mesh gives the same
+  // labels and types (exactly so for powers of two).
+  const std::string path = test::find_mesh("fandisk.off");
+  ASSERT_FALSE(path.empty()) << "fandisk.off not found in " << test::mesh_search_path();
+  const Mesh mesh = read_mesh(path);
+  Options o;
+  o.proxies = 30;
+  const Result base = approximate(mesh, o);
+  for (double scale : {std::ldexp(1.0, -20), 1e-6, 1e6}) {
+    SCOPED_TRACE(scale);
+    Mesh scaled = mesh;
+    for (auto& p : scaled.positions) p *= scale;
+    const Result r = approximate(scaled, o);
+    ASSERT_EQ(r.regions.size(), base.regions.size());
+    std::size_t differ = 0;
+    for (std::size_t f = 0; f < mesh.num_faces(); ++f) differ += r.labels[f] != base.labels[f];
+    EXPECT_EQ(differ, 0u);
+    for (std::size_t i = 0; i < r.regions.size(); ++i)
+      EXPECT_EQ(type_of(r.regions[i].proxy), type_of(base.regions[i].proxy)) << "region " << i;
+    // L2,1 energies are areas (normal deviations are scale-free): × scale².
+    EXPECT_NEAR(r.partition_energy / (scale * scale), base.partition_energy, 1e-9 * base.partition_energy);
+  }
+}
+
 TEST(Hybrid, SphereMeshBecomesOneSphere) {
   const std::string path = test::find_mesh("sphere.off");
   ASSERT_FALSE(path.empty()) << "sphere.off not found in " << test::mesh_search_path();

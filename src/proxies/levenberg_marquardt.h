@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <limits>
 
 namespace hvsa::detail {
 
@@ -29,8 +30,8 @@ struct LmSettings {
 /// cost evaluated last (the start, or the trial just accepted), so a problem
 /// may reuse what that evaluation found (closest points).
 ///
-/// The damping is μ·diag(JᵀJ) (Marquardt's scaling, + 10⁻¹² so that a
-/// parameter the data do not see stays bounded) or, when `metric` is given,
+/// The damping is μ·diag(JᵀJ) (Marquardt's scaling, + 10⁻¹² of its largest
+/// entry so that a parameter the data do not see stays bounded) or, when `metric` is given,
 /// μ·metric. μ starts at 10⁻³, is divided by 3 after an accepted step and
 /// multiplied by 4 after a refused one (a higher cost, +∞, or a step that is
 /// not finite); 10 refusals in a row stop the loop, as does a vanishing
@@ -54,10 +55,14 @@ Eigen::Matrix<double, N, 1> levenberg_marquardt(Problem&& problem, Eigen::Matrix
     if (assemble) problem(x, &JtJ, &g), assemble = false;
     if (!(g.squaredNorm() > 0)) break;  // at a stationary point (scale-free test)
     Mat A = JtJ;
+    // The floor under Marquardt's scaling, relative to the largest curvature
+    // of the cost: the same steps at any scale of the data (an absolute
+    // 1e-12 outweighed JᵀJ below 2⁻¹⁸ of a unit part and stalled the fits).
+    const double floor = std::max(JtJ.diagonal().cwiseAbs().maxCoeff(), std::numeric_limits<double>::min());
     if (metric)
       A += mu * *metric;
     else
-      A.diagonal() += mu * (JtJ.diagonal().array() + 1e-12).matrix();
+      A.diagonal() += mu * (JtJ.diagonal().array() + 1e-12 * floor).matrix();
     const Vec step = A.ldlt().solve(-g);
     if (!step.allFinite()) {
       mu *= 4, ++refused;
