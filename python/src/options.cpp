@@ -3,7 +3,9 @@
 #include <functional>
 #include <limits>
 #include <sstream>
+#include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "bindings.h"
@@ -268,7 +270,30 @@ ApproximateCall parse_options(const py::kwargs& given) {
       }
     if (!known) throw py::type_error("approximate() got an unexpected keyword argument '" + name + "'");
   }
-  validate(call.options);
+  try {
+    validate(call.options);
+  } catch (const UsageError& e) {
+    // The library names Options' fields; the caller wrote the keywords.
+    std::string what = e.what();
+    for (const auto& [field, keyword] : {std::pair<std::string, std::string>{"planar.max_iterations", "max_iterations"},
+                                         {"planar.tolerance", "tolerance"},
+                                         {"planar.patience", "patience"},
+                                         {"planar.teleport_iterations", "teleport_iterations"},
+                                         {"hybrid.max_iterations", "max_iterations"},
+                                         {"hybrid.tolerance", "hybrid_tolerance"},
+                                         {"hybrid.patience", "hybrid_patience"},
+                                         {"hybrid.teleport_iterations", "hybrid_teleport_iterations"},
+                                         {"max_teleports", "teleports"},
+                                         {"fit.max_radius_ratio", "max_radius_ratio"},
+                                         {"fit.max_axis_spread", "max_axis_spread"},
+                                         {"multiresolution.coarse_faces", "coarse_faces"},
+                                         {"multiresolution.coarse_above", "coarse_above"}})
+      if (what.rfind(field, 0) == 0) {
+        what = keyword + what.substr(field.size());
+        break;
+      }
+    throw UsageError(what);
+  }
   return call;
 }
 

@@ -317,8 +317,14 @@ def test_bad_options():
         hvsa.approximate(V, F, metric="l3")
     with pytest.raises(hvsa.UsageError, match="unknown type 'box'"):
         hvsa.approximate(V, F, primitives=["plane", "box"])
-    with pytest.raises(hvsa.UsageError, match="tolerance"):
-        hvsa.approximate(V, F, tolerance=-1)
+    # Messages name the keywords, not the library's fields (planar.tolerance, max_teleports).
+    for keywords, message in [(dict(tolerance=-1), "^tolerance must be"),
+                              (dict(max_iterations=0), "^max_iterations must be at least 1"),
+                              (dict(teleports=-1), "^teleports must be >= 0"),
+                              (dict(hybrid_patience=-1), "^hybrid_patience must be >= 0"),
+                              (dict(hybrid_teleport_iterations=0), "^hybrid_teleport_iterations must be")]:
+        with pytest.raises(hvsa.UsageError, match=message):
+            hvsa.approximate(V, F, k=2, **keywords)
     with pytest.raises(hvsa.UsageError, match="teleports"):
         hvsa.approximate(V, F, k=2, teleports="some")
     with pytest.raises(hvsa.UsageError, match="threads"):
