@@ -890,6 +890,21 @@ TEST(Step, FandiskManyRegions) {
   check_export(mesh, result.labels, result.regions, "fandisk k=200", want);
 }
 
+// The mesh approximated at k (defaults) and exported: the file holds
+// faces, every region has one, and the shape and each face pass the check.
+StepReport approximated_valid_shape(const Mesh& mesh, int k) {
+  Options opt;
+  opt.proxies = k;
+  const Result result = approximate(mesh, opt);
+  StepReport report;
+  const std::string text = step_text(mesh, result.labels, result.regions, &report);
+  EXPECT_NE(text.find("ADVANCED_FACE"), std::string::npos);
+  EXPECT_EQ(report.faces.size(), result.regions.size());
+  EXPECT_TRUE(report.valid);
+  for (const StepFace& f : report.faces) EXPECT_TRUE(f.valid) << "region " << f.region << ": " << f.problem;
+  return report;
+}
+
 TEST(Step, AShapeThatSewingBreaksIsGroupedByItsSharedEdges) {
   // cheese.off at k = 20: plane regions spread over the walls of its
   // spherical holes fold over them, so a dozen faces are bounded by their
@@ -902,15 +917,7 @@ TEST(Step, AShapeThatSewingBreaksIsGroupedByItsSharedEdges) {
   const std::string path = test::find_mesh("cheese.off");
   ASSERT_FALSE(path.empty()) << "cheese.off not found in " << test::mesh_search_path();
   const Mesh mesh = read_mesh(path);
-  Options opt;
-  opt.proxies = 20;
-  const Result result = approximate(mesh, opt);
-  StepReport report;
-  const std::string text = step_text(mesh, result.labels, result.regions, &report);
-  EXPECT_NE(text.find("ADVANCED_FACE"), std::string::npos);
-  ASSERT_EQ(report.faces.size(), result.regions.size());
-  EXPECT_TRUE(report.valid);
-  for (const StepFace& f : report.faces) EXPECT_TRUE(f.valid) << "region " << f.region;
+  const StepReport report = approximated_valid_shape(mesh, 20);
   std::printf("[ figures  ] cheese k=20: %zu trimmed of %zu, %zu free edges, %zu shells\n", report.trimmed,
               report.faces.size(), report.free_edges, report.shells);
 }
@@ -926,17 +933,9 @@ TEST(Step, AFaceThatFailsAmongTheOthersIsMadeAgainOnItsOwnEdges) {
   const std::string path = "/usr/share/opencascade/data/stl/head.stl";
   if (!fs::is_regular_file(path)) GTEST_SKIP() << path << " not found (Debian's occt-misc; scripts/setup.sh installs it)";
   const Mesh mesh = read_mesh(path);
-  Options opt;
-  opt.proxies = 30;
-  const Result result = approximate(mesh, opt);
-  StepReport report;
-  const std::string text = step_text(mesh, result.labels, result.regions, &report);
-  EXPECT_NE(text.find("ADVANCED_FACE"), std::string::npos);
-  ASSERT_EQ(report.faces.size(), result.regions.size());
-  EXPECT_TRUE(report.valid);
+  const StepReport report = approximated_valid_shape(mesh, 30);
   int remade = 0;
   for (const StepFace& f : report.faces) {
-    EXPECT_TRUE(f.valid) << "region " << f.region << ": " << f.problem;
     if (f.problem.find("among the others") != std::string::npos) {
       ++remade;
       EXPECT_FALSE(f.trimmed) << "region " << f.region;
