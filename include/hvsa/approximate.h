@@ -129,7 +129,9 @@ struct Options {
   Seeding seeding = Seeding::Hierarchical;  ///< how the initial seeds are placed
   std::uint64_t seed = 0;                  ///< seed of every random choice
   int relaxations = 2;                     ///< Lloyd iterations after each seeding round
-  /// Teleport attempts per phase (0: none); empty: up to k.
+  /// Teleport attempts per phase (0: none); empty: up to k. A phase's
+  /// teleports also stop after three failures in a row, or when the last 8
+  /// attempts together gained less than half an average region's energy.
   std::optional<int> max_teleports;
   int teleport_batch = 0;                  ///< > 0: first batch of k / teleport_batch teleports (0: one at a time)
   /// How the planar phase converges.
