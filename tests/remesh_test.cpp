@@ -83,16 +83,23 @@ TEST(Projection, CubeSegmentedByItsSixPlanesIsUnchanged) {
     EXPECT_LT((p.positions[v] - cube.positions[v]).norm(), 1e-12) << v;
 }
 
-TEST(Projection, BoundaryVertexIsTheMeanOfItsProjections) {
-  // Two triangles sharing the edge (0,1); region 0 on z = 0, region 1 on z = 1.
-  Mesh m;
-  m.positions = {Vector3d(0, 0, 0.25), Vector3d(1, 0, 0.25), Vector3d(0.5, 1, 0.25), Vector3d(0.5, -1, 0.25)};
-  m.triangles = {{0, 1, 2}, {1, 0, 3}};
+// Two triangles' partition: triangle 0 in region 0 on the plane z = 0,
+// triangle 1 in region 1 on z = 1.
+Result two_planes() {
   Result r;
   r.labels = {0, 1};
   r.regions.resize(2);
   r.regions[0].proxy = Plane{Vector3d::Zero(), Vector3d::UnitZ()};
   r.regions[1].proxy = Plane{Vector3d(0, 0, 1), Vector3d::UnitZ()};
+  return r;
+}
+
+TEST(Projection, BoundaryVertexIsTheMeanOfItsProjections) {
+  // Two triangles sharing the edge (0,1); region 0 on z = 0, region 1 on z = 1.
+  Mesh m;
+  m.positions = {Vector3d(0, 0, 0.25), Vector3d(1, 0, 0.25), Vector3d(0.5, 1, 0.25), Vector3d(0.5, -1, 0.25)};
+  m.triangles = {{0, 1, 2}, {1, 0, 3}};
+  Result r = two_planes();
   const Mesh p = project_vertices(m, r);
   EXPECT_NEAR(p.positions[0].z(), 0.5, 1e-15);  // on both: (0 + 1) / 2
   EXPECT_NEAR(p.positions[1].z(), 0.5, 1e-15);
@@ -109,11 +116,7 @@ TEST(Projection, ARegionOfZeroAreaTrianglesDoesNotMoveTheSurface) {
   Mesh m;
   m.positions = {Vector3d(0, 0, 0), Vector3d(1, 0, 0), Vector3d(0, 1, 0)};
   m.triangles = {{0, 1, 2}, {1, 1, 2}};
-  Result r;
-  r.labels = {0, 1};
-  r.regions.resize(2);
-  r.regions[0].proxy = Plane{Vector3d::Zero(), Vector3d::UnitZ()};
-  r.regions[1].proxy = Plane{Vector3d(0, 0, 1), Vector3d::UnitZ()};
+  Result r = two_planes();
   const Mesh p = project_vertices(m, r);
   for (int v = 0; v < 3; ++v) EXPECT_EQ(p.positions[v], m.positions[v]) << v;
   // A vertex of degenerate triangles alone still takes their regions.
